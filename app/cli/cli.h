@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The `tamp` command-line tool: argument parsing, the command table and exit codes.
+// Each subcommand lives in its own cmd_*.cpp and is registered in commands.cpp.
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/error.h"
+
+namespace ts::cli {
+
+/// The exit-code contract, documented in `tamp --help` and the README.
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitBadInput = 1,     ///< bad input: message names file, line and what was expected
+    kExitUnsolvable = 2,   ///< the problem was proved unsolvable / the goal unreachable
+    kExitLimit = 3,        ///< time or memory limit reached
+    kExitCancelled = 4,    ///< cancelled (SIGINT / SIGTERM)
+    kExitInternal = 70,    ///< internal error (a bug: please report it)
+};
+
+[[nodiscard]] int exitCodeFor(core::ErrorCode code);
+
+struct OptionSpec {
+    std::string name;        ///< without the leading "--"
+    std::string valueName;   ///< empty: a flag without a value
+    std::string help;
+    bool repeatable = false;
+};
+
+class ParsedArgs {
+public:
+    std::vector<std::string> positional;
+    std::map<std::string, std::vector<std::string>> options;
+
+    [[nodiscard]] bool has(const std::string& name) const { return options.contains(name); }
+    [[nodiscard]] std::optional<std::string> value(const std::string& name) const;
+    [[nodiscard]] std::string valueOr(const std::string& name, const std::string& fallback) const;
+    [[nodiscard]] std::vector<std::string> values(const std::string& name) const;
+    /// Parses --name as a number; on a malformed value prints an error and returns nullopt.
+    [[nodiscard]] std::optional<double> number(const std::string& name, double fallback) const;
+    [[nodiscard]] std::optional<long long> integer(const std::string& name,
+                                                   long long fallback) const;
+};
+
+struct CommandSpec {
+    std::string name;
+    std::string summary;                  ///< one line for `tamp --help`
+    std::string usage;                    ///< "tamp plan DOMAIN PROBLEM [options]"
+    std::string description;              ///< a paragraph for `tamp NAME --help`
+    int minPositional = 0;
+    int maxPositional = 0;                ///< -1: unbounded
+    std::vector<OptionSpec> options;
+    std::function<int(const ParsedArgs&)> run;
+};
+
+/// All subcommands, in the order `tamp --help` lists them.
+[[nodiscard]] const std::vector<CommandSpec>& commands();
+
+/// Runs the CLI; returns the process exit code. Never throws.
+int runCli(int argc, char** argv);
+
+/// Parses argv against a spec. On error prints "tamp NAME: ..." and returns nullopt.
+[[nodiscard]] std::optional<ParsedArgs> parseArgs(const CommandSpec& spec,
+                                                  const std::vector<std::string>& args);
+
+/// Prints an engine error as one line on stderr and returns its exit code.
+int reportError(const std::string& command, const core::Error& error);
+
+/// Cancelled by SIGINT/SIGTERM while a command runs.
+[[nodiscard]] core::CancelToken interruptToken();
+
+/// Help text for one command (also used for `tamp bench` subcommands).
+[[nodiscard]] std::string commandHelp(const CommandSpec& spec);
+
+// Subcommands: each cmd_*.cpp defines its spec (options, help) and its run function.
+[[nodiscard]] CommandSpec planCommand();        // cmd_plan.cpp
+[[nodiscard]] CommandSpec validateCommand();    // cmd_plan.cpp
+[[nodiscard]] CommandSpec checkCommand();       // cmd_check.cpp
+[[nodiscard]] CommandSpec solveCommand();       // cmd_solve.cpp
+[[nodiscard]] CommandSpec renderCommand();      // cmd_render.cpp
+[[nodiscard]] CommandSpec exportPddlCommand();  // cmd_solve.cpp
+
+/// `tamp bench NAME` subcommands (bench_*.cpp); every one takes --json and then prints a
+/// single JSON object with its figures.
+[[nodiscard]] CommandSpec benchPddlCommand();       // bench_pddl.cpp
+[[nodiscard]] CommandSpec benchCollisionCommand();  // bench_collision.cpp
+[[nodiscard]] CommandSpec benchIkCommand();         // bench_ik.cpp
+[[nodiscard]] CommandSpec benchMotionCommand();     // bench_motion.cpp
+[[nodiscard]] CommandSpec benchTampCommand();       // bench_tamp.cpp
+[[nodiscard]] CommandSpec benchRenderCommand();     // bench_render.cpp
+[[nodiscard]] const std::vector<CommandSpec>& benchCommands();
+
+}  // namespace ts::cli

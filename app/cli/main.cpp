@@ -1,0 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "cli.h"
+
+int main(int argc, char** argv) { return ts::cli::runCli(argc, argv); }

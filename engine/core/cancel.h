@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+
+namespace ts::core {
+
+/// Read side of a cancellation flag. Cheap to copy; thread-safe; a default-constructed
+/// token is never cancelled. Long-running engine code polls cancelled() at least every
+/// few milliseconds (the GUI promises cancel within 100 ms).
+class CancelToken {
+public:
+    CancelToken() = default;
+    [[nodiscard]] bool cancelled() const {
+        return flag_ && flag_->load(std::memory_order_relaxed);
+    }
+
+private:
+    friend class CancelSource;
+    explicit CancelToken(std::shared_ptr<std::atomic<bool>> flag) : flag_(std::move(flag)) {}
+    std::shared_ptr<std::atomic<bool>> flag_;
+};
+
+/// Write side: owned by whoever may cancel (the GUI, a CLI signal handler, a test).
+class CancelSource {
+public:
+    CancelSource() : flag_(std::make_shared<std::atomic<bool>>(false)) {}
+    void cancel() { flag_->store(true, std::memory_order_relaxed); }
+    void reset() { flag_->store(false, std::memory_order_relaxed); }
+    [[nodiscard]] bool cancelled() const { return flag_->load(std::memory_order_relaxed); }
+    [[nodiscard]] CancelToken token() const { return CancelToken(flag_); }
+
+private:
+    std::shared_ptr<std::atomic<bool>> flag_;
+};
+
+/// A wall-clock deadline plus a cancel token: the one stop condition searches poll.
+class Deadline {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    /// seconds <= 0 means no time limit.
+    explicit Deadline(double seconds = 0.0, CancelToken token = {})
+        : start_(Clock::now()), token_(std::move(token)) {
+        if (seconds > 0)
+            end_ = start_ + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(seconds));
+        else
+            end_ = Clock::time_point::max();
+    }
+    [[nodiscard]] bool cancelled() const { return token_.cancelled(); }
+    [[nodiscard]] bool expired() const { return Clock::now() >= end_; }
+    [[nodiscard]] bool stop() const { return cancelled() || expired(); }
+    [[nodiscard]] double elapsed() const {
+        return std::chrono::duration<double>(Clock::now() - start_).count();
+    }
+    [[nodiscard]] const CancelToken& token() const { return token_; }
+
+private:
+    Clock::time_point start_;
+    Clock::time_point end_;
+    CancelToken token_;
+};
+
+}  // namespace ts::core

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The ground task: the compact, indexed form that every search and heuristic works on
+// (the Fast Downward idea: translate once, search on integers). Produced by the grounder
+// from a parsed domain + problem; searches never see the lifted PDDL.
+//
+// Semantics:
+// - A state is a set of true facts (propositions), indexed 0 .. facts.size()-1.
+// - Only positive conditions appear: negative literals in the PDDL are compiled by the
+//   grounder into complementary facts ("not-p", maintained by every action that adds or
+//   deletes p), as FF does. So relaxed heuristics stay correct without special cases.
+// - An action is applicable in s when every fact of `pre` is in s and every clause of
+//   `clauses` has at least one fact in s (clauses keep disjunctive preconditions compact
+//   instead of splitting the action; the forall/imply preconditions of the thesis's
+//   domain become such clauses). Heuristics treat a clause as reached when its cheapest
+//   fact is reached; LM-cut works on splitDisjunctions(task).
+// - Applying an action: evaluate every conditional effect's condition in s (the state
+//   before the action), then remove the deletes of the action and of the triggered
+//   effects, then insert the adds (add after delete, as in PDDL and Fast Downward).
+// - cost >= 0. With unitCost true every action costs 1 and plan cost is plan length.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ts::pddl {
+
+using FactId = std::int32_t;
+using ActionId = std::int32_t;
+
+struct ConditionalEffect {
+    std::vector<FactId> condition;  ///< conjunction of facts, sorted, unique
+    std::vector<FactId> add;
+    std::vector<FactId> del;
+};
+
+struct GroundAction {
+    std::string name;                           ///< "(pick c1 shelf-3 arm p1 up_pos b0)"
+    std::vector<FactId> pre;                    ///< sorted, unique
+    std::vector<std::vector<FactId>> clauses;   ///< each: a disjunction, sorted, unique
+    std::vector<FactId> add;                    ///< unconditional, sorted, unique
+    std::vector<FactId> del;                    ///< unconditional, sorted, unique
+    std::vector<ConditionalEffect> effects;     ///< conditional effects
+    std::int64_t cost = 1;
+};
+
+struct GroundingStats {
+    std::size_t actions = 0;
+    std::size_t facts = 0;
+    double seconds = 0.0;
+};
+
+struct GroundTask {
+    std::vector<std::string> facts;   ///< fact names: "(at truck1 loc2)", "(not (free arm))"
+    std::vector<GroundAction> actions;
+    std::vector<FactId> init;         ///< the true facts of the initial state, sorted
+    std::vector<FactId> goal;         ///< conjunction, sorted (goal clauses below)
+    std::vector<std::vector<FactId>> goalClauses;  ///< disjunctive goal parts
+    bool unitCost = true;             ///< no :action-costs metric: every action costs 1
+    GroundingStats stats;
+};
+
+/// A copy of the task in which every action with clauses is replaced by one action per
+/// combination of chosen disjuncts (duplicates and dominated copies removed), and goal
+/// clauses by auxiliary goal-achieving actions of cost 0. Needed by LM-cut, which is
+/// defined for STRIPS only. Exponential in the number of clauses per action in the worst
+/// case; the grounder keeps clause counts small by pruning static facts.
+[[nodiscard]] GroundTask splitDisjunctions(const GroundTask& task);
+
+}  // namespace ts::pddl
