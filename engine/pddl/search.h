@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Searches over a GroundTask (task.h):
+// - FF-style: h_FF from a relaxed planning graph with helpful actions, enforced
+//   hill-climbing with goal agenda and added-goal deletion, falling back to complete greedy
+//   best-first search with h_FF and a preferred-operator queue (Hoffmann & Nebel 2001;
+//   thesis section 3.4).
+// - A*: optimal with LM-cut (Helmert & Domshlak 2009), h_max, or blind (h = 0).
+// - Auto: FF-style first; with `optimal`, A* afterwards bounded by the FF plan's cost
+//   (the thesis's FF-then-Fast-Downward strategy).
+// Every search polls the deadline/cancel token at least every few milliseconds, enforces
+// the memory limit, and breaks ties deterministically.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/progress.h"
+#include "pddl/task.h"
+
+namespace ts::pddl {
+
+enum class SearchStatus { Solved, Unsolvable, Timeout, MemoryLimit, Cancelled };
+enum class PlannerKind { FF, AStar, Auto };
+enum class HeuristicKind { LmCut, HMax, Blind };
+
+[[nodiscard]] const char* toString(SearchStatus status);
+[[nodiscard]] const char* toString(PlannerKind kind);
+[[nodiscard]] const char* toString(HeuristicKind kind);
+
+struct SearchOptions {
+    PlannerKind planner = PlannerKind::FF;
+    HeuristicKind heuristic = HeuristicKind::LmCut;  ///< for A*
+    bool optimal = false;            ///< with Auto: run A* after FF for a proved-optimal plan
+    double timeoutSeconds = 0.0;     ///< <= 0: none
+    std::size_t memoryLimitMB = 0;   ///< 0: none; counts the search's own state storage
+    core::CancelToken cancel;
+    std::int64_t costBound = std::numeric_limits<std::int64_t>::max();  ///< prune g+h >= bound
+    core::ProgressCallback progress;  ///< optional, called at most ~10 times a second
+};
+
+struct SearchStats {
+    std::uint64_t expanded = 0;
+    std::uint64_t evaluated = 0;   ///< heuristic evaluations
+    std::uint64_t generated = 0;
+    double seconds = 0.0;          ///< search time (grounding not included)
+    std::string engine;            ///< which search produced the result: "ehc", "gbfs", "astar"
+};
+
+struct SearchResult {
+    SearchStatus status = SearchStatus::Unsolvable;
+    std::vector<ActionId> plan;    ///< indices into task.actions, in order
+    std::int64_t cost = 0;         ///< sum of action costs (plan length with unit costs)
+    bool provedOptimal = false;
+    SearchStats stats;
+};
+
+[[nodiscard]] SearchResult search(const GroundTask& task, const SearchOptions& options);
+
+}  // namespace ts::pddl
