@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
+ts_add_gtest(test_cli SOURCES test_cli.cpp DEPS ts::core)
+target_compile_definitions(test_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_cli tamp)

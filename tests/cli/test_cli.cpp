@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: Apache-2.0
+// The exit-code contract of the `tamp` CLI (documented in `tamp --help` and the README).
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "core/version.h"
+
+namespace {
+
+struct CliRun {
+    int code = -1;
+    std::string out;  // stdout and stderr together
+};
+
+CliRun tamp(const std::string& args) {
+    const std::string cmd = std::string(TS_TAMP_EXE) + " " + args + " 2>&1";
+    CliRun r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+    const int status = ::pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+int lineCount(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+TEST(Cli, VersionMatchesProject) {
+    const CliRun r = tamp("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out, std::string("tamp ") + ts::core::kVersion + "\n");
+}
+
+TEST(Cli, HelpListsCommandsAndExitCodes) {
+    const CliRun r = tamp("--help");
+    EXPECT_EQ(r.code, 0);
+    for (const char* word : {"plan", "validate", "check", "solve", "render", "export-pddl",
+                             "bench", "70  internal error", "2   the problem was proved"})
+        EXPECT_NE(r.out.find(word), std::string::npos) << word;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+    for (const char* cmd : {"plan", "validate", "check", "solve", "render", "export-pddl",
+                            "bench"}) {
+        const CliRun r = tamp(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_NE(r.out.find(std::string("Usage: tamp ") + cmd), std::string::npos) << cmd;
+    }
+    for (const char* b : {"pddl", "collision", "ik", "motion", "tamp", "render"}) {
+        const CliRun r = tamp(std::string("bench ") + b + " --help");
+        EXPECT_EQ(r.code, 0) << b;
+        EXPECT_NE(r.out.find("--json"), std::string::npos) << b;
+    }
+}
+
+TEST(Cli, NoArgumentsIsBadInput) { EXPECT_EQ(tamp("").code, 1); }
+
+TEST(Cli, UnknownCommandIsOneLineBadInput) {
+    const CliRun r = tamp("frobnicate");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(lineCount(r.out), 1);
+    EXPECT_NE(r.out.find("unknown command 'frobnicate'"), std::string::npos);
+}
+
+TEST(Cli, UnknownOptionIsBadInput) {
+    const CliRun r = tamp("check --frobnicate x.xml");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.out.find("unknown option '--frobnicate'"), std::string::npos);
+}
+
+TEST(Cli, MissingArgumentsIsBadInput) {
+    const CliRun r = tamp("plan only-one.pddl");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(lineCount(r.out), 1);
+    EXPECT_NE(r.out.find("missing arguments"), std::string::npos);
+}
+
+TEST(Cli, UnknownBenchmarkIsBadInput) {
+    const CliRun r = tamp("bench nothing");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.out.find("unknown benchmark 'nothing'"), std::string::npos);
+}
+
+TEST(Cli, MissingFilesAreOneLineBadInputNamingTheFile) {
+    const std::string missing = "/nonexistent/dir/missing-file.xml";
+    for (const std::string& args : std::vector<std::string>{"check " + missing, "plan " + missing + " " + missing,
+                                   "validate " + missing + " " + missing + " " + missing,
+                                   "solve " + missing}) {
+        const CliRun r = tamp(args);
+        EXPECT_EQ(r.code, 1) << args << "\n" << r.out;
+        EXPECT_EQ(lineCount(r.out), 1) << args << "\n" << r.out;
+        EXPECT_NE(r.out.find("missing-file.xml"), std::string::npos) << args << "\n" << r.out;
+    }
+}
+
+}  // namespace
