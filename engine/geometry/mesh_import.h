@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Mesh import through assimp, restricted to STL, OBJ, DAE (Collada), glTF/GLB and PLY.
+// The Debian assimp (5.2.x) has known heap overflows reachable from crafted files, so the
+// file size is checked before assimp sees a byte, only the listed extensions are accepted,
+// and the result is validated (non-empty, finite, within the extent limit).
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "geometry/shape.h"
+
+namespace ts::geometry {
+
+struct MeshLimits {
+    std::size_t maxFileBytes = 16u << 20; ///< 16 MiB
+    std::size_t maxVertices = 500'000;
+    std::size_t maxTriangles = 1'000'000;
+    double maxExtent = 10.0; ///< largest bounding-box edge after scaling (m)
+};
+
+inline constexpr MeshLimits kDefaultMeshLimits{};
+
+/// True for the accepted extensions (case-insensitive, with or without the dot):
+/// stl, obj, dae, gltf, glb, ply.
+[[nodiscard]] bool isSupportedMeshExtension(std::string_view extension);
+
+/// Loads every mesh of the file, applies the node transforms, merges them into one triangle
+/// mesh and multiplies coordinates by `scale` (file units → metres, e.g. 0.001 for mm).
+[[nodiscard]] core::Result<std::shared_ptr<const TriangleMesh>>
+importMesh(const std::string& path, double scale = 1.0, const MeshLimits& limits = {});
+
+/// Same from a memory buffer; `extension` selects the importer (one of the accepted ones).
+/// External references (OBJ materials, glTF buffers) are not resolved. Used by the fuzzer.
+[[nodiscard]] core::Result<std::shared_ptr<const TriangleMesh>>
+importMeshFromMemory(std::string_view bytes, std::string_view extension, double scale = 1.0,
+                     const MeshLimits& limits = {});
+
+/// Checks a mesh against the limits: non-empty, finite, indices in range, extent.
+[[nodiscard]] core::Status validateMesh(const TriangleMesh& mesh, const MeshLimits& limits = {});
+
+} // namespace ts::geometry

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Support-surface queries (thesis 6.4.1): "is X resting on S" and "sample a free spot on S".
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "geometry/pose.h"
+#include "world/scene.h"
+
+namespace ts::world {
+
+struct SurfaceRef {
+    EntityId owner{};
+    std::string surface; ///< name within the owner
+    friend bool operator==(const SurfaceRef&, const SurfaceRef&) = default;
+};
+
+/// All support surfaces in the scene, in entity order.
+[[nodiscard]] std::vector<SurfaceRef> allSurfaces(const Scene& scene);
+
+struct RestingTolerance {
+    double height = 0.005; ///< |bottom of the item − surface| allowed (m)
+    double tilt = 0.1;     ///< max angle between item z and surface normal (rad); < 0: ignore
+};
+
+/// True when the item's lowest point lies on the surface's plane (within tolerance) and the
+/// item's centre projects inside the surface rectangle.
+[[nodiscard]] bool restingOn(const Scene& scene, EntityId item, const SurfaceRef& surface,
+                             const RestingTolerance& tol = {});
+
+/// The surface the item rests on, if any (the first in entity order; items' own surfaces are
+/// considered too, for stacks).
+[[nodiscard]] std::optional<SurfaceRef> surfaceUnder(const Scene& scene, EntityId item,
+                                                     const RestingTolerance& tol = {});
+
+/// The footprint to place: a rectangle (sizeX × sizeY) or a disc (radius > 0), centred on the
+/// item's origin in the surface plane. `height` is the item's extent above the surface.
+struct Footprint {
+    double sizeX = 0.05;
+    double sizeY = 0.05;
+    double radius = 0.0; ///< > 0: disc instead of rectangle
+    double height = 0.05;
+    double clearance = 0.01; ///< min gap to other items on the surface (m)
+};
+
+/// The footprint of an entity from its shapes (bounding box in its own frame).
+[[nodiscard]] Footprint footprintOf(const Entity& entity);
+
+struct SampleOptions {
+    int attempts = 100;
+    bool randomYaw = true;
+    double edgeMargin = 0.02; ///< keep the footprint this far inside the surface edges (m)
+    EntityId ignore{};        ///< an entity not counted as an obstacle (the item being placed)
+};
+
+/// A pose in the surface frame where the footprint fits inside the rectangle and does not
+/// overlap the footprint of any entity currently resting on that surface or intersecting the
+/// volume above it. The pose's z is the offset that puts the item's lowest point on the
+/// surface when `bottomOffset` (item origin above its lowest point) is given through
+/// footprint.height / 2 for centred shapes. Returns nullopt after `attempts` failures.
+[[nodiscard]] std::optional<geometry::Pose> sampleFreeSpot(core::Rng& rng, const Scene& scene,
+                                                           const SurfaceRef& surface,
+                                                           const Footprint& footprint,
+                                                           const SampleOptions& options = {});
+
+/// Height of the entity's origin above its lowest point when upright (for centred primitives,
+/// half the height): the z to use in a surface frame so the entity rests on it.
+[[nodiscard]] double restingOffset(const Entity& entity);
+
+} // namespace ts::world
