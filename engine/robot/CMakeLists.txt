@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+ts_add_module(robot
+  SOURCES urdf.cpp robot_model.cpp tiago.cpp
+  DEPS ts::core Eigen3::Eigen
+  PRIVATE_DEPS tinyxml2::tinyxml2)

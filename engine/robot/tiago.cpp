@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "robot/tiago.h"
+
+#include "core/paths.h"
+
+namespace ts::robot::tiago {
+
+namespace {
+
+NamedPose armPose(std::string name, const std::array<double, 8>& torsoArm, std::string description,
+                  double fingers = 0.0) {
+    NamedPose p;
+    p.name = std::move(name);
+    p.description = std::move(description);
+    for (std::size_t i = 0; i < torsoArm.size(); ++i) p.values[kArmTorsoJoints[i]] = torsoArm[i];
+    p.values["gripper_right_finger_joint"] = fingers;
+    p.values["gripper_left_finger_joint"] = fingers;
+    return p;
+}
+
+}  // namespace
+
+std::vector<NamedPose> namedPoses() {
+    // torso, arm_1 .. arm_7 (tiago.md section 4, play_motion final waypoints).
+    return {
+        armPose("home", {0.15, 0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0},
+                "play_motion home: arm tucked (what 'tuck arm' plays)"),
+        armPose("tuck", {0.15, 0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0}, "same as home"),
+        armPose("unfold_arm", {0.30, 0.21, -0.2, -2.2, 1.15, -1.57, 0.2, 0.0},
+                "play_motion unfold_arm: arm out"),
+        armPose("reach_max", {0.35, 0.9, 1.0, -3.45, 0.45, 2.05, 1.0, 0.0},
+                "play_motion reach_max: arm raised high"),
+        armPose("reach_floor", {0.16, 1.6, -0.55, 0.0, 1.03, -1.57, -0.07, 0.0},
+                "play_motion reach_floor"),
+        armPose("pregrasp_weight", {0.10, 1.6, -1.18, -3.16, 2.0, -1.57, -0.07, 0.0},
+                "play_motion pregrasp_weight"),
+        armPose("prepare_grasp", {0.34, 0.10, 0.47, -0.20, 1.56, 1.60, 0.25, 1.19},
+                "play_motion prepare_grasp"),
+        armPose("offer", {0.296, 1.61, -0.93, -3.14, 1.83, -1.577, -0.62, -1.577},
+                "play_motion offer, gripper open", 0.044),
+        armPose("zero", {0, 0, 0, 0, 0, 0, 0, 0}, "all joints zero: arm stretched to the right"),
+        // Carrying set: the arm folded up in front of the body, so a held object stays inside
+        // the base footprint while the base moves.
+        armPose("carry_high", {0.34, 0.10, 0.47, -0.20, 1.56, 1.60, 0.25, 1.19},
+                "carrying: torso up, gripper above the base front (prepare_grasp)"),
+        armPose("carry_tuck", {0.30, 0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0},
+                "carrying: home arm with the torso raised"),
+        armPose("carry_side", {0.25, 0.40, -0.6, -2.6, 2.0, -1.2, 0.6, 0.0},
+                "carrying: forearm vertical at the right side of the torso"),
+    };
+}
+
+ModelOptions modelOptions() {
+    ModelOptions o;
+    o.planarBase = true;
+    o.graspFrame = std::string(kGraspFrame);
+    o.namedPoses = namedPoses();
+    return o;
+}
+
+core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath, const core::LogSink& log) {
+    std::string path = urdfPath.empty() ? core::findDataFile("assets/tiago/tiago.urdf") : urdfPath;
+    if (path.empty())
+        return core::fail(core::notFound("assets/tiago/tiago.urdf not found in the data folders"));
+    auto urdf = loadUrdf(path, log);
+    if (!urdf) return core::fail(std::move(urdf.error()));
+    auto model = RobotModel::build(*urdf, modelOptions());
+    if (!model) return core::fail(std::move(model.error().within("in " + path)));
+    const RobotModel& m = **model;
+    const std::array<std::pair<const char*, int>, 15> layout{{
+        {"base_x_joint", kBaseX},
+        {"base_y_joint", kBaseY},
+        {"base_yaw_joint", kBaseYaw},
+        {"torso_lift_joint", kTorso},
+        {"arm_1_joint", kArm1},
+        {"arm_2_joint", kArm1 + 1},
+        {"arm_3_joint", kArm1 + 2},
+        {"arm_4_joint", kArm1 + 3},
+        {"arm_5_joint", kArm1 + 4},
+        {"arm_6_joint", kArm1 + 5},
+        {"arm_7_joint", kArm7},
+        {"gripper_right_finger_joint", kFingerRight},
+        {"gripper_left_finger_joint", kFingerLeft},
+        {"head_1_joint", kHead1},
+        {"head_2_joint", kHead2},
+    }};
+    if (m.nq() != kNq)
+        return core::fail(core::badInput(path + ": expected " + std::to_string(kNq) +
+                                         " configuration entries, the file gives " +
+                                         std::to_string(m.nq())));
+    for (const auto& [name, index] : layout) {
+        auto qi = m.qIndex(name);
+        if (!qi || *qi != index)
+            return core::fail(core::badInput(path + ": joint '" + name +
+                                             "' is not at configuration index " +
+                                             std::to_string(index)));
+    }
+    return model;
+}
+
+}  // namespace ts::robot::tiago
