@@ -33,31 +33,37 @@ enum class HeuristicKind { LmCut, HMax, Blind };
 
 struct SearchOptions {
     PlannerKind planner = PlannerKind::FF;
-    HeuristicKind heuristic = HeuristicKind::LmCut;  ///< for A*
-    bool optimal = false;            ///< with Auto: run A* after FF for a proved-optimal plan
-    double timeoutSeconds = 0.0;     ///< <= 0: none
-    std::size_t memoryLimitMB = 0;   ///< 0: none; counts the search's own state storage
+    HeuristicKind heuristic = HeuristicKind::LmCut; ///< for A*
+    bool optimal = false;          ///< with Auto: run A* after FF for a proved-optimal plan
+    double timeoutSeconds = 0.0;   ///< <= 0: none
+    std::size_t memoryLimitMB = 0; ///< 0: none; counts the search's own state storage
     core::CancelToken cancel;
-    std::int64_t costBound = std::numeric_limits<std::int64_t>::max();  ///< prune g+h >= bound
+    std::int64_t costBound = std::numeric_limits<std::int64_t>::max(); ///< prune g+h >= bound
     core::ProgressCallback progress;  ///< optional, called at most ~10 times a second
+    bool goalAgenda = true;           ///< FF-style: enforced hill-climbing over a goal agenda
+    bool enforcedHillClimbing = true; ///< FF-style: false goes straight to greedy search
+    bool ffActionCosts = false;       ///< h_FF prices actions at cost + 1 instead of 1
 };
 
 struct SearchStats {
     std::uint64_t expanded = 0;
-    std::uint64_t evaluated = 0;   ///< heuristic evaluations
+    std::uint64_t evaluated = 0; ///< heuristic evaluations
     std::uint64_t generated = 0;
     double seconds = 0.0;          ///< search time (grounding not included)
-    std::string engine;            ///< which search produced the result: "ehc", "gbfs", "astar"
+    double groundingSeconds = 0.0; ///< copied from task.stats
+    std::size_t planLength = 0;
+    std::size_t memoryBytes = 0; ///< peak bytes of the search's state storage
+    std::string engine;          ///< which search produced the result: "ehc", "gbfs", "astar"
 };
 
 struct SearchResult {
     SearchStatus status = SearchStatus::Unsolvable;
-    std::vector<ActionId> plan;    ///< indices into task.actions, in order
-    std::int64_t cost = 0;         ///< sum of action costs (plan length with unit costs)
+    std::vector<ActionId> plan; ///< indices into task.actions, in order
+    std::int64_t cost = 0;      ///< sum of action costs (plan length with unit costs)
     bool provedOptimal = false;
     SearchStats stats;
 };
 
 [[nodiscard]] SearchResult search(const GroundTask& task, const SearchOptions& options);
 
-}  // namespace ts::pddl
+} // namespace ts::pddl

@@ -1,0 +1,529 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "pddl/heuristics.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <functional>
+#include <map>
+
+namespace ts::pddl {
+
+namespace {
+
+std::int64_t priced(const GroundTask& task, const GroundAction& action, CostType type) {
+    std::int64_t cost = task.unitCost ? 1 : action.cost;
+    switch (type) {
+    case CostType::Actual: return cost;
+    case CostType::Unit: return 1;
+    case CostType::PlusOne: return cost + 1;
+    }
+    return cost;
+}
+
+template <class F> void forEachBit(const std::uint64_t* state, std::size_t words, F&& f) {
+    for (std::size_t w = 0; w < words; ++w) {
+        std::uint64_t bits = state[w];
+        while (bits) {
+            int b = std::countr_zero(bits);
+            bits &= bits - 1;
+            f(std::int32_t(w * 64 + std::size_t(b)));
+        }
+    }
+}
+
+void buildCsr(std::size_t keys, const std::vector<std::pair<std::int32_t, std::int32_t>>& pairs,
+              std::vector<std::int32_t>& begin, std::vector<std::int32_t>& list) {
+    begin.assign(keys + 1, 0);
+    for (const auto& [k, v] : pairs)
+        ++begin[std::size_t(k) + 1];
+    for (std::size_t i = 0; i < keys; ++i)
+        begin[i + 1] += begin[i];
+    list.assign(pairs.size(), 0);
+    std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
+    for (const auto& [k, v] : pairs)
+        list[std::size_t(fill[std::size_t(k)]++)] = v;
+}
+
+} // namespace
+
+std::size_t wordsFor(std::size_t factCount) {
+    return std::max<std::size_t>(1, (factCount + 63) / 64);
+}
+
+std::vector<std::uint64_t> packState(std::span<const FactId> facts, std::size_t factCount) {
+    std::vector<std::uint64_t> words(wordsFor(factCount), 0);
+    for (FactId f : facts)
+        if (f >= 0 && std::size_t(f) < factCount) words[std::size_t(f) >> 6] |= 1ull << (f & 63);
+    return words;
+}
+
+// ---------------------------------------------------------------------------------------
+// RelaxedExploration
+
+RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType) {
+    facts_ = std::int32_t(task.facts.size());
+    std::map<std::vector<FactId>, std::int32_t> clauseIds;
+    std::vector<std::vector<FactId>> clauses;
+    // -1: an empty clause (never satisfied); a fact id for unit clauses.
+    auto clauseNode = [&](const std::vector<FactId>& clause) -> std::int32_t {
+        if (clause.empty()) return -1;
+        if (clause.size() == 1) return clause[0];
+        auto [it, inserted] = clauseIds.try_emplace(clause, facts_ + std::int32_t(clauses.size()));
+        if (inserted) clauses.push_back(clause);
+        return it->second;
+    };
+
+    actionCost_.resize(task.actions.size());
+    actionDel_.resize(task.actions.size());
+    std::vector<std::int32_t> pre;
+    for (std::size_t a = 0; a < task.actions.size(); ++a) {
+        const GroundAction& action = task.actions[a];
+        actionCost_[a] = priced(task, action, costType);
+        actionDel_[a] = action.del;
+        std::vector<std::int32_t> base(action.pre.begin(), action.pre.end());
+        bool impossible = false;
+        for (const auto& clause : action.clauses) {
+            std::int32_t node = clauseNode(clause);
+            if (node < 0) impossible = true;
+            base.push_back(node);
+        }
+        if (impossible) continue;
+        auto addOp = [&](std::vector<std::int32_t> nodes, const std::vector<FactId>& adds) {
+            if (adds.empty()) return;
+            std::sort(nodes.begin(), nodes.end());
+            nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+            Op op{ActionId(a),
+                  std::int32_t(opPre_.size()),
+                  std::int32_t(nodes.size()),
+                  std::int32_t(opAdd_.size()),
+                  std::int32_t(adds.size()),
+                  actionCost_[a]};
+            opPre_.insert(opPre_.end(), nodes.begin(), nodes.end());
+            opAdd_.insert(opAdd_.end(), adds.begin(), adds.end());
+            ops_.push_back(op);
+        };
+        addOp(base, action.add);
+        for (const auto& effect : action.effects) {
+            pre = base;
+            pre.insert(pre.end(), effect.condition.begin(), effect.condition.end());
+            addOp(pre, effect.add);
+        }
+    }
+    taskGoal_ = task.goal;
+    taskGoalClauses_ = task.goalClauses;
+    for (const auto& clause : task.goalClauses)
+        goalClauseNode_.push_back(clauseNode(clause));
+    nodes_ = facts_ + std::int32_t(clauses.size());
+
+    std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+    for (std::size_t o = 0; o < ops_.size(); ++o) {
+        if (ops_[o].preCount == 0) zeroPreOps_.push_back(std::int32_t(o));
+        for (std::int32_t i = 0; i < ops_[o].preCount; ++i)
+            pairs.emplace_back(opPre_[std::size_t(ops_[o].preBegin + i)], std::int32_t(o));
+    }
+    buildCsr(std::size_t(nodes_), pairs, nodeOpsBegin_, nodeOps_);
+    pairs.clear();
+    for (std::size_t c = 0; c < clauses.size(); ++c)
+        for (FactId f : clauses[c])
+            pairs.emplace_back(f, facts_ + std::int32_t(c));
+    buildCsr(std::size_t(facts_), pairs, factClausesBegin_, factClauses_);
+
+    nodeCost_.assign(std::size_t(nodes_), kInfiniteCost);
+    nodeSupport_.assign(std::size_t(nodes_), -1);
+    remaining_.assign(ops_.size(), 0);
+    opPreCost_.assign(ops_.size(), 0);
+    opMark_.assign(ops_.size(), 0);
+    actionMark_.assign(task.actions.size(), 0);
+    nodeMark_.assign(std::size_t(nodes_), 0);
+    isGoalNode_.assign(std::size_t(nodes_), 0);
+    resetGoal();
+}
+
+void RelaxedExploration::resetGoal() {
+    setGoal(taskGoal_, taskGoalClauses_);
+}
+
+void RelaxedExploration::setGoal(std::span<const FactId> goal,
+                                 std::span<const std::vector<FactId>> clauses) {
+    for (std::int32_t n : goalNodes_)
+        if (n >= 0) isGoalNode_[std::size_t(n)] = 0;
+    goalNodes_.clear();
+    for (FactId f : goal)
+        goalNodes_.push_back(f);
+    for (const auto& clause : clauses) {
+        auto it = std::find(taskGoalClauses_.begin(), taskGoalClauses_.end(), clause);
+        assert(it != taskGoalClauses_.end());
+        if (it == taskGoalClauses_.end()) continue;
+        goalNodes_.push_back(goalClauseNode_[std::size_t(it - taskGoalClauses_.begin())]);
+    }
+    std::sort(goalNodes_.begin(), goalNodes_.end());
+    goalNodes_.erase(std::unique(goalNodes_.begin(), goalNodes_.end()), goalNodes_.end());
+    for (std::int32_t n : goalNodes_)
+        if (n >= 0) isGoalNode_[std::size_t(n)] = 1;
+}
+
+void RelaxedExploration::push(std::int64_t cost, std::int32_t node) {
+    heap_.emplace_back(cost, node);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+template <bool kMax>
+std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAtGoal) {
+    if (!goalNodes_.empty() && goalNodes_.front() < 0) return kInfiniteCost; // empty clause
+    std::fill(nodeCost_.begin(), nodeCost_.end(), kInfiniteCost);
+    std::fill(opPreCost_.begin(), opPreCost_.end(), 0);
+    for (std::size_t o = 0; o < ops_.size(); ++o)
+        remaining_[o] = ops_[o].preCount;
+    heap_.clear();
+    std::size_t goalLeft = goalNodes_.size();
+    std::int64_t goalCost = 0;
+    if (goalLeft == 0 && stopAtGoal) return 0;
+
+    forEachBit(state, wordsFor(std::size_t(facts_)), [&](std::int32_t f) {
+        if (f >= facts_) return;
+        nodeCost_[std::size_t(f)] = 0;
+        nodeSupport_[std::size_t(f)] = -1;
+        heap_.emplace_back(0, f);
+    });
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+
+    auto fire = [&](std::int32_t o) {
+        const Op& op = ops_[std::size_t(o)];
+        std::int64_t c = opPreCost_[std::size_t(o)] + op.cost;
+        for (std::int32_t i = 0; i < op.addCount; ++i) {
+            FactId f = opAdd_[std::size_t(op.addBegin + i)];
+            if (c < nodeCost_[std::size_t(f)]) {
+                nodeCost_[std::size_t(f)] = c;
+                nodeSupport_[std::size_t(f)] = o;
+                push(c, f);
+            }
+        }
+    };
+    for (std::int32_t o : zeroPreOps_)
+        fire(o);
+
+    // Returns true when the goal is complete and the caller may stop.
+    auto settle = [&](std::int64_t c, std::int32_t n) {
+        if (isGoalNode_[std::size_t(n)]) {
+            goalCost = kMax ? std::max(goalCost, c) : goalCost + c;
+            if (--goalLeft == 0 && stopAtGoal) return true;
+        }
+        for (std::int32_t k = nodeOpsBegin_[std::size_t(n)]; k < nodeOpsBegin_[std::size_t(n) + 1];
+             ++k) {
+            std::int32_t o = nodeOps_[std::size_t(k)];
+            if constexpr (kMax)
+                opPreCost_[std::size_t(o)] = std::max(opPreCost_[std::size_t(o)], c);
+            else
+                opPreCost_[std::size_t(o)] += c;
+            if (--remaining_[std::size_t(o)] == 0) fire(o);
+        }
+        return false;
+    };
+
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+        auto [c, n] = heap_.back();
+        heap_.pop_back();
+        if (c > nodeCost_[std::size_t(n)]) continue;
+        for (std::int32_t k = factClausesBegin_[std::size_t(n)];
+             k < factClausesBegin_[std::size_t(n) + 1]; ++k) {
+            std::int32_t cl = factClauses_[std::size_t(k)];
+            if (nodeCost_[std::size_t(cl)] != kInfiniteCost) continue;
+            nodeCost_[std::size_t(cl)] = c;
+            nodeSupport_[std::size_t(cl)] = n;
+            if (settle(c, cl)) return goalCost;
+        }
+        if (settle(c, n)) return goalCost;
+    }
+    return goalLeft == 0 ? goalCost : kInfiniteCost;
+}
+
+std::int64_t RelaxedExploration::hAdd(const std::uint64_t* state) {
+    return explore<false>(state, true);
+}
+
+std::int64_t RelaxedExploration::hMax(const std::uint64_t* state) {
+    return explore<true>(state, true);
+}
+
+std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
+                                     std::vector<ActionId>& relaxedPlan) {
+    relaxedPlan.clear();
+    if (explore<false>(state, true) >= kInfiniteCost) return kInfiniteCost;
+    if (++epoch_ == 0) {
+        std::fill(opMark_.begin(), opMark_.end(), 0);
+        std::fill(actionMark_.begin(), actionMark_.end(), 0);
+        std::fill(nodeMark_.begin(), nodeMark_.end(), 0);
+        epoch_ = 1;
+    }
+    std::int64_t h = 0;
+    stack_.assign(goalNodes_.begin(), goalNodes_.end());
+    while (!stack_.empty()) {
+        std::int32_t n = stack_.back();
+        stack_.pop_back();
+        if (nodeMark_[std::size_t(n)] == epoch_) continue;
+        nodeMark_[std::size_t(n)] = epoch_;
+        std::int32_t support = nodeSupport_[std::size_t(n)];
+        if (n >= facts_) {
+            stack_.push_back(support);
+            continue;
+        }
+        if (support < 0) continue; // true in the state
+        if (opMark_[std::size_t(support)] == epoch_) continue;
+        opMark_[std::size_t(support)] = epoch_;
+        const Op& op = ops_[std::size_t(support)];
+        if (actionMark_[std::size_t(op.action)] != epoch_) {
+            actionMark_[std::size_t(op.action)] = epoch_;
+            relaxedPlan.push_back(op.action);
+            h += actionCost_[std::size_t(op.action)];
+        }
+        for (std::int32_t i = op.preCount - 1; i >= 0; --i)
+            stack_.push_back(opPre_[std::size_t(op.preBegin + i)]);
+    }
+    return h;
+}
+
+std::vector<char> RelaxedExploration::reachable(const std::uint64_t* state,
+                                                const std::vector<char>& forbidden) {
+    std::vector<char> reached(std::size_t(nodes_), 0);
+    for (std::size_t o = 0; o < ops_.size(); ++o)
+        remaining_[o] = ops_[o].preCount;
+    stack_.clear();
+    auto reach = [&](std::int32_t f) {
+        if (!reached[std::size_t(f)]) {
+            reached[std::size_t(f)] = 1;
+            stack_.push_back(f);
+        }
+    };
+    auto fire = [&](std::int32_t o) {
+        const Op& op = ops_[std::size_t(o)];
+        if (std::size_t(op.action) < forbidden.size() && forbidden[std::size_t(op.action)]) return;
+        for (std::int32_t i = 0; i < op.addCount; ++i)
+            reach(opAdd_[std::size_t(op.addBegin + i)]);
+    };
+    forEachBit(state, wordsFor(std::size_t(facts_)), [&](std::int32_t f) {
+        if (f < facts_) reach(f);
+    });
+    for (std::int32_t o : zeroPreOps_)
+        fire(o);
+    while (!stack_.empty()) {
+        std::int32_t n = stack_.back();
+        stack_.pop_back();
+        if (n < facts_)
+            for (std::int32_t k = factClausesBegin_[std::size_t(n)];
+                 k < factClausesBegin_[std::size_t(n) + 1]; ++k)
+                reach(factClauses_[std::size_t(k)]);
+        for (std::int32_t k = nodeOpsBegin_[std::size_t(n)]; k < nodeOpsBegin_[std::size_t(n) + 1];
+             ++k) {
+            std::int32_t o = nodeOps_[std::size_t(k)];
+            if (--remaining_[std::size_t(o)] == 0) fire(o);
+        }
+    }
+    reached.resize(std::size_t(facts_));
+    return reached;
+}
+
+// ---------------------------------------------------------------------------------------
+// LM-cut
+
+LmCut::LmCut(const GroundTask& original) {
+    GroundTask task = splitDisjunctions(original);
+    facts_ = std::int32_t(task.facts.size());
+    origWords_ = std::int32_t(wordsFor(original.facts.size()));
+    baseCost_.resize(task.actions.size());
+    for (std::size_t a = 0; a < task.actions.size(); ++a) {
+        const GroundAction& action = task.actions[a];
+        baseCost_[a] = task.unitCost ? 1 : action.cost;
+        auto addOp = [&](std::vector<FactId> pre, const std::vector<FactId>& adds) {
+            if (adds.empty()) return;
+            std::sort(pre.begin(), pre.end());
+            pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+            ops_.push_back(Op{std::int32_t(a), std::int32_t(opPre_.size()),
+                              std::int32_t(pre.size()), std::int32_t(opAdd_.size()),
+                              std::int32_t(adds.size())});
+            opPre_.insert(opPre_.end(), pre.begin(), pre.end());
+            opAdd_.insert(opAdd_.end(), adds.begin(), adds.end());
+        };
+        // splitDisjunctions leaves no clauses; an action with a remaining empty clause is
+        // never applicable.
+        if (!action.clauses.empty()) continue;
+        addOp(action.pre, action.add);
+        for (const auto& effect : action.effects) {
+            std::vector<FactId> pre = action.pre;
+            pre.insert(pre.end(), effect.condition.begin(), effect.condition.end());
+            addOp(pre, effect.add);
+        }
+    }
+    goal_ = task.goal;
+    std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+    for (std::size_t o = 0; o < ops_.size(); ++o) {
+        if (ops_[o].preCount == 0) zeroPreOps_.push_back(std::int32_t(o));
+        for (std::int32_t i = 0; i < ops_[o].preCount; ++i)
+            pairs.emplace_back(opPre_[std::size_t(ops_[o].preBegin + i)], std::int32_t(o));
+    }
+    buildCsr(std::size_t(facts_), pairs, factOpsBegin_, factOps_);
+    pairs.clear();
+    for (std::size_t o = 0; o < ops_.size(); ++o)
+        for (std::int32_t i = 0; i < ops_[o].addCount; ++i)
+            pairs.emplace_back(opAdd_[std::size_t(ops_[o].addBegin + i)], std::int32_t(o));
+    buildCsr(std::size_t(facts_), pairs, achieversBegin_, achievers_);
+    if (!task.goalClauses.empty()) goal_.push_back(-1); // cannot happen after splitting
+    factCost_.assign(std::size_t(facts_), kInfiniteCost);
+    remaining_.assign(ops_.size(), 0);
+    opPreCost_.assign(ops_.size(), 0);
+    designated_.assign(ops_.size(), -1);
+    inGoalZone_.assign(std::size_t(facts_), 0);
+    reached_.assign(std::size_t(facts_), 0);
+    actionInCut_.assign(baseCost_.size(), 0);
+}
+
+void LmCut::hmax(const std::uint64_t* state) {
+    std::fill(factCost_.begin(), factCost_.end(), kInfiniteCost);
+    std::fill(opPreCost_.begin(), opPreCost_.end(), 0);
+    for (std::size_t o = 0; o < ops_.size(); ++o)
+        remaining_[o] = ops_[o].preCount;
+    heap_.clear();
+    forEachBit(state, std::size_t(origWords_), [&](std::int32_t f) {
+        if (f >= facts_) return;
+        factCost_[std::size_t(f)] = 0;
+        heap_.emplace_back(0, f);
+    });
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+    auto fire = [&](std::int32_t o) {
+        const Op& op = ops_[std::size_t(o)];
+        std::int64_t c = opPreCost_[std::size_t(o)] + cost_[std::size_t(op.action)];
+        for (std::int32_t i = 0; i < op.addCount; ++i) {
+            FactId f = opAdd_[std::size_t(op.addBegin + i)];
+            if (c < factCost_[std::size_t(f)]) {
+                factCost_[std::size_t(f)] = c;
+                heap_.emplace_back(c, f);
+                std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+            }
+        }
+    };
+    for (std::int32_t o : zeroPreOps_)
+        fire(o);
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+        auto [c, f] = heap_.back();
+        heap_.pop_back();
+        if (c > factCost_[std::size_t(f)]) continue;
+        for (std::int32_t k = factOpsBegin_[std::size_t(f)]; k < factOpsBegin_[std::size_t(f) + 1];
+             ++k) {
+            std::int32_t o = factOps_[std::size_t(k)];
+            opPreCost_[std::size_t(o)] = std::max(opPreCost_[std::size_t(o)], c);
+            if (--remaining_[std::size_t(o)] == 0) fire(o);
+        }
+    }
+}
+
+std::int64_t LmCut::evaluate(const std::uint64_t* state) {
+    cost_ = baseCost_;
+    std::int64_t h = 0;
+    // The goal acts as an operator of cost 0 whose designated precondition is the costliest
+    // goal fact.
+    auto goalCost = [&](std::int32_t& designatedGoal) {
+        std::int64_t c = -1;
+        designatedGoal = -1;
+        for (FactId g : goal_) {
+            if (g < 0) return kInfiniteCost;
+            if (factCost_[std::size_t(g)] > c) {
+                c = factCost_[std::size_t(g)];
+                designatedGoal = g;
+            }
+        }
+        return std::max<std::int64_t>(c, 0);
+    };
+    hmax(state);
+    std::int32_t goalDesignated = -1;
+    std::int64_t gc = goalCost(goalDesignated);
+    if (gc >= kInfiniteCost) return kInfiniteCost;
+
+    while (gc > 0) {
+        for (std::size_t o = 0; o < ops_.size(); ++o) {
+            designated_[o] = -1;
+            if (remaining_[o] != 0) continue;
+            const Op& op = ops_[o];
+            std::int64_t best = -1;
+            for (std::int32_t i = 0; i < op.preCount; ++i) {
+                FactId f = opPre_[std::size_t(op.preBegin + i)];
+                if (factCost_[std::size_t(f)] > best) {
+                    best = factCost_[std::size_t(f)];
+                    designated_[o] = f;
+                }
+            }
+        }
+        // Goal zone: facts from which the goal is reached over zero-cost justification edges.
+        std::fill(inGoalZone_.begin(), inGoalZone_.end(), 0);
+        queue_.clear();
+        inGoalZone_[std::size_t(goalDesignated)] = 1;
+        queue_.push_back(goalDesignated);
+        for (std::size_t qi = 0; qi < queue_.size(); ++qi) {
+            FactId g = queue_[qi];
+            for (std::int32_t k = achieversBegin_[std::size_t(g)];
+                 k < achieversBegin_[std::size_t(g) + 1]; ++k) {
+                std::int32_t o = achievers_[std::size_t(k)];
+                std::int32_t d = designated_[std::size_t(o)];
+                if (d < 0 || inGoalZone_[std::size_t(d)]) continue;
+                if (cost_[std::size_t(ops_[std::size_t(o)].action)] != 0) continue;
+                inGoalZone_[std::size_t(d)] = 1;
+                queue_.push_back(d);
+            }
+        }
+        // Forward from the state: the cut is every op whose designated precondition is
+        // reached without entering the goal zone and which adds a goal-zone fact.
+        std::fill(reached_.begin(), reached_.end(), 0);
+        queue_.clear();
+        cut_.clear();
+        if (++epoch_ == 0) {
+            std::fill(actionInCut_.begin(), actionInCut_.end(), 0);
+            epoch_ = 1;
+        }
+        auto expandOp = [&](std::int32_t o) {
+            const Op& op = ops_[std::size_t(o)];
+            bool inCut = false;
+            for (std::int32_t i = 0; i < op.addCount; ++i) {
+                FactId a = opAdd_[std::size_t(op.addBegin + i)];
+                if (inGoalZone_[std::size_t(a)]) {
+                    inCut = true;
+                } else if (!reached_[std::size_t(a)]) {
+                    reached_[std::size_t(a)] = 1;
+                    queue_.push_back(a);
+                }
+            }
+            if (inCut && actionInCut_[std::size_t(op.action)] != epoch_) {
+                actionInCut_[std::size_t(op.action)] = epoch_;
+                cut_.push_back(op.action);
+            }
+        };
+        forEachBit(state, std::size_t(origWords_), [&](std::int32_t f) {
+            if (f < facts_ && !reached_[std::size_t(f)]) {
+                reached_[std::size_t(f)] = 1;
+                queue_.push_back(f);
+            }
+        });
+        for (std::int32_t o : zeroPreOps_)
+            expandOp(o);
+        for (std::size_t qi = 0; qi < queue_.size(); ++qi) {
+            FactId f = queue_[qi];
+            for (std::int32_t k = factOpsBegin_[std::size_t(f)];
+                 k < factOpsBegin_[std::size_t(f) + 1]; ++k) {
+                std::int32_t o = factOps_[std::size_t(k)];
+                if (designated_[std::size_t(o)] == f) expandOp(o);
+            }
+        }
+        if (cut_.empty()) break; // cannot happen with h_max(goal) > 0
+        std::int64_t c = kInfiniteCost;
+        for (std::int32_t a : cut_)
+            c = std::min(c, cost_[std::size_t(a)]);
+        h += c;
+        for (std::int32_t a : cut_)
+            cost_[std::size_t(a)] -= c;
+        hmax(state);
+        gc = goalCost(goalDesignated);
+    }
+    return h;
+}
+
+} // namespace ts::pddl

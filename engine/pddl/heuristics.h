@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Delete-relaxation heuristics over a GroundTask (task.h), all evaluated on a packed state
+// (one bit per fact, 64 facts per word, see state_registry.h):
+// - h_max and h_add (Bonet & Geffner 2001) by a Dijkstra-style, counter-based relaxed
+//   exploration over one relaxed operator per (action, effect);
+// - h_FF (Hoffmann & Nebel 2001): a relaxed plan extracted along h_add's cheapest supporters,
+//   its cost, and the actions it uses (for helpful / preferred actions);
+// - LM-cut (Helmert & Domshlak 2009), admissible, on splitDisjunctions(task).
+// Clauses (disjunctive preconditions) are nodes of the relaxed graph that are reached when
+// their cheapest fact is. Conditional effects are separate relaxed operators; LM-cut shares
+// one cost among the effects of an action, which keeps it admissible.
+// Evaluators are not thread-safe: use one per thread. Ties break on the lowest index.
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "pddl/task.h"
+
+namespace ts::pddl {
+
+inline constexpr std::int64_t kInfiniteCost = std::numeric_limits<std::int64_t>::max() / 4;
+
+/// How relaxed heuristics price actions: the task's costs, every action 1, or cost + 1
+/// (LAMA's choice for satisficing search with zero-cost actions).
+enum class CostType { Actual, Unit, PlusOne };
+
+/// Packs a sorted fact list into a bitset of `wordsFor(task)` words.
+[[nodiscard]] std::size_t wordsFor(std::size_t factCount);
+[[nodiscard]] std::vector<std::uint64_t> packState(std::span<const FactId> facts,
+                                                   std::size_t factCount);
+
+/// The relaxed planning graph shared by h_max, h_add and h_FF.
+class RelaxedExploration {
+public:
+    RelaxedExploration(const GroundTask& task, CostType costType);
+
+    /// Replaces the goal (a subset of the task's goal, used by the goal agenda). Clauses must
+    /// be clauses of the task's goal.
+    void setGoal(std::span<const FactId> goal, std::span<const std::vector<FactId>> clauses);
+    void resetGoal();
+
+    /// h_add of the state (kInfiniteCost when the goal is relaxed-unreachable).
+    [[nodiscard]] std::int64_t hAdd(const std::uint64_t* state);
+    [[nodiscard]] std::int64_t hMax(const std::uint64_t* state);
+    /// h_FF: the cost of a relaxed plan along h_add supporters; `relaxedPlan` receives its
+    /// distinct actions (in extraction order, goal side first).
+    [[nodiscard]] std::int64_t hFF(const std::uint64_t* state, std::vector<ActionId>& relaxedPlan);
+
+    /// Facts reachable in the relaxation from `state` when the actions flagged in
+    /// `forbidden` are left out (used by the goal agenda). Returns one flag per fact.
+    [[nodiscard]] std::vector<char> reachable(const std::uint64_t* state,
+                                              const std::vector<char>& forbidden);
+
+    [[nodiscard]] std::size_t operatorCount() const { return ops_.size(); }
+
+private:
+    struct Op {
+        ActionId action;
+        std::int32_t preBegin;
+        std::int32_t preCount;
+        std::int32_t addBegin;
+        std::int32_t addCount;
+        std::int64_t cost;
+    };
+    template <bool kMax> std::int64_t explore(const std::uint64_t* state, bool stopAtGoal);
+    void push(std::int64_t cost, std::int32_t node);
+
+    std::int32_t facts_ = 0;
+    std::int32_t nodes_ = 0; ///< facts, then clause nodes
+    std::vector<Op> ops_;
+    std::vector<std::int32_t> opPre_; ///< nodes
+    std::vector<FactId> opAdd_;
+    std::vector<std::int32_t> nodeOpsBegin_, nodeOps_;         ///< CSR: node -> ops
+    std::vector<std::int32_t> factClausesBegin_, factClauses_; ///< CSR: fact -> clause nodes
+    std::vector<std::int32_t> zeroPreOps_;
+    std::vector<std::vector<FactId>> taskGoalClauses_;
+    std::vector<std::int32_t> goalClauseNode_; ///< per task goal clause
+    std::vector<FactId> taskGoal_;
+    std::vector<std::int32_t> goalNodes_;
+    std::vector<char> isGoalNode_;
+    std::vector<std::int64_t> actionCost_;
+    std::vector<std::vector<FactId>> actionDel_;
+
+    // Per evaluation.
+    std::vector<std::int64_t> nodeCost_;
+    std::vector<std::int32_t> nodeSupport_; ///< fact: op; clause: fact
+    std::vector<std::int32_t> remaining_;
+    std::vector<std::int64_t> opPreCost_;
+    std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
+    std::vector<std::vector<std::int32_t>> buckets_;
+    bool useBuckets_ = false;
+    std::vector<std::uint32_t> opMark_, actionMark_, nodeMark_;
+    std::uint32_t epoch_ = 0;
+    std::vector<std::int32_t> stack_;
+};
+
+/// LM-cut (Helmert & Domshlak 2009) on the STRIPS-with-conditional-effects task
+/// splitDisjunctions(task); admissible for the original task's action costs.
+class LmCut {
+public:
+    explicit LmCut(const GroundTask& task);
+    /// h^LM-cut of a packed state of the original task (kInfiniteCost on a dead end).
+    [[nodiscard]] std::int64_t evaluate(const std::uint64_t* state);
+
+private:
+    struct Op {
+        std::int32_t action; ///< action of the split task (cost shared by its effects)
+        std::int32_t preBegin, preCount, addBegin, addCount;
+    };
+    void hmax(const std::uint64_t* state);
+
+    std::int32_t facts_ = 0; ///< of the split task; its first facts are the original ones
+    std::int32_t origWords_ = 0;
+    std::vector<Op> ops_;
+    std::vector<FactId> opPre_, opAdd_;
+    std::vector<std::int32_t> factOpsBegin_, factOps_;     ///< CSR: fact -> ops needing it
+    std::vector<std::int32_t> achieversBegin_, achievers_; ///< CSR: fact -> ops adding it
+    std::vector<std::int32_t> zeroPreOps_;
+    std::vector<FactId> goal_;
+    std::vector<std::int64_t> baseCost_, cost_;
+
+    std::vector<std::int64_t> factCost_;
+    std::vector<std::int32_t> remaining_;
+    std::vector<std::int64_t> opPreCost_;
+    std::vector<std::int32_t> designated_; ///< per op: its costliest precondition (-1: none)
+    std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
+    std::vector<char> inGoalZone_, reached_;
+    std::vector<std::uint32_t> actionInCut_;
+    std::uint32_t epoch_ = 0;
+    std::vector<std::int32_t> queue_, cut_;
+};
+
+} // namespace ts::pddl

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The search-side view of a GroundTask: a trie-based successor generator over the
+// conjunctive preconditions (clauses checked at the leaves), state progression on packed
+// states, the goal test, and the stop conditions every search polls.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/progress.h"
+#include "pddl/search.h"
+#include "pddl/task.h"
+
+namespace ts::pddl {
+
+class SearchSpace {
+public:
+    explicit SearchSpace(const GroundTask& task);
+
+    [[nodiscard]] std::size_t words() const { return words_; }
+    [[nodiscard]] const GroundTask& task() const { return task_; }
+    [[nodiscard]] std::int64_t cost(ActionId a) const { return cost_[std::size_t(a)]; }
+
+    /// Applicable actions of `state`, in an order fixed by the task (deterministic).
+    void applicable(const std::uint64_t* state, std::vector<ActionId>& out) const;
+    [[nodiscard]] bool isApplicable(const std::uint64_t* state, ActionId a) const;
+    /// Writes the successor of `state` under `a` into `out` (words() words).
+    void apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const;
+    [[nodiscard]] bool isGoal(const std::uint64_t* state) const;
+    [[nodiscard]] std::vector<std::uint64_t> initialState() const;
+
+    [[nodiscard]] static bool test(const std::uint64_t* s, FactId f) {
+        return (s[std::size_t(f) >> 6] >> (f & 63)) & 1u;
+    }
+
+private:
+    struct Node {
+        std::int32_t immediateBegin, immediateEnd; ///< into immediate_
+        std::int32_t childBegin, childEnd;         ///< into children_
+    };
+    std::int32_t build(std::vector<ActionId>& order, std::size_t lo, std::size_t hi,
+                       std::size_t depth);
+    void collect(std::int32_t node, const std::uint64_t* state, std::vector<ActionId>& out) const;
+
+    const GroundTask& task_;
+    std::size_t words_;
+    std::vector<std::int64_t> cost_;
+    std::vector<Node> nodes_;
+    std::vector<ActionId> immediate_;
+    std::vector<std::pair<FactId, std::int32_t>> children_;
+    std::vector<std::uint64_t> goalMask_;
+};
+
+/// The stop conditions: deadline, cancel token, memory limit, and progress reports.
+class SearchLimits {
+public:
+    explicit SearchLimits(const SearchOptions& options);
+    /// Checks the clock every (mask + 1) calls; true when the search must stop.
+    bool stop(std::size_t bytes, std::uint32_t mask, const char* phase = "search");
+    [[nodiscard]] SearchStatus reason() const { return reason_; }
+    [[nodiscard]] double elapsed() const { return deadline_.elapsed(); }
+    [[nodiscard]] std::size_t peakBytes() const { return peakBytes_; }
+    void note(std::size_t bytes) { peakBytes_ = std::max(peakBytes_, bytes); }
+    std::uint64_t* expandedCounter = nullptr; ///< for progress reports
+
+private:
+    core::Deadline deadline_;
+    std::size_t memoryLimit_;
+    core::ProgressCallback progress_;
+    std::uint32_t calls_ = 0;
+    double lastProgress_ = 0.0;
+    std::size_t peakBytes_ = 0;
+    SearchStatus reason_ = SearchStatus::Solved;
+};
+
+} // namespace ts::pddl
