@@ -46,17 +46,17 @@ std::string topHelp() {
     return out.str();
 }
 
-}  // namespace
+} // namespace
 
 int exitCodeFor(core::ErrorCode code) {
     switch (code) {
-        case core::ErrorCode::BadInput:
-        case core::ErrorCode::NotFound:
-        case core::ErrorCode::Io: return kExitBadInput;
-        case core::ErrorCode::Unsolvable: return kExitUnsolvable;
-        case core::ErrorCode::Limit: return kExitLimit;
-        case core::ErrorCode::Cancelled: return kExitCancelled;
-        case core::ErrorCode::Internal: return kExitInternal;
+    case core::ErrorCode::BadInput:
+    case core::ErrorCode::NotFound:
+    case core::ErrorCode::Io: return kExitBadInput;
+    case core::ErrorCode::Unsolvable: return kExitUnsolvable;
+    case core::ErrorCode::Limit: return kExitLimit;
+    case core::ErrorCode::Cancelled: return kExitCancelled;
+    case core::ErrorCode::Internal: return kExitInternal;
     }
     return kExitInternal;
 }
@@ -118,8 +118,7 @@ std::string commandHelp(const CommandSpec& spec) {
     return out.str();
 }
 
-std::optional<ParsedArgs> parseArgs(const CommandSpec& spec,
-                                    const std::vector<std::string>& args) {
+std::optional<ParsedArgs> parseArgs(const CommandSpec& spec, const std::vector<std::string>& args) {
     ParsedArgs parsed;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -178,7 +177,9 @@ int reportError(const std::string& command, const core::Error& error) {
     return exitCodeFor(error.code);
 }
 
-core::CancelToken interruptToken() { return interruptSource().token(); }
+core::CancelToken interruptToken() {
+    return interruptSource().token();
+}
 
 int runCli(int argc, char** argv) {
     std::signal(SIGINT, onSignal);
@@ -234,4 +235,4 @@ int runCli(int argc, char** argv) {
     return kExitBadInput;
 }
 
-}  // namespace ts::cli
+} // namespace ts::cli

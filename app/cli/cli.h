@@ -18,18 +18,18 @@ namespace ts::cli {
 /// The exit-code contract, documented in `tamp --help` and the README.
 enum ExitCode : int {
     kExitOk = 0,
-    kExitBadInput = 1,     ///< bad input: message names file, line and what was expected
-    kExitUnsolvable = 2,   ///< the problem was proved unsolvable / the goal unreachable
-    kExitLimit = 3,        ///< time or memory limit reached
-    kExitCancelled = 4,    ///< cancelled (SIGINT / SIGTERM)
-    kExitInternal = 70,    ///< internal error (a bug: please report it)
+    kExitBadInput = 1,   ///< bad input: message names file, line and what was expected
+    kExitUnsolvable = 2, ///< the problem was proved unsolvable / the goal unreachable
+    kExitLimit = 3,      ///< time or memory limit reached
+    kExitCancelled = 4,  ///< cancelled (SIGINT / SIGTERM)
+    kExitInternal = 70,  ///< internal error (a bug: please report it)
 };
 
 [[nodiscard]] int exitCodeFor(core::ErrorCode code);
 
 struct OptionSpec {
-    std::string name;        ///< without the leading "--"
-    std::string valueName;   ///< empty: a flag without a value
+    std::string name;      ///< without the leading "--"
+    std::string valueName; ///< empty: a flag without a value
     std::string help;
     bool repeatable = false;
 };
@@ -51,11 +51,11 @@ public:
 
 struct CommandSpec {
     std::string name;
-    std::string summary;                  ///< one line for `tamp --help`
-    std::string usage;                    ///< "tamp plan DOMAIN PROBLEM [options]"
-    std::string description;              ///< a paragraph for `tamp NAME --help`
+    std::string summary;     ///< one line for `tamp --help`
+    std::string usage;       ///< "tamp plan DOMAIN PROBLEM [options]"
+    std::string description; ///< a paragraph for `tamp NAME --help`
     int minPositional = 0;
-    int maxPositional = 0;                ///< -1: unbounded
+    int maxPositional = 0; ///< -1: unbounded
     std::vector<OptionSpec> options;
     std::function<int(const ParsedArgs&)> run;
 };
@@ -80,21 +80,21 @@ int reportError(const std::string& command, const core::Error& error);
 [[nodiscard]] std::string commandHelp(const CommandSpec& spec);
 
 // Subcommands: each cmd_*.cpp defines its spec (options, help) and its run function.
-[[nodiscard]] CommandSpec planCommand();        // cmd_plan.cpp
-[[nodiscard]] CommandSpec validateCommand();    // cmd_plan.cpp
-[[nodiscard]] CommandSpec checkCommand();       // cmd_check.cpp
-[[nodiscard]] CommandSpec solveCommand();       // cmd_solve.cpp
-[[nodiscard]] CommandSpec renderCommand();      // cmd_render.cpp
-[[nodiscard]] CommandSpec exportPddlCommand();  // cmd_solve.cpp
+[[nodiscard]] CommandSpec planCommand();       // cmd_plan.cpp
+[[nodiscard]] CommandSpec validateCommand();   // cmd_plan.cpp
+[[nodiscard]] CommandSpec checkCommand();      // cmd_check.cpp
+[[nodiscard]] CommandSpec solveCommand();      // cmd_solve.cpp
+[[nodiscard]] CommandSpec renderCommand();     // cmd_render.cpp
+[[nodiscard]] CommandSpec exportPddlCommand(); // cmd_solve.cpp
 
 /// `tamp bench NAME` subcommands (bench_*.cpp); every one takes --json and then prints a
 /// single JSON object with its figures.
-[[nodiscard]] CommandSpec benchPddlCommand();       // bench_pddl.cpp
-[[nodiscard]] CommandSpec benchCollisionCommand();  // bench_collision.cpp
-[[nodiscard]] CommandSpec benchIkCommand();         // bench_ik.cpp
-[[nodiscard]] CommandSpec benchMotionCommand();     // bench_motion.cpp
-[[nodiscard]] CommandSpec benchTampCommand();       // bench_tamp.cpp
-[[nodiscard]] CommandSpec benchRenderCommand();     // bench_render.cpp
+[[nodiscard]] CommandSpec benchPddlCommand();      // bench_pddl.cpp
+[[nodiscard]] CommandSpec benchCollisionCommand(); // bench_collision.cpp
+[[nodiscard]] CommandSpec benchIkCommand();        // bench_ik.cpp
+[[nodiscard]] CommandSpec benchMotionCommand();    // bench_motion.cpp
+[[nodiscard]] CommandSpec benchTampCommand();      // bench_tamp.cpp
+[[nodiscard]] CommandSpec benchRenderCommand();    // bench_render.cpp
 [[nodiscard]] const std::vector<CommandSpec>& benchCommands();
 
-}  // namespace ts::cli
+} // namespace ts::cli

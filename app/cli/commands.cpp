@@ -13,7 +13,8 @@ CommandSpec benchCommand() {
     spec.usage = "tamp bench NAME [options] [--json]";
     spec.description = "Benchmarks print a table, or with --json one JSON object with their "
                        "figures. `tamp bench NAME --help` lists each one's options.\n\nBenchmarks:";
-    for (const auto& b : benchCommands()) spec.description += "\n  " + b.name + ": " + b.summary;
+    for (const auto& b : benchCommands())
+        spec.description += "\n  " + b.name + ": " + b.summary;
     spec.minPositional = 1;
     spec.maxPositional = -1;
     spec.run = [](const ParsedArgs& raw) {
@@ -37,13 +38,13 @@ CommandSpec benchCommand() {
     return spec;
 }
 
-}  // namespace
+} // namespace
 
 const std::vector<CommandSpec>& benchCommands() {
     static const std::vector<CommandSpec> list = [] {
-        std::vector<CommandSpec> v{benchPddlCommand(),   benchCollisionCommand(),
-                                   benchIkCommand(),     benchMotionCommand(),
-                                   benchTampCommand(),   benchRenderCommand()};
+        std::vector<CommandSpec> v{benchPddlCommand(), benchCollisionCommand(),
+                                   benchIkCommand(),   benchMotionCommand(),
+                                   benchTampCommand(), benchRenderCommand()};
         for (auto& b : v) {
             b.name = b.name.empty() ? "?" : b.name;
             b.usage = b.usage.empty() ? "tamp bench " + b.name + " [--json]" : b.usage;
@@ -61,4 +62,4 @@ const std::vector<CommandSpec>& commands() {
     return list;
 }
 
-}  // namespace ts::cli
+} // namespace ts::cli

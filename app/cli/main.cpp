@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli.h"
 
-int main(int argc, char** argv) { return ts::cli::runCli(argc, argv); }
+int main(int argc, char** argv) {
+    return ts::cli::runCli(argc, argv);
+}

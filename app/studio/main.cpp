@@ -30,7 +30,7 @@ const char* kUsage =
     "  --help              show this help\n\n"
     "Exit codes: 0 success, 1 bad input, 70 internal error.\n";
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     // Answer --version / --help before QApplication so they work without a display.

@@ -13,9 +13,7 @@ namespace ts::core {
 class CancelToken {
 public:
     CancelToken() = default;
-    [[nodiscard]] bool cancelled() const {
-        return flag_ && flag_->load(std::memory_order_relaxed);
-    }
+    [[nodiscard]] bool cancelled() const { return flag_ && flag_->load(std::memory_order_relaxed); }
 
 private:
     friend class CancelSource;
@@ -64,4 +62,4 @@ private:
     CancelToken token_;
 };
 
-}  // namespace ts::core
+} // namespace ts::core

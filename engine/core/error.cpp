@@ -5,13 +5,13 @@ namespace ts::core {
 
 const char* toString(ErrorCode code) {
     switch (code) {
-        case ErrorCode::BadInput: return "bad input";
-        case ErrorCode::NotFound: return "not found";
-        case ErrorCode::Unsolvable: return "unsolvable";
-        case ErrorCode::Limit: return "limit reached";
-        case ErrorCode::Cancelled: return "cancelled";
-        case ErrorCode::Io: return "i/o error";
-        case ErrorCode::Internal: return "internal error";
+    case ErrorCode::BadInput: return "bad input";
+    case ErrorCode::NotFound: return "not found";
+    case ErrorCode::Unsolvable: return "unsolvable";
+    case ErrorCode::Limit: return "limit reached";
+    case ErrorCode::Cancelled: return "cancelled";
+    case ErrorCode::Io: return "i/o error";
+    case ErrorCode::Internal: return "internal error";
     }
     return "unknown";
 }
@@ -45,12 +45,20 @@ std::string Error::format() const {
     return out;
 }
 
-Error badInput(std::string message) { return {ErrorCode::BadInput, std::move(message)}; }
+Error badInput(std::string message) {
+    return {ErrorCode::BadInput, std::move(message)};
+}
 Error badInput(std::string message, SourceLocation location) {
     return {ErrorCode::BadInput, std::move(message), std::move(location)};
 }
-Error notFound(std::string message) { return {ErrorCode::NotFound, std::move(message)}; }
-Error ioError(std::string message) { return {ErrorCode::Io, std::move(message)}; }
-Error internalError(std::string message) { return {ErrorCode::Internal, std::move(message)}; }
+Error notFound(std::string message) {
+    return {ErrorCode::NotFound, std::move(message)};
+}
+Error ioError(std::string message) {
+    return {ErrorCode::Io, std::move(message)};
+}
+Error internalError(std::string message) {
+    return {ErrorCode::Internal, std::move(message)};
+}
 
-}  // namespace ts::core
+} // namespace ts::core

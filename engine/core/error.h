@@ -12,13 +12,13 @@ namespace ts::core {
 /// (see exitCodeFor in app/cli): BadInput → 1, Unsolvable → 2, Limit → 3, Cancelled → 4,
 /// everything else → 70.
 enum class ErrorCode : std::uint8_t {
-    BadInput,    ///< malformed or inconsistent input (file, argument, goal)
-    NotFound,    ///< a named file, entity, or symbol does not exist
-    Unsolvable,  ///< the problem is proved to have no solution
-    Limit,       ///< a time or memory limit was reached
-    Cancelled,   ///< the caller cancelled the work
-    Io,          ///< reading or writing a file failed
-    Internal,    ///< a bug or an unexpected third-party failure
+    BadInput,   ///< malformed or inconsistent input (file, argument, goal)
+    NotFound,   ///< a named file, entity, or symbol does not exist
+    Unsolvable, ///< the problem is proved to have no solution
+    Limit,      ///< a time or memory limit was reached
+    Cancelled,  ///< the caller cancelled the work
+    Io,         ///< reading or writing a file failed
+    Internal,   ///< a bug or an unexpected third-party failure
 };
 
 [[nodiscard]] const char* toString(ErrorCode code);
@@ -29,7 +29,7 @@ struct SourceLocation {
     int line = 0;
     int column = 0;
 
-    [[nodiscard]] std::string toString() const;  ///< "file:line:col", omitting unknown parts
+    [[nodiscard]] std::string toString() const; ///< "file:line:col", omitting unknown parts
     friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
 
@@ -60,4 +60,4 @@ struct Error {
 [[nodiscard]] Error ioError(std::string message);
 [[nodiscard]] Error internalError(std::string message);
 
-}  // namespace ts::core
+} // namespace ts::core

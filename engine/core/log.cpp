@@ -8,10 +8,10 @@ namespace ts::core {
 
 const char* toString(LogLevel level) {
     switch (level) {
-        case LogLevel::Debug: return "debug";
-        case LogLevel::Info: return "info";
-        case LogLevel::Warning: return "warning";
-        case LogLevel::Error: return "error";
+    case LogLevel::Debug: return "debug";
+    case LogLevel::Info: return "info";
+    case LogLevel::Warning: return "warning";
+    case LogLevel::Error: return "error";
     }
     return "log";
 }
@@ -27,4 +27,4 @@ LogSink LogSink::stderrSink(LogLevel minLevel) {
         minLevel);
 }
 
-}  // namespace ts::core
+} // namespace ts::core

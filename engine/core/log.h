@@ -37,4 +37,4 @@ private:
     LogLevel min_ = LogLevel::Info;
 };
 
-}  // namespace ts::core
+} // namespace ts::core

@@ -28,4 +28,4 @@ std::string findDataFile(const std::string& relative) {
     return {};
 }
 
-}  // namespace ts::core
+} // namespace ts::core

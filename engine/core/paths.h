@@ -15,4 +15,4 @@ namespace ts::core {
 /// "worlds/tabletop.xml"; empty when no data folder holds it.
 [[nodiscard]] std::string findDataFile(const std::string& relative);
 
-}  // namespace ts::core
+} // namespace ts::core

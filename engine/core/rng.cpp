@@ -14,7 +14,9 @@ std::uint64_t splitMix64(std::uint64_t& x) {
     return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+    return (x << k) | (x >> (64 - k));
+}
 
 // FNV-1a: a stable hash of the label for fork().
 std::uint64_t hashLabel(std::string_view label) {
@@ -26,12 +28,13 @@ std::uint64_t hashLabel(std::string_view label) {
     return h;
 }
 
-}  // namespace
+} // namespace
 
 void Rng::reseed(std::uint64_t seed) {
     seed_ = seed;
     std::uint64_t x = seed;
-    for (auto& s : s_) s = splitMix64(x);
+    for (auto& s : s_)
+        s = splitMix64(x);
 }
 
 Rng Rng::fork(std::string_view label) const {
@@ -55,15 +58,17 @@ std::uint64_t Rng::below(std::uint64_t n) {
     // Rejection sampling on the largest multiple of n: no modulo bias.
     const std::uint64_t limit = max() - max() % n;
     std::uint64_t x = next();
-    while (x >= limit) x = next();
+    while (x >= limit)
+        x = next();
     return x % n;
 }
 
 double Rng::normal() {
     double u1 = uniform01();
-    while (u1 <= 0.0) u1 = uniform01();
+    while (u1 <= 0.0)
+        u1 = uniform01();
     const double u2 = uniform01();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-}  // namespace ts::core
+} // namespace ts::core

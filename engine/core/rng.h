@@ -45,4 +45,4 @@ private:
     std::uint64_t seed_ = 0;
 };
 
-}  // namespace ts::core
+} // namespace ts::core

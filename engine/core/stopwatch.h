@@ -18,4 +18,4 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace ts::core
+} // namespace ts::core

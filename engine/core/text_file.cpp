@@ -37,8 +37,9 @@ Status writeFileAtomic(const std::string& path, const std::string& contents) {
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
     const int fd = ::mkstemp(tmpl.data());
-    if (fd < 0) return fail(ioError("cannot create a temporary file next to '" + path +
-                                    "': " + std::strerror(errno)));
+    if (fd < 0)
+        return fail(ioError("cannot create a temporary file next to '" + path +
+                            "': " + std::strerror(errno)));
     std::size_t written = 0;
     while (written < contents.size()) {
         const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
@@ -65,4 +66,4 @@ Status writeFileAtomic(const std::string& path, const std::string& contents) {
     return {};
 }
 
-}  // namespace ts::core
+} // namespace ts::core

@@ -16,4 +16,4 @@ namespace ts::core {
 /// the target, so a crash mid-save never loses the old file.
 [[nodiscard]] Status writeFileAtomic(const std::string& path, const std::string& contents);
 
-}  // namespace ts::core
+} // namespace ts::core

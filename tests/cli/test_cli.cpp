@@ -17,7 +17,7 @@ namespace {
 
 struct CliRun {
     int code = -1;
-    std::string out;  // stdout and stderr together
+    std::string out; // stdout and stderr together
 };
 
 CliRun tamp(const std::string& args) {
@@ -26,7 +26,8 @@ CliRun tamp(const std::string& args) {
     FILE* pipe = ::popen(cmd.c_str(), "r");
     if (!pipe) return r;
     std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+    while (std::fgets(buf.data(), buf.size(), pipe))
+        r.out += buf.data();
     const int status = ::pclose(pipe);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
@@ -34,7 +35,8 @@ CliRun tamp(const std::string& args) {
 
 int lineCount(const std::string& s) {
     int n = 0;
-    for (char c : s) n += c == '\n';
+    for (char c : s)
+        n += c == '\n';
     return n;
 }
 
@@ -47,14 +49,14 @@ TEST(Cli, VersionMatchesProject) {
 TEST(Cli, HelpListsCommandsAndExitCodes) {
     const CliRun r = tamp("--help");
     EXPECT_EQ(r.code, 0);
-    for (const char* word : {"plan", "validate", "check", "solve", "render", "export-pddl",
-                             "bench", "70  internal error", "2   the problem was proved"})
+    for (const char* word : {"plan", "validate", "check", "solve", "render", "export-pddl", "bench",
+                             "70  internal error", "2   the problem was proved"})
         EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-    for (const char* cmd : {"plan", "validate", "check", "solve", "render", "export-pddl",
-                            "bench"}) {
+    for (const char* cmd :
+         {"plan", "validate", "check", "solve", "render", "export-pddl", "bench"}) {
         const CliRun r = tamp(std::string(cmd) + " --help");
         EXPECT_EQ(r.code, 0) << cmd;
         EXPECT_NE(r.out.find(std::string("Usage: tamp ") + cmd), std::string::npos) << cmd;
@@ -66,7 +68,9 @@ TEST(Cli, EverySubcommandHasHelp) {
     }
 }
 
-TEST(Cli, NoArgumentsIsBadInput) { EXPECT_EQ(tamp("").code, 1); }
+TEST(Cli, NoArgumentsIsBadInput) {
+    EXPECT_EQ(tamp("").code, 1);
+}
 
 TEST(Cli, UnknownCommandIsOneLineBadInput) {
     const CliRun r = tamp("frobnicate");
@@ -96,9 +100,9 @@ TEST(Cli, UnknownBenchmarkIsBadInput) {
 
 TEST(Cli, MissingFilesAreOneLineBadInputNamingTheFile) {
     const std::string missing = "/nonexistent/dir/missing-file.xml";
-    for (const std::string& args : std::vector<std::string>{"check " + missing, "plan " + missing + " " + missing,
-                                   "validate " + missing + " " + missing + " " + missing,
-                                   "solve " + missing}) {
+    for (const std::string& args : std::vector<std::string>{
+             "check " + missing, "plan " + missing + " " + missing,
+             "validate " + missing + " " + missing + " " + missing, "solve " + missing}) {
         const CliRun r = tamp(args);
         EXPECT_EQ(r.code, 1) << args << "\n" << r.out;
         EXPECT_EQ(lineCount(r.out), 1) << args << "\n" << r.out;
@@ -106,4 +110,4 @@ TEST(Cli, MissingFilesAreOneLineBadInputNamingTheFile) {
     }
 }
 
-}  // namespace
+} // namespace

@@ -58,5 +58,5 @@ TEST(Cancel, DeadlineExpiresAndHonoursToken) {
     EXPECT_TRUE(d.stop());
 }
 
-}  // namespace
-}  // namespace ts::core
+} // namespace
+} // namespace ts::core

@@ -11,22 +11,26 @@ namespace {
 
 TEST(Rng, SameSeedSameSequence) {
     Rng a(42), b(42);
-    for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.next(), b.next());
+    for (int i = 0; i < 1000; ++i)
+        ASSERT_EQ(a.next(), b.next());
 }
 
 TEST(Rng, DifferentSeedsDiffer) {
     Rng a(1), b(2);
     int same = 0;
-    for (int i = 0; i < 100; ++i) same += a.next() == b.next();
+    for (int i = 0; i < 100; ++i)
+        same += a.next() == b.next();
     EXPECT_EQ(same, 0);
 }
 
 TEST(Rng, ForkIsIndependentOfParentDraws) {
     Rng parent(7);
     const Rng childBefore = parent.fork("rrt");
-    for (int i = 0; i < 10; ++i) parent.next();
+    for (int i = 0; i < 10; ++i)
+        parent.next();
     Rng c1 = childBefore, c2 = parent.fork("rrt");
-    for (int i = 0; i < 100; ++i) ASSERT_EQ(c1.next(), c2.next());
+    for (int i = 0; i < 100; ++i)
+        ASSERT_EQ(c1.next(), c2.next());
     Rng other = parent.fork("ik");
     EXPECT_NE(parent.fork("rrt").next(), other.next());
 }
@@ -69,5 +73,5 @@ TEST(Rng, StreamIsStable) {
     EXPECT_NE(first, 0u);
 }
 
-}  // namespace
-}  // namespace ts::core
+} // namespace
+} // namespace ts::core

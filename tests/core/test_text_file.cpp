@@ -22,7 +22,8 @@ TEST(TextFile, AtomicWriteReplacesAndReads) {
     EXPECT_EQ(*text, "second");
     // No temporary files left behind.
     int count = 0;
-    for (const auto& e : fs::directory_iterator(dir)) count += e.is_regular_file();
+    for (const auto& e : fs::directory_iterator(dir))
+        count += e.is_regular_file();
     EXPECT_EQ(count, 1);
     fs::remove_all(dir);
 }
@@ -48,5 +49,5 @@ TEST(TextFile, WriteIntoMissingFolderFails) {
     EXPECT_EQ(r.error().code, ErrorCode::Io);
 }
 
-}  // namespace
-}  // namespace ts::core
+} // namespace
+} // namespace ts::core
