@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: Apache-2.0
+# The task-and-motion loop: symbolic state, inference, the loop, execution records, and the
+# backends (mock-free geometric one when the world/robot/ik/motion modules exist).
+set(TS_TAMP_SOURCES
+  json.cpp
+  symbolic_state.cpp
+  inference.cpp
+  events.cpp
+  execution_record.cpp
+  task_planner.cpp
+  loop.cpp)
+set(TS_TAMP_DEPS ts::core)
+set(TS_TAMP_DEFS)
+set(_pddl "${PROJECT_SOURCE_DIR}/engine/pddl")
+if(TARGET ts_pddl AND EXISTS "${_pddl}/grounder.h" AND EXISTS "${_pddl}/search.cpp")
+  list(APPEND TS_TAMP_SOURCES pddl_planner.cpp)
+  list(APPEND TS_TAMP_DEPS ts::pddl)
+  list(APPEND TS_TAMP_DEFS TS_TAMP_HAVE_PDDL_PLANNER=1)
+endif()
+ts_add_module(tamp SOURCES ${TS_TAMP_SOURCES} DEPS ${TS_TAMP_DEPS})
+if(TS_TAMP_DEFS)
+  target_compile_definitions(ts_tamp PUBLIC ${TS_TAMP_DEFS})
+endif()

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// What the task-and-motion loop needs from geometry, as one abstract interface: the world
+// as symbols, the four executors (thesis section 6.1), pose sampling for inference
+// (section 6.4.1) and the final check in geometry. The real implementation over the
+// world, IK and motion modules is GeometricBackend (geometric_backend.h); tests script one.
+//
+// A backend owns its own copy of the world and is used from one thread at a time.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/rng.h"
+#include "tamp/symbolic_state.h"
+#include "tamp/trajectory.h"
+
+namespace ts::tamp {
+
+/// One physical thing as the symbolic layer sees it. Names are PDDL-safe.
+struct ItemInfo {
+    std::string name;
+    std::string reference; ///< the support it rests on ("" for furniture on the floor)
+    bool graspable = false;
+    bool support = false; ///< has a support surface things can be placed on
+    Vec3 position;        ///< centre, world frame
+    double yaw = 0.0;
+    Vec3 size; ///< bounding box extents (m), for the sampler's test box
+};
+
+struct WorldSnapshot {
+    std::vector<ItemInfo> items;
+    std::string arm = "robot";
+    BasePose base;
+};
+
+/// Why an action failed (the typed failures of thesis Tables 1 and 2).
+enum class FailureKind {
+    NoIk,                    ///< no IK solution (no grasp/place candidate reachable)
+    IkCollidesWithReference, ///< every IK solution hits the support furniture
+    IkCollidesWithItems,     ///< IK solutions hit other items: see collidingItems
+    NoArmPath,               ///< RRT found no path
+    NoBasePath,              ///< base planner found no path
+    InvalidRequest,          ///< the action makes no sense in this world
+    Cancelled,
+};
+[[nodiscard]] const char* toString(FailureKind kind);
+
+struct ActionFailure {
+    FailureKind kind = FailureKind::NoIk;
+    std::string reason;                      ///< one sentence for the user
+    std::vector<std::string> collidingItems; ///< PDDL names, for IkCollidesWithItems
+};
+
+/// Seconds spent per motion subsystem (accumulated into the loop's totals).
+struct MotionTimes {
+    double ik = 0.0;
+    double armPlanning = 0.0;
+    double basePlanning = 0.0;
+    MotionTimes& operator+=(const MotionTimes& o) {
+        ik += o.ik;
+        armPlanning += o.armPlanning;
+        basePlanning += o.basePlanning;
+        return *this;
+    }
+};
+
+struct ActionOutcome {
+    bool ok = false;
+    ActionFailure failure;       ///< when !ok
+    ActionTrajectory trajectory; ///< when ok; times start at request.startTime
+    BasePose finalBase;          ///< when ok
+    Vec3 itemPosition;           ///< place: where the item now rests
+    double itemYaw = 0.0;
+    MotionTimes times;
+};
+
+struct PickRequest {
+    std::string item, reference, arm;
+    Vec3 itemPosition; ///< symbolic position the item is believed at
+    double startTime = 0.0;
+};
+
+struct PlaceRequest {
+    std::string item, reference, arm;
+    Vec3 position; ///< target centre of the item, world frame
+    double yaw = 0.0;
+    double startTime = 0.0;
+};
+
+struct MoveBaseRequest {
+    BasePose target;
+    double startTime = 0.0;
+};
+
+struct MoveArmRequest {
+    std::string target; ///< an arm configuration name (up_pos)
+    double startTime = 0.0;
+};
+
+/// The result of checking the goal in geometry.
+struct GoalCheck {
+    bool ok = false;
+    std::string reason; ///< when !ok: which atom fails or what collides
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+
+    [[nodiscard]] virtual WorldSnapshot snapshot() const = 0;
+
+    /// Executors: on success the world copy is updated (robot, attached items).
+    virtual ActionOutcome pick(const PickRequest& request, const core::Deadline& stop) = 0;
+    virtual ActionOutcome place(const PlaceRequest& request, const core::Deadline& stop) = 0;
+    virtual ActionOutcome moveBase(const MoveBaseRequest& request, const core::Deadline& stop) = 0;
+    virtual ActionOutcome moveArm(const MoveArmRequest& request, const core::Deadline& stop) = 0;
+
+    /// A base pose near `furniture` on a free grid cell (Gaussian around it), or nullopt
+    /// when none is found after the backend's attempts.
+    virtual std::optional<BasePose> sampleBasePose(const std::string& furniture,
+                                                   core::Rng& rng) = 0;
+    /// A collision-free resting position for `item` on the support surface of `support`
+    /// (Gaussian around its centre, tested with a box of the item's size), avoiding the
+    /// `reserved` positions already promised to other items; nullopt when none fits.
+    virtual std::optional<ArmPosInfo> samplePlacePosition(const std::string& item,
+                                                          const std::string& support,
+                                                          const std::vector<Vec3>& reserved,
+                                                          core::Rng& rng) = 0;
+
+    /// Why an item can never be picked or a support never receive an item, when the
+    /// geometry proves it (an item inside a closed box, a surface smaller than the item);
+    /// nullopt when nothing is known.
+    virtual std::optional<std::string> provablyUnreachable(const std::string& item,
+                                                           const std::string& support) const = 0;
+
+    /// Checks in geometry that the scene is collision-free and every goal atom holds.
+    [[nodiscard]] virtual GoalCheck checkGoal(const std::vector<Atom>& goal) const = 0;
+};
+
+} // namespace ts::tamp

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Inference (thesis section 6.4.1, Tables 1 and 2, and the "IK with base" rules): turns a
+// geometric refusal into learned facts and pose-sampling requests. Pure functions of the
+// failure and the symbolic state, so the rules are tested without geometry.
+//
+// Rules:
+// - pick/place, IK hits items on the same support: (block X Y posX posY) for each, and a
+//   new place position on that support per blocking item (place: also one for the held
+//   item, since its place position is now ruled out).
+// - pick/place, IK hits the reference furniture, or pick finds no IK, or place finds no
+//   IK kMaxPlaceRetries times: (not (base_close_to ref base)) and a new base pose near ref.
+//   An item that found no IK from kMaxNoIkBases different base poses is unreachable.
+// - place finds no IK: a new place position on the same surface, retried without
+//   replanning, up to kMaxPlaceRetries times.
+// - move_base finds no path: (not (base_path from to)) and a new base pose near the
+//   target's furniture.
+// - RRT (arm path) fails, or move_arm fails: unsolvable, with the reason.
+// - Double blocking (the new (block X Y ..) while (block Y X ..) holds at the same
+//   positions): the thesis clears every block fact and restarts. Here the mutual fact is
+//   not added, the current base pose is ruled out for that support and a new one sampled,
+//   so the next attempt approaches from another side while the consistent block facts are
+//   kept; only after kMaxDoubleBlocks such rounds are all block facts cleared (the
+//   thesis's restart), which keeps the search complete.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tamp/backend.h"
+#include "tamp/symbolic_state.h"
+
+namespace ts::tamp {
+
+inline constexpr int kMaxPlaceRetries = 10;
+inline constexpr int kMaxNoIkBases = 4;
+inline constexpr int kMaxDoubleBlocks = 3;
+
+struct SampleRequest {
+    enum class Kind { BasePose, PlacePosition };
+    Kind kind = Kind::PlacePosition;
+    std::string support; ///< furniture (base pose near it) or support (place position on it)
+    std::string item;    ///< PlacePosition: the item whose size the test box takes
+    friend bool operator==(const SampleRequest&, const SampleRequest&) = default;
+};
+
+enum class Verdict {
+    Replan,     ///< learned something: ask the task planner again
+    RetryPlace, ///< place again at a new position on the same surface, no replanning
+    Unsolvable, ///< the goal cannot be reached: `reason` says why
+};
+[[nodiscard]] const char* toString(Verdict verdict);
+
+struct Inference {
+    Verdict verdict = Verdict::Replan;
+    std::vector<Atom> learned; ///< positive: set true; negative: set false
+    std::vector<SampleRequest> samples;
+    bool clearBlocks = false; ///< double blocking fallback: forget every block fact first
+    bool doubleBlocking = false;
+    std::string reason; ///< one sentence
+};
+
+/// Counters the loop keeps across failures.
+struct InferenceMemory {
+    int placeRetries = 0;                 ///< for the current place action
+    std::map<std::string, int> noIkBases; ///< item → base poses that gave no IK
+    int doubleBlocks = 0;
+};
+
+/// The response to a failed action. `call` is the plan step as the planner wrote it.
+[[nodiscard]] Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
+                                         const SymbolicState& state, const InferenceMemory& memory);
+
+/// The response to "no plan": new place positions where the goal needs room (one per goal
+/// item still to be placed on a support beyond the free positions there, at least one per
+/// support) and a base pose near every support whose every base pose is ruled out.
+[[nodiscard]] std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
+                                                         const std::vector<Atom>& goal);
+
+/// Applies learned facts to the state (and clears blocks first when asked).
+void applyInference(const Inference& inference, SymbolicState& state);
+
+} // namespace ts::tamp

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The task-and-motion loop (thesis section 6.4): geometry → PDDL problem → task planner →
+// execute the plan action by action → on a refusal, inference turns it into facts and new
+// poses → replan, until the goal holds (checked in geometry too) or is proved unreachable.
+//
+// Threading: run() works on the backend it is given (which owns its own world copy) and
+// calls the event sink on the calling thread. Cancel via options.cancel is honoured within
+// the planner's and motion layer's polling interval (well under 100 ms).
+// Determinism: every random choice draws from core::Rng streams forked from options.seed;
+// the same backend state, goal and seed give the same plan and trajectories.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/error.h"
+#include "tamp/backend.h"
+#include "tamp/events.h"
+#include "tamp/execution_record.h"
+#include "tamp/inference.h"
+#include "tamp/symbolic_state.h"
+#include "tamp/task_planner.h"
+
+namespace ts::tamp {
+
+struct SolveOptions {
+    std::vector<Atom> goal;
+    std::uint64_t seed = 0;
+    bool optimal = false;
+    double timeoutSeconds = 0.0; ///< overall budget; <= 0: none
+    core::CancelToken cancel;
+    int maxIterations = 100;
+    int maxNoPlanRounds = 6; ///< consecutive "no plan" rounds before giving up
+    /// > 0: stop right after the task planner ran in this iteration (for PDDL export).
+    int stopAfterIteration = 0;
+    std::string worldName; ///< stored in the record
+};
+
+struct SolveResult {
+    SolveStatus status = SolveStatus::Failed;
+    core::ErrorCode errorCode = core::ErrorCode::Internal; ///< when status is Failed
+    std::string message;                                   ///< one sentence: why it ended
+    ExecutionRecord record;
+    SymbolicState finalState;
+};
+
+/// The symbolic state of a world: one object per item and the arm, an arm_pos per item's
+/// position, initial_base_pos, and the default facts.
+[[nodiscard]] core::Result<SymbolicState> buildSymbolicState(const WorldSnapshot& world);
+
+/// Parses goal atoms ("(attached_to c1 table-2)").
+[[nodiscard]] core::Result<std::vector<Atom>> parseGoal(const std::vector<std::string>& atoms);
+
+[[nodiscard]] SolveResult solve(Backend& backend, TaskPlanner& planner,
+                                const std::string& domainText, const SolveOptions& options,
+                                const EventSink& sink = {});
+
+/// "(pick ...)\n...; cost = N (unit cost)\n"
+[[nodiscard]] std::string planText(const std::vector<std::string>& plan);
+
+} // namespace ts::tamp
