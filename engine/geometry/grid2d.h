@@ -17,12 +17,12 @@ struct Cell {
 };
 
 struct Grid2D {
-    double resolution = 0.05;   ///< cell edge (m)
-    double originX = 0.0;       ///< world x of the lower-left corner of cell (0, 0)
-    double originY = 0.0;       ///< world y of the lower-left corner of cell (0, 0)
-    int width = 0;              ///< cells along x
-    int height = 0;             ///< cells along y
-    std::vector<std::uint8_t> occupied;  ///< width*height, row-major (y * width + x); 1 = blocked
+    double resolution = 0.05;           ///< cell edge (m)
+    double originX = 0.0;               ///< world x of the lower-left corner of cell (0, 0)
+    double originY = 0.0;               ///< world y of the lower-left corner of cell (0, 0)
+    int width = 0;                      ///< cells along x
+    int height = 0;                     ///< cells along y
+    std::vector<std::uint8_t> occupied; ///< width*height, row-major (y * width + x); 1 = blocked
 
     [[nodiscard]] bool inBounds(Cell c) const {
         return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height;
@@ -42,4 +42,4 @@ struct Grid2D {
     [[nodiscard]] double centreY(Cell c) const { return originY + (c.y + 0.5) * resolution; }
 };
 
-}  // namespace ts::geometry
+} // namespace ts::geometry

@@ -24,7 +24,7 @@ struct SurfaceRef {
 
 struct RestingTolerance {
     double height = 0.005; ///< |bottom of the item − surface| allowed (m)
-    double tilt = 0.1;     ///< max angle between item z and surface normal (rad); < 0: ignore
+    double tilt = -1.0;    ///< max angle between item z and surface normal (rad); < 0: ignore
 };
 
 /// True when the item's lowest point lies on the surface's plane (within tolerance) and the
@@ -42,12 +42,14 @@ struct RestingTolerance {
 struct Footprint {
     double sizeX = 0.05;
     double sizeY = 0.05;
-    double radius = 0.0; ///< > 0: disc instead of rectangle
-    double height = 0.05;
-    double clearance = 0.01; ///< min gap to other items on the surface (m)
+    double radius = 0.0;         ///< > 0: disc instead of rectangle
+    double height = 0.05;        ///< extent above the surface when resting (m)
+    double originHeight = 0.025; ///< item origin above its lowest point (m): the pose's z
+    double clearance = 0.01;     ///< min gap to other items on the surface (m)
 };
 
-/// The footprint of an entity from its shapes (bounding box in its own frame).
+/// The footprint of an entity from its shapes (bounding box in its own frame; a disc for a
+/// single upright cylinder or sphere at the origin).
 [[nodiscard]] Footprint footprintOf(const Entity& entity);
 
 struct SampleOptions {
@@ -57,11 +59,11 @@ struct SampleOptions {
     EntityId ignore{};        ///< an entity not counted as an obstacle (the item being placed)
 };
 
-/// A pose in the surface frame where the footprint fits inside the rectangle and does not
-/// overlap the footprint of any entity currently resting on that surface or intersecting the
-/// volume above it. The pose's z is the offset that puts the item's lowest point on the
-/// surface when `bottomOffset` (item origin above its lowest point) is given through
-/// footprint.height / 2 for centred shapes. Returns nullopt after `attempts` failures.
+/// A pose in the surface frame (x, y, z = footprint.originHeight, a yaw about the surface
+/// normal) where the footprint fits inside the rectangle (minus edgeMargin) and keeps
+/// `clearance` from every other entity's bounds in the volume above the surface (tested on
+/// bounding rectangles in the surface frame, so conservative). nullopt after `attempts`
+/// failures or when the footprint cannot fit (too wide, or taller than the clearance).
 [[nodiscard]] std::optional<geometry::Pose> sampleFreeSpot(core::Rng& rng, const Scene& scene,
                                                            const SurfaceRef& surface,
                                                            const Footprint& footprint,

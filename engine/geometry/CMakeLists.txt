@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+ts_add_module(geometry
+  SOURCES shape.cpp mesh_import.cpp
+  DEPS ts::core Eigen3::Eigen
+  PRIVATE_DEPS assimp::assimp)

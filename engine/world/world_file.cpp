@@ -1,0 +1,1017 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "world/world_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <queue>
+#include <set>
+
+#include <tinyxml2.h>
+
+#include "core/text_file.h"
+#include "world/furniture.h"
+#include "world/support.h"
+
+namespace ts::world {
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+constexpr double kUnitQuaternionTolerance = 1e-6;
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+struct Ctx {
+    std::string file;
+    LoadReport* report = nullptr;
+
+    core::SourceLocation at(const XMLElement* el) const {
+        return {file, el ? el->GetLineNum() : 0, 0};
+    }
+    void error(const XMLElement* el, const std::string& entity, const std::string& msg) const {
+        core::Error e = core::badInput(entity.empty() ? msg : entity + ": " + msg, at(el));
+        report->errors.push_back(std::move(e));
+    }
+    void warning(const XMLElement* el, const std::string& entity, const std::string& msg) const {
+        core::Error e = core::badInput(entity.empty() ? msg : entity + ": " + msg, at(el));
+        report->warnings.push_back(std::move(e));
+    }
+};
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
+        s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
+        s.remove_suffix(1);
+    return s;
+}
+
+std::optional<double> parseDouble(std::string_view text) {
+    text = trim(text);
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) return std::nullopt;
+    if (!std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<bool> parseBool(std::string_view text) {
+    text = trim(text);
+    if (text == "true" || text == "1" || text == "yes") return true;
+    if (text == "false" || text == "0" || text == "no") return false;
+    return std::nullopt;
+}
+
+// A number attribute: nullopt when absent (no error) or malformed (error reported, ok=false).
+struct NumberReader {
+    const Ctx& ctx;
+    const std::string& entity;
+    bool ok = true;
+
+    std::optional<double> get(const XMLElement* el, const char* attr) {
+        const char* v = el->Attribute(attr);
+        if (!v) return std::nullopt;
+        auto d = parseDouble(v);
+        if (!d) {
+            ctx.error(el, entity,
+                      std::string("<") + el->Name() + "> attribute '" + attr +
+                          "' is not a finite number: '" + v + "'");
+            ok = false;
+        }
+        return d;
+    }
+    double getOr(const XMLElement* el, const char* attr, double fallback) {
+        return get(el, attr).value_or(fallback);
+    }
+    std::optional<double> required(const XMLElement* el, const char* attr) {
+        auto d = get(el, attr);
+        if (!d && ok) {
+            ctx.error(el, entity,
+                      std::string("<") + el->Name() + "> needs attribute '" + attr + "'");
+            ok = false;
+        }
+        return d;
+    }
+};
+
+struct Pending {
+    const XMLElement* el = nullptr;
+    Entity entity;
+    std::string ref;     // empty or "world": the world
+    std::string surface; // explicit surface attribute, empty = default
+    bool hasSurfaceAttr = false;
+    bool explicitKind = false;
+    int fileIndex = 0;
+};
+
+bool readPose(const Ctx& ctx, const XMLElement* parent, const std::string& name,
+              geometry::Pose& pose) {
+    NumberReader nr{ctx, name};
+    if (const XMLElement* p = parent->FirstChildElement("position")) {
+        pose.position = {nr.getOr(p, "x", 0.0), nr.getOr(p, "y", 0.0), nr.getOr(p, "z", 0.0)};
+    }
+    if (const XMLElement* o = parent->FirstChildElement("orientation")) {
+        const bool hasYaw = o->Attribute("yaw") != nullptr;
+        if (hasYaw) {
+            const double yaw = nr.getOr(o, "yaw", 0.0);
+            pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+        } else {
+            Eigen::Quaterniond q(nr.getOr(o, "w", 1.0), nr.getOr(o, "x", 0.0),
+                                 nr.getOr(o, "y", 0.0), nr.getOr(o, "z", 0.0));
+            const double n = q.norm();
+            if (nr.ok && n < 1e-9) {
+                ctx.error(o, name, "orientation is a zero quaternion");
+                return false;
+            }
+            if (nr.ok && std::abs(n - 1.0) > kUnitQuaternionTolerance) {
+                ctx.warning(o, name,
+                            "orientation quaternion has norm " + std::to_string(n) +
+                                "; normalised");
+                q.normalize();
+            }
+            pose.orientation = q;
+        }
+    }
+    return nr.ok;
+}
+
+bool readColour(const Ctx& ctx, const XMLElement* parent, const std::string& name, Colour& c) {
+    const XMLElement* el = parent->FirstChildElement("color");
+    if (!el) el = parent->FirstChildElement("colour");
+    if (!el) return true;
+    NumberReader nr{ctx, name};
+    c.r = nr.getOr(el, "r", c.r);
+    c.g = nr.getOr(el, "g", c.g);
+    c.b = nr.getOr(el, "b", c.b);
+    c.a = nr.getOr(el, "a", c.a);
+    for (double v : {c.r, c.g, c.b, c.a})
+        if (nr.ok && (v < 0.0 || v > 1.0)) {
+            ctx.error(el, name, "colour components must lie in [0, 1]");
+            return false;
+        }
+    return nr.ok;
+}
+
+void readReference(const XMLElement* parent, Pending& p) {
+    if (const XMLElement* r = parent->FirstChildElement("reference")) {
+        if (const char* ref = r->Attribute("ref")) p.ref = trim(ref);
+        if (const char* s = r->Attribute("surface")) {
+            p.surface = trim(s);
+            p.hasSurfaceAttr = true;
+        }
+    }
+    if (p.ref == "world") p.ref.clear();
+}
+
+std::string readName(const XMLElement* el) {
+    if (const char* n = el->Attribute("name")) return std::string(trim(n));
+    if (const XMLElement* c = el->FirstChildElement("name"))
+        if (const char* n = c->Attribute("name")) return std::string(trim(n));
+    return {};
+}
+
+void warnUnknownChildren(const Ctx& ctx, const XMLElement* el, const std::string& name,
+                         std::initializer_list<std::string_view> known) {
+    for (const XMLElement* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string_view n = c->Name();
+        if (std::ranges::find(known, n) == known.end())
+            ctx.warning(c, name, "unknown element <" + std::string(n) + "> ignored");
+    }
+}
+
+struct MeshCache {
+    std::map<std::pair<std::string, double>, std::shared_ptr<const geometry::TriangleMesh>> meshes;
+};
+
+std::optional<Pending> readObject(const Ctx& ctx, const XMLElement* el, const LoadOptions& opt,
+                                  const std::string& baseDir, MeshCache& cache) {
+    Pending p;
+    p.el = el;
+    std::string name = readName(el);
+    const std::string label = "object '" + name + "'";
+    if (name.empty()) {
+        ctx.error(el, "", "<object> has no <name name=\"...\"/>");
+        return std::nullopt;
+    }
+    warnUnknownChildren(ctx, el, label,
+                        {"name", "color", "colour", "size", "position", "orientation", "reference",
+                         "shape", "graspable", "kind", "mesh"});
+    p.entity.name = name;
+    bool ok = readPose(ctx, el, label, p.entity.local);
+    ok = readColour(ctx, el, label, p.entity.colour) && ok;
+    readReference(el, p);
+
+    if (const XMLElement* g = el->FirstChildElement("graspable")) {
+        const char* v = g->Attribute("graspable");
+        auto b = v ? parseBool(v) : std::optional<bool>(true);
+        if (!b) {
+            ctx.error(g, label, std::string("graspable must be true or false, got '") + v + "'");
+            ok = false;
+        } else {
+            p.entity.graspable = *b;
+        }
+    }
+    if (const XMLElement* k = el->FirstChildElement("kind")) {
+        const char* v = k->Attribute("kind");
+        const std::string kind = v ? std::string(trim(v)) : "";
+        if (kind == "item")
+            p.entity.kind = EntityKind::Item;
+        else if (kind == "furniture")
+            p.entity.kind = EntityKind::Furniture;
+        else {
+            ctx.error(k, label, "kind must be 'item' or 'furniture', got '" + kind + "'");
+            ok = false;
+        }
+        p.explicitKind = true;
+    }
+
+    const XMLElement* shapeEl = el->FirstChildElement("shape");
+    const char* shapeAttr = shapeEl ? shapeEl->Attribute("shape") : nullptr;
+    if (!shapeAttr) {
+        ctx.error(shapeEl ? shapeEl : el, label,
+                  "needs <shape shape=\"box|cylinder|sphere|capsule|mesh\"/>");
+        return std::nullopt;
+    }
+    const std::string shapeName(trim(shapeAttr));
+    const XMLElement* sizeEl = el->FirstChildElement("size");
+    NumberReader nr{ctx, label};
+    auto needSize = [&]() {
+        if (!sizeEl) ctx.error(el, label, "a " + shapeName + " needs a <size .../> element");
+        return sizeEl != nullptr;
+    };
+    auto positive = [&](std::optional<double> v, const char* what) {
+        if (!v) return false;
+        if (*v <= 0.0) {
+            ctx.error(sizeEl, label,
+                      std::string(what) + " must be positive, got " + std::to_string(*v));
+            return false;
+        }
+        return true;
+    };
+    geometry::Shape shape;
+    if (shapeName == "box" || shapeName == "cube") {
+        if (!needSize()) return std::nullopt;
+        auto x = nr.required(sizeEl, "x"), y = nr.required(sizeEl, "y"),
+             z = nr.required(sizeEl, "z");
+        if (!positive(x, "size x") || !positive(y, "size y") || !positive(z, "size z"))
+            return std::nullopt;
+        shape = geometry::Box{Eigen::Vector3d(*x, *y, *z)};
+    } else if (shapeName == "cylinder") {
+        if (!needSize()) return std::nullopt;
+        auto r = nr.required(sizeEl, "radius"), h = nr.required(sizeEl, "height");
+        if (!positive(r, "radius") || !positive(h, "height")) return std::nullopt;
+        shape = geometry::Cylinder{*r, *h};
+    } else if (shapeName == "sphere") {
+        if (!needSize()) return std::nullopt;
+        auto r = nr.required(sizeEl, "radius");
+        if (!positive(r, "radius")) return std::nullopt;
+        shape = geometry::Sphere{*r};
+    } else if (shapeName == "capsule") {
+        if (!needSize()) return std::nullopt;
+        auto r = nr.required(sizeEl, "radius"), l = nr.required(sizeEl, "length");
+        if (!positive(r, "radius") || !positive(l, "length")) return std::nullopt;
+        shape = geometry::Capsule{*r, *l};
+    } else if (shapeName == "mesh") {
+        const XMLElement* m = el->FirstChildElement("mesh");
+        const char* file = m ? m->Attribute("file") : nullptr;
+        if (!file || !*file) {
+            ctx.error(m ? m : el, label, "a mesh needs <mesh file=\"...\" scale=\"...\"/>");
+            return std::nullopt;
+        }
+        const double scale = nr.getOr(m, "scale", 1.0);
+        if (!nr.ok) return std::nullopt;
+        if (scale <= 0.0) {
+            ctx.error(m, label, "mesh scale must be positive");
+            return std::nullopt;
+        }
+        if (!opt.loadMeshes) {
+            ctx.error(m, label, "meshes are not loaded in this context");
+            return std::nullopt;
+        }
+        namespace fs = std::filesystem;
+        fs::path path(file);
+        if (path.is_relative() && !baseDir.empty()) path = fs::path(baseDir) / path;
+        auto key = std::make_pair(path.lexically_normal().string(), scale);
+        std::shared_ptr<const geometry::TriangleMesh> data;
+        if (auto it = cache.meshes.find(key); it != cache.meshes.end()) {
+            data = it->second;
+        } else {
+            auto r = geometry::importMesh(key.first, scale, opt.meshLimits);
+            if (!r) {
+                ctx.error(m, label, "unreadable mesh: " + r.error().message);
+                return std::nullopt;
+            }
+            data = *r;
+            cache.meshes.emplace(key, data);
+        }
+        shape = geometry::Mesh{data, file, scale};
+    } else {
+        ctx.error(shapeEl, label,
+                  "unknown shape '" + shapeName +
+                      "' (expected box, cylinder, sphere, capsule or mesh)");
+        return std::nullopt;
+    }
+    if (!nr.ok || !ok) return std::nullopt;
+    p.entity.shapes.push_back(ShapeInstance{std::move(shape), {}, {}});
+    if (!p.explicitKind)
+        p.entity.kind =
+            (p.entity.graspable || !p.ref.empty()) ? EntityKind::Item : EntityKind::Furniture;
+    return p;
+}
+
+std::optional<Pending> readFurniture(const Ctx& ctx, const XMLElement* el, bool isTable) {
+    Pending p;
+    p.el = el;
+    const std::string name = readName(el);
+    const std::string label = std::string(isTable ? "table" : "shelf") + " '" + name + "'";
+    if (name.empty()) {
+        ctx.error(el, "", std::string("<") + el->Name() + "> needs a name attribute");
+        return std::nullopt;
+    }
+    if (isTable)
+        warnUnknownChildren(
+            ctx, el, label,
+            {"name", "size", "position", "orientation", "reference", "color", "colour", "legs"});
+    else
+        warnUnknownChildren(
+            ctx, el, label,
+            {"name", "size", "position", "orientation", "reference", "color", "colour", "boards"});
+    geometry::Pose pose;
+    bool ok = readPose(ctx, el, label, pose);
+    Colour colour;
+    const bool hasColour = el->FirstChildElement("color") || el->FirstChildElement("colour");
+    ok = readColour(ctx, el, label, colour) && ok;
+    readReference(el, p);
+    NumberReader nr{ctx, label};
+    const XMLElement* size = el->FirstChildElement("size");
+    if (!size) {
+        ctx.error(el, label, "needs <size width=\"...\" depth=\"...\" height=\"...\"/>");
+        return std::nullopt;
+    }
+    core::Result<Entity> built = core::fail(core::badInput(""));
+    if (isTable) {
+        TableParams t;
+        auto w = nr.required(size, "width"), d = nr.required(size, "depth"),
+             h = nr.required(size, "height");
+        if (!w || !d || !h) return std::nullopt;
+        t.width = *w;
+        t.depth = *d;
+        t.height = *h;
+        t.topThickness = nr.getOr(size, "top_thickness", t.topThickness);
+        if (const XMLElement* legs = el->FirstChildElement("legs"))
+            t.legSize = nr.getOr(legs, "size", t.legSize);
+        if (!nr.ok) return std::nullopt;
+        built = makeTable(name, t, pose);
+    } else {
+        ShelfParams s;
+        auto w = nr.required(size, "width"), d = nr.required(size, "depth"),
+             h = nr.required(size, "height");
+        if (!w || !d || !h) return std::nullopt;
+        s.width = *w;
+        s.depth = *d;
+        s.height = *h;
+        if (const XMLElement* b = el->FirstChildElement("boards")) {
+            const double count = nr.getOr(b, "count", s.boards);
+            if (nr.ok && (count != std::floor(count) || count < 1 || count > 64)) {
+                ctx.error(b, label, "board count must be a whole number between 1 and 64");
+                return std::nullopt;
+            }
+            s.boards = static_cast<int>(count);
+            s.bottom = nr.getOr(b, "bottom", s.bottom);
+            s.spacing = nr.getOr(b, "spacing", s.spacing);
+            s.thickness = nr.getOr(b, "thickness", s.thickness);
+            if (const char* back = b->Attribute("back")) {
+                auto v = parseBool(back);
+                if (!v) {
+                    ctx.error(b, label, "back must be true or false");
+                    return std::nullopt;
+                }
+                s.back = *v;
+            }
+        }
+        if (!nr.ok) return std::nullopt;
+        built = makeShelf(name, s, pose);
+    }
+    if (!built) {
+        ctx.error(size, label, built.error().message);
+        return std::nullopt;
+    }
+    if (!ok) return std::nullopt;
+    p.entity = std::move(*built);
+    if (hasColour) p.entity.colour = colour;
+    return p;
+}
+
+void readRobot(const Ctx& ctx, const XMLElement* el, RobotStart& robot) {
+    NumberReader nr{ctx, "robot"};
+    const XMLElement* src = el->FirstChildElement("start") ? el->FirstChildElement("start") : el;
+    robot.x = nr.getOr(src, "x", robot.x);
+    robot.y = nr.getOr(src, "y", robot.y);
+    robot.yaw = nr.getOr(src, "yaw", robot.yaw);
+    if (const char* a = src->Attribute("arm")) robot.armPose = trim(a);
+}
+
+void readPlanner(const Ctx& ctx, const XMLElement* el, PlannerSettings& ps) {
+    NumberReader nr{ctx, "planner"};
+    if (const char* s = el->Attribute("seed")) {
+        const std::string_view t = trim(s);
+        std::uint64_t v = 0;
+        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc() || ptr != t.data() + t.size() || t.empty())
+            ctx.error(el, "planner",
+                      std::string("seed must be a non-negative integer, got '") + s + "'");
+        else
+            ps.seed = v;
+    }
+    auto flag = [&](const char* attr, bool& out) {
+        if (const char* v = el->Attribute(attr)) {
+            auto b = parseBool(v);
+            if (!b)
+                ctx.error(el, "planner", std::string(attr) + " must be true or false");
+            else
+                out = *b;
+        }
+    };
+    flag("optimal", ps.optimal);
+    flag("top_grasp", ps.topGraspAllowed);
+    flag("side_grasp", ps.sideGraspAllowed);
+    if (auto t = nr.get(el, "time_budget")) {
+        if (*t <= 0.0)
+            ctx.error(el, "planner", "time_budget must be positive");
+        else
+            ps.timeBudget = *t;
+    }
+    if (auto m = nr.get(el, "max_iterations")) {
+        if (*m < 1 || *m != std::floor(*m) || *m > 1e6)
+            ctx.error(el, "planner", "max_iterations must be a positive whole number");
+        else
+            ps.maxIterations = static_cast<int>(*m);
+    }
+    for (const tinyxml2::XMLAttribute* a = el->FirstAttribute(); a; a = a->Next()) {
+        static const std::set<std::string_view> known = {
+            "seed", "optimal", "top_grasp", "side_grasp", "time_budget", "max_iterations"};
+        if (!known.contains(a->Name()))
+            ctx.warning(el, "planner",
+                        std::string("unknown attribute '") + a->Name() + "' ignored");
+    }
+}
+
+// A goal atom: "(pred arg ...)" or "(not (pred ...))"; returns the symbols after predicates.
+bool checkAtom(std::string_view text, std::vector<std::string>& symbols, std::string& why) {
+    int depth = 0;
+    bool sawParen = false;
+    std::string token;
+    bool expectPredicate = false;
+    auto flush = [&]() {
+        if (token.empty()) return;
+        if (expectPredicate)
+            expectPredicate = false;
+        else
+            symbols.push_back(token);
+        token.clear();
+    };
+    for (char c : text) {
+        if (c == '(') {
+            flush();
+            ++depth;
+            sawParen = true;
+            expectPredicate = true;
+        } else if (c == ')') {
+            flush();
+            if (--depth < 0) {
+                why = "unbalanced ')'";
+                return false;
+            }
+        } else if (std::isspace(static_cast<unsigned char>(c))) {
+            flush();
+        } else {
+            if (depth == 0) {
+                why = "text outside the parentheses";
+                return false;
+            }
+            token += c;
+        }
+    }
+    if (depth != 0) {
+        why = "unbalanced '('";
+        return false;
+    }
+    if (!sawParen) {
+        why = "a goal is a PDDL atom such as (attached_to cube1 table-2)";
+        return false;
+    }
+    return true;
+}
+
+// Kahn's algorithm choosing the lowest index among ready nodes: parents before children,
+// otherwise the given order. Returns nodes that are part of (or hang below) a cycle in `stuck`.
+std::vector<std::size_t> orderParentsFirst(const std::vector<std::optional<std::size_t>>& parent,
+                                           std::vector<std::size_t>& stuck) {
+    const std::size_t n = parent.size();
+    std::vector<std::vector<std::size_t>> kids(n);
+    std::vector<int> waiting(n, 0);
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (parent[i]) {
+            kids[*parent[i]].push_back(i);
+            waiting[i] = 1;
+        } else {
+            ready.push(i);
+        }
+    }
+    std::vector<std::size_t> order;
+    order.reserve(n);
+    while (!ready.empty()) {
+        const std::size_t i = ready.top();
+        ready.pop();
+        order.push_back(i);
+        for (std::size_t k : kids[i])
+            if (--waiting[k] == 0) ready.push(k);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (waiting[i] > 0) stuck.push_back(i);
+    return order;
+}
+
+} // namespace
+
+LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fileName,
+                                     const LoadOptions& options) {
+    LoadReport report;
+    Ctx ctx{fileName, &report};
+    if (xml.size() > options.maxFileBytes) {
+        report.errors.push_back(core::badInput("world file is larger than the limit of " +
+                                                   std::to_string(options.maxFileBytes) + " bytes",
+                                               core::SourceLocation{fileName, 0, 0}));
+        return report;
+    }
+    tinyxml2::XMLDocument xdoc(/*processEntities=*/false, tinyxml2::COLLAPSE_WHITESPACE);
+    if (xdoc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+        report.errors.push_back(core::badInput(
+            std::string("malformed XML: ") + (xdoc.ErrorStr() ? xdoc.ErrorStr() : "parse error"),
+            core::SourceLocation{fileName, xdoc.ErrorLineNum(), 0}));
+        return report;
+    }
+    const XMLElement* root = xdoc.RootElement();
+    if (!root || std::strcmp(root->Name(), "world") != 0) {
+        ctx.error(root, "", "the root element must be <world version=\"1\">");
+        return report;
+    }
+    const char* version = root->Attribute("version");
+    if (!version || trim(version) != "1") {
+        ctx.error(root, "",
+                  std::string("unsupported world version '") + (version ? version : "") +
+                      "' (this build reads version 1)");
+        return report;
+    }
+
+    WorldDocument doc;
+    if (const char* n = root->Attribute("name")) doc.name = trim(n);
+    std::string baseDir = options.baseDir;
+    if (baseDir.empty() && fileName != "<string>") {
+        const auto parent = std::filesystem::path(fileName).parent_path();
+        baseDir = parent.empty() ? "." : parent.string();
+    }
+
+    MeshCache meshes;
+    std::vector<Pending> pending;
+    bool sawRobot = false, sawPlanner = false;
+    for (const XMLElement* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
+        const std::string_view tag = el->Name();
+        if (pending.size() >= options.maxEntities) {
+            ctx.error(el, "", "more than " + std::to_string(options.maxEntities) + " entities");
+            break;
+        }
+        std::optional<Pending> p;
+        if (tag == "object")
+            p = readObject(ctx, el, options, baseDir, meshes);
+        else if (tag == "table")
+            p = readFurniture(ctx, el, true);
+        else if (tag == "shelf" || tag == "bookcase")
+            p = readFurniture(ctx, el, false);
+        else if (tag == "robot") {
+            if (sawRobot) ctx.warning(el, "", "second <robot> element overrides the first");
+            sawRobot = true;
+            readRobot(ctx, el, doc.robot);
+        } else if (tag == "planner") {
+            if (sawPlanner) ctx.warning(el, "", "second <planner> element overrides the first");
+            sawPlanner = true;
+            readPlanner(ctx, el, doc.planner);
+        } else if (tag == "goal") {
+            const char* text = el->GetText();
+            const std::string atom = text ? std::string(trim(text)) : std::string();
+            std::vector<std::string> symbols;
+            std::string why;
+            if (atom.empty())
+                ctx.error(el, "", "empty <goal>");
+            else if (!checkAtom(atom, symbols, why))
+                ctx.error(el, "", "goal '" + atom + "': " + why);
+            else
+                doc.goals.push_back(atom); // names are checked once all entities are known
+        } else {
+            ctx.warning(el, "", "unknown element <" + std::string(tag) + "> ignored");
+        }
+        if (p) {
+            p->fileIndex = static_cast<int>(pending.size());
+            pending.push_back(std::move(*p));
+        }
+    }
+
+    // Names and references.
+    std::map<std::string, std::size_t> byName;
+    std::vector<bool> dropped(pending.size(), false);
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+        const std::string& n = pending[i].entity.name;
+        if (n == "world") {
+            ctx.error(pending[i].el, "'world'", "the name 'world' is reserved for the root frame");
+            dropped[i] = true;
+            continue;
+        }
+        auto [it, inserted] = byName.emplace(n, i);
+        if (!inserted) {
+            ctx.error(pending[i].el, "'" + n + "'",
+                      "duplicate name (first defined on line " +
+                          std::to_string(pending[it->second].el->GetLineNum()) + ")");
+            dropped[i] = true;
+        }
+    }
+    std::vector<std::optional<std::size_t>> parent(pending.size());
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+        if (dropped[i] || pending[i].ref.empty()) continue;
+        auto it = byName.find(pending[i].ref);
+        if (it == byName.end()) {
+            ctx.error(pending[i].el, "'" + pending[i].entity.name + "'",
+                      "unknown reference '" + pending[i].ref + "'");
+            dropped[i] = true;
+        } else if (it->second == i) {
+            ctx.error(pending[i].el, "'" + pending[i].entity.name + "'",
+                      "reference cycle: the entity references itself");
+            dropped[i] = true;
+        } else {
+            parent[i] = it->second;
+        }
+    }
+    std::vector<std::size_t> stuck;
+    const std::vector<std::size_t> order = orderParentsFirst(parent, stuck);
+    for (std::size_t i : stuck) {
+        if (dropped[i]) continue;
+        // Report each entity that is on a cycle, naming the cycle.
+        std::size_t j = i;
+        std::string path = pending[i].entity.name;
+        bool onCycle = false;
+        for (std::size_t steps = 0; steps <= pending.size() && parent[j]; ++steps) {
+            j = *parent[j];
+            path += " -> " + pending[j].entity.name;
+            if (j == i) {
+                onCycle = true;
+                break;
+            }
+        }
+        if (onCycle)
+            ctx.error(pending[i].el, "'" + pending[i].entity.name + "'",
+                      "reference cycle: " + path);
+        dropped[i] = true;
+    }
+
+    // Which entities are referenced: a plain object that is referenced offers its top face.
+    std::vector<bool> referenced(pending.size(), false);
+    for (std::size_t i = 0; i < pending.size(); ++i)
+        if (parent[i]) referenced[*parent[i]] = true;
+
+    std::vector<bool> added(pending.size(), false);
+    for (std::size_t i : order) {
+        if (dropped[i]) continue;
+        Pending& p = pending[i];
+        if (parent[i] && !added[*parent[i]]) continue; // the parent had an error
+        Entity& e = p.entity;
+        if (e.furniture == FurnitureType::None && e.surfaces.empty() &&
+            (e.kind == EntityKind::Furniture || referenced[i]))
+            if (auto top = topSurfaceOf(e)) e.surfaces.push_back(*top);
+        if (parent[i]) {
+            const Entity* pe = doc.scene.find(pending[*parent[i]].entity.name);
+            e.parent = pe->id;
+            if (p.hasSurfaceAttr && !p.surface.empty()) {
+                if (!pe->surface(p.surface)) {
+                    std::string list;
+                    for (const auto& s : pe->surfaces)
+                        list += (list.empty() ? "" : ", ") + s.name;
+                    ctx.error(p.el, "'" + e.name + "'",
+                              "'" + pe->name + "' has no support surface '" + p.surface + "'" +
+                                  (list.empty() ? "" : " (it has: " + list + ")"));
+                    continue;
+                }
+                e.parentSurface = p.surface;
+            } else if (!pe->surfaces.empty()) {
+                e.parentSurface = pe->surfaces.front().name;
+            }
+        }
+        auto id = doc.scene.add(std::move(e));
+        if (!id) {
+            ctx.error(p.el, "'" + p.entity.name + "'", id.error().message);
+            continue;
+        }
+        added[i] = true;
+    }
+
+    // Goal arguments should name entities (or the robot's symbols); unknown names warn only,
+    // since the domain may have its own constants.
+    for (const auto& g : doc.goals) {
+        std::vector<std::string> symbols;
+        std::string why;
+        (void)checkAtom(g, symbols, why);
+        for (const auto& s : symbols)
+            if (!doc.scene.find(s) && s != "robot" && !s.starts_with('?'))
+                ctx.warning(root, "", "goal '" + g + "' names '" + s + "', which is not an entity");
+    }
+
+    // Overlapping furniture (a warning: shelves against each other are legitimate when they
+    // only touch, so only real overlaps of shape bounds count).
+    std::vector<std::pair<EntityId, std::vector<geometry::Aabb>>> furniture;
+    doc.scene.forEach([&](const Entity& e) {
+        if (e.kind != EntityKind::Furniture || e.parent != kWorld) return;
+        std::vector<geometry::Aabb> boxes;
+        const geometry::Pose w = doc.scene.globalPose(e.id);
+        for (const auto& s : e.shapes)
+            boxes.push_back(geometry::shapeAabb(s.shape, w * s.entity_T_shape));
+        furniture.emplace_back(e.id, std::move(boxes));
+    });
+    for (std::size_t i = 0; i < furniture.size(); ++i)
+        for (std::size_t j = i + 1; j < furniture.size(); ++j) {
+            bool overlap = false;
+            for (const auto& a : furniture[i].second)
+                for (const auto& b : furniture[j].second)
+                    if (a.inflated(-1e-4).intersects(b.inflated(-1e-4))) overlap = true;
+            if (overlap) {
+                const Entity* a = doc.scene.find(furniture[i].first);
+                const Entity* b = doc.scene.find(furniture[j].first);
+                const auto ia = byName.find(a->name);
+                ctx.warning(ia != byName.end() ? pending[ia->second].el : root, "'" + a->name + "'",
+                            "overlaps furniture '" + b->name + "'");
+            }
+        }
+
+    if (report.errors.empty()) {
+        doc.warnings = report.warnings;
+        report.document = std::move(doc);
+    }
+    return report;
+}
+
+LoadReport loadWorldReport(const std::string& path, const LoadOptions& options) {
+    auto text = core::readTextFile(path, options.maxFileBytes);
+    if (!text) {
+        LoadReport report;
+        core::Error e = text.error();
+        e.location = core::SourceLocation{path, 0, 0};
+        report.errors.push_back(std::move(e));
+        return report;
+    }
+    return loadWorldReportFromString(*text, path, options);
+}
+
+namespace {
+core::Result<WorldDocument> firstError(LoadReport&& report) {
+    if (report.document) return std::move(*report.document);
+    core::Error e =
+        report.errors.empty() ? core::internalError("world failed to load") : report.errors.front();
+    if (report.errors.size() > 1)
+        e.message += " (and " + std::to_string(report.errors.size() - 1) + " more error" +
+                     (report.errors.size() > 2 ? "s" : "") + ")";
+    return core::fail(std::move(e));
+}
+} // namespace
+
+core::Result<WorldDocument> loadWorld(const std::string& path, const LoadOptions& options) {
+    return firstError(loadWorldReport(path, options));
+}
+
+core::Result<WorldDocument> loadWorldFromString(std::string_view xml, const std::string& fileName,
+                                                const LoadOptions& options) {
+    return firstError(loadWorldReportFromString(xml, fileName, options));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+namespace {
+
+std::string num(double v) {
+    if (v == 0.0) return "0"; // no "-0"
+    char buf[64];
+    const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    if (ec != std::errc()) return "0";
+    return std::string(buf, ptr);
+}
+
+void setNum(XMLElement* el, const char* attr, double v) {
+    el->SetAttribute(attr, num(v).c_str());
+}
+
+XMLElement* child(XMLElement* parent, const char* name) {
+    XMLElement* el = parent->GetDocument()->NewElement(name);
+    parent->InsertEndChild(el);
+    return el;
+}
+
+void writePose(XMLElement* el, const geometry::Pose& pose) {
+    XMLElement* p = child(el, "position");
+    setNum(p, "x", pose.position.x());
+    setNum(p, "y", pose.position.y());
+    setNum(p, "z", pose.position.z());
+    XMLElement* o = child(el, "orientation");
+    setNum(o, "x", pose.orientation.x());
+    setNum(o, "y", pose.orientation.y());
+    setNum(o, "z", pose.orientation.z());
+    setNum(o, "w", pose.orientation.w());
+}
+
+void writeColour(XMLElement* el, const Colour& c) {
+    XMLElement* e = child(el, "color");
+    setNum(e, "r", c.r);
+    setNum(e, "g", c.g);
+    setNum(e, "b", c.b);
+    if (c.a != 1.0) setNum(e, "a", c.a);
+}
+
+// The pose as the reader expects it: in the frame of the parent's surface that the written
+// reference selects (its first surface when the element names none).
+geometry::Pose writtenPose(const Scene& scene, const Entity& e) {
+    if (e.parent == kWorld) return e.local;
+    const Entity* p = scene.find(e.parent);
+    if (!p) return scene.globalPose(e.id);
+    if (e.parentSurface.empty() && !p->surfaces.empty())
+        return p->surfaces.front().entity_T_surface.inverse() * e.local;
+    return e.local;
+}
+
+void writeReference(XMLElement* el, const Scene& scene, const Entity& e) {
+    if (e.parent == kWorld) return;
+    const Entity* p = scene.find(e.parent);
+    if (!p) return;
+    XMLElement* r = child(el, "reference");
+    r->SetAttribute("ref", p->name.c_str());
+    if (!e.parentSurface.empty() &&
+        (p->surfaces.empty() || p->surfaces.front().name != e.parentSurface))
+        r->SetAttribute("surface", e.parentSurface.c_str());
+}
+
+// Scene order with parents before children (same rule as the reader, so a reload keeps it).
+std::vector<EntityId> canonicalOrder(const Scene& scene) {
+    const std::vector<EntityId> ids = scene.ids();
+    std::map<std::uint32_t, std::size_t> index;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        index[toIndex(ids[i])] = i;
+    std::vector<std::optional<std::size_t>> parent(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const Entity* e = scene.find(ids[i]);
+        if (e->parent != kWorld) parent[i] = index.at(toIndex(e->parent));
+    }
+    std::vector<std::size_t> stuck;
+    std::vector<EntityId> out;
+    for (std::size_t i : orderParentsFirst(parent, stuck))
+        out.push_back(ids[i]);
+    return out;
+}
+
+} // namespace
+
+std::string saveWorldToString(const WorldDocument& doc) {
+    tinyxml2::XMLDocument x(false);
+    x.InsertEndChild(x.NewDeclaration("xml version=\"1.0\" encoding=\"UTF-8\""));
+    XMLElement* root = x.NewElement("world");
+    x.InsertEndChild(root);
+    root->SetAttribute("version", "1");
+    if (!doc.name.empty()) root->SetAttribute("name", doc.name.c_str());
+
+    XMLElement* robot = child(root, "robot");
+    setNum(robot, "x", doc.robot.x);
+    setNum(robot, "y", doc.robot.y);
+    setNum(robot, "yaw", doc.robot.yaw);
+    if (!doc.robot.armPose.empty()) robot->SetAttribute("arm", doc.robot.armPose.c_str());
+
+    XMLElement* planner = child(root, "planner");
+    planner->SetAttribute("seed", std::to_string(doc.planner.seed).c_str());
+    planner->SetAttribute("optimal", doc.planner.optimal ? "true" : "false");
+    setNum(planner, "time_budget", doc.planner.timeBudget);
+    planner->SetAttribute("top_grasp", doc.planner.topGraspAllowed ? "true" : "false");
+    planner->SetAttribute("side_grasp", doc.planner.sideGraspAllowed ? "true" : "false");
+    planner->SetAttribute("max_iterations", doc.planner.maxIterations);
+
+    const Scene& scene = doc.scene;
+    for (EntityId id : canonicalOrder(scene)) {
+        const Entity& e = *scene.find(id);
+        if (e.furniture == FurnitureType::Table || e.furniture == FurnitureType::Shelf) {
+            const bool table = e.furniture == FurnitureType::Table;
+            XMLElement* el = child(root, table ? "table" : "shelf");
+            el->SetAttribute("name", e.name.c_str());
+            XMLElement* size = child(el, "size");
+            if (table) {
+                setNum(size, "width", e.table.width);
+                setNum(size, "depth", e.table.depth);
+                setNum(size, "height", e.table.height);
+                setNum(size, "top_thickness", e.table.topThickness);
+                setNum(child(el, "legs"), "size", e.table.legSize);
+            } else {
+                setNum(size, "width", e.shelf.width);
+                setNum(size, "depth", e.shelf.depth);
+                setNum(size, "height", e.shelf.height);
+                XMLElement* b = child(el, "boards");
+                b->SetAttribute("count", e.shelf.boards);
+                setNum(b, "bottom", e.shelf.bottom);
+                setNum(b, "spacing", e.shelf.spacing);
+                setNum(b, "thickness", e.shelf.thickness);
+                b->SetAttribute("back", e.shelf.back ? "true" : "false");
+            }
+            writePose(el, writtenPose(scene, e));
+            writeReference(el, scene, e);
+            writeColour(el, e.colour);
+            continue;
+        }
+        if (e.shapes.size() != 1) continue; // frames and multi-shape entities are runtime-only
+        XMLElement* el = child(root, "object");
+        child(el, "name")->SetAttribute("name", e.name.c_str());
+        writeColour(el, e.colour);
+        const geometry::Shape& shape = e.shapes.front().shape;
+        XMLElement* size = nullptr;
+        if (!std::holds_alternative<geometry::Mesh>(shape)) size = child(el, "size");
+        std::visit(
+            [&](const auto& s) {
+                using T = std::decay_t<decltype(s)>;
+                if constexpr (std::is_same_v<T, geometry::Box>) {
+                    setNum(size, "x", s.size.x());
+                    setNum(size, "y", s.size.y());
+                    setNum(size, "z", s.size.z());
+                } else if constexpr (std::is_same_v<T, geometry::Cylinder>) {
+                    setNum(size, "radius", s.radius);
+                    setNum(size, "height", s.height);
+                } else if constexpr (std::is_same_v<T, geometry::Sphere>) {
+                    setNum(size, "radius", s.radius);
+                } else if constexpr (std::is_same_v<T, geometry::Capsule>) {
+                    setNum(size, "radius", s.radius);
+                    setNum(size, "length", s.length);
+                }
+            },
+            shape);
+        // The shape's offset inside a single-shape object is folded into the pose.
+        writePose(el, writtenPose(scene, e) * e.shapes.front().entity_T_shape);
+        writeReference(el, scene, e);
+        child(el, "shape")->SetAttribute("shape", geometry::toString(geometry::shapeType(shape)));
+        if (const auto* m = std::get_if<geometry::Mesh>(&shape)) {
+            XMLElement* me = child(el, "mesh");
+            me->SetAttribute("file", m->source.c_str());
+            setNum(me, "scale", m->scale);
+        }
+        child(el, "graspable")->SetAttribute("graspable", e.graspable ? "true" : "false");
+        const EntityKind defaultKind =
+            (e.graspable || e.parent != kWorld) ? EntityKind::Item : EntityKind::Furniture;
+        if (e.kind != defaultKind && e.kind != EntityKind::Frame)
+            child(el, "kind")->SetAttribute("kind", toString(e.kind));
+    }
+    for (const auto& g : doc.goals) {
+        XMLElement* el = child(root, "goal");
+        el->SetText(g.c_str());
+    }
+    tinyxml2::XMLPrinter printer;
+    x.Print(&printer);
+    return std::string(printer.CStr());
+}
+
+core::Status saveWorld(const WorldDocument& doc, const std::string& path) {
+    return core::writeFileAtomic(path, saveWorldToString(doc));
+}
+
+std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance) {
+    std::vector<FloatingItem> out;
+    RestingTolerance tol;
+    tol.height = tolerance;
+    scene.forEach([&](const Entity& e) {
+        if (e.kind != EntityKind::Item || e.shapes.empty()) return;
+        const geometry::Aabb box = scene.worldAabb(e.id);
+        if (box.min.z() <= tolerance) return; // on the floor
+        if (surfaceUnder(scene, e.id, tol)) return;
+        // Gap down to the highest surface below the item's centre (or the floor).
+        double best = box.min.z();
+        const Eigen::Vector3d c = box.centre();
+        for (const auto& ref : allSurfaces(scene)) {
+            if (scene.isAncestor(e.id, ref.owner)) continue;
+            const auto pose = scene.surfacePose(ref.owner, ref.surface);
+            const SupportSurface* s = scene.find(ref.owner)->surface(ref.surface);
+            const Eigen::Vector3d local = pose->inverse() * c;
+            if (std::abs(local.x()) > 0.5 * s->sizeX || std::abs(local.y()) > 0.5 * s->sizeY)
+                continue;
+            const double gap = box.min.z() - pose->position.z();
+            if (gap > -tolerance && gap < best) best = gap;
+        }
+        out.push_back({e.id, e.name, best});
+    });
+    return out;
+}
+
+} // namespace ts::world
