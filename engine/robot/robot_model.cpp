@@ -17,12 +17,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Edit distance for "did you mean" suggestions.
 std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        prev[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
         cur[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j)
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
-                               prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            cur[j] = std::min(
+                {prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
         std::swap(prev, cur);
     }
     return prev[b.size()];
@@ -30,7 +31,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 std::string suggestions(std::string_view name, const std::vector<std::string>& names) {
     std::vector<std::pair<std::size_t, std::string>> scored;
-    for (const auto& n : names) scored.emplace_back(editDistance(name, n), n);
+    for (const auto& n : names)
+        scored.emplace_back(editDistance(name, n), n);
     std::sort(scored.begin(), scored.end());
     std::string out;
     for (std::size_t i = 0; i < scored.size() && i < 3; ++i) {
@@ -39,17 +41,19 @@ std::string suggestions(std::string_view name, const std::vector<std::string>& n
     return out;
 }
 
-}  // namespace
+} // namespace
 
 Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urdf,
                                                             const ModelOptions& options) {
     std::shared_ptr<RobotModel> m(new RobotModel());
     m->name_ = urdf.name;
-    if (urdf.links.empty()) return core::fail(core::badInput("robot '" + urdf.name + "' has no links"));
+    if (urdf.links.empty())
+        return core::fail(core::badInput("robot '" + urdf.name + "' has no links"));
 
     std::map<std::string, int> urdfLink;
-    for (std::size_t i = 0; i < urdf.links.size(); ++i) urdfLink[urdf.links[i].name] = int(i);
-    std::map<std::string, std::vector<int>> childJoints;  // parent link -> urdf joints
+    for (std::size_t i = 0; i < urdf.links.size(); ++i)
+        urdfLink[urdf.links[i].name] = int(i);
+    std::map<std::string, std::vector<int>> childJoints; // parent link -> urdf joints
     std::set<std::string> isChild;
     for (std::size_t j = 0; j < urdf.joints.size(); ++j) {
         const auto& uj = urdf.joints[j];
@@ -62,7 +66,8 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
     for (const auto& l : urdf.links)
         if (!isChild.contains(l.name)) roots.push_back(l.name);
     if (roots.size() != 1)
-        return core::fail(core::badInput("robot '" + urdf.name + "' needs exactly one root link, has " +
+        return core::fail(core::badInput("robot '" + urdf.name +
+                                         "' needs exactly one root link, has " +
                                          std::to_string(roots.size())));
 
     // Movable URDF joints in document order give the configuration layout.
@@ -147,13 +152,14 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
                 j.lower = u.lower;
                 j.upper = u.upper;
             }
-            const int child = addLink(u.child, linkIndex, j,
-                                      &urdf.links[std::size_t(urdfLink[u.child])]);
+            const int child =
+                addLink(u.child, linkIndex, j, &urdf.links[std::size_t(urdfLink[u.child])]);
             stack.emplace_back(u.child, child);
         }
     }
     if (m->links_.size() != urdf.links.size() + (options.planarBase ? 3 : 0))
-        return core::fail(core::badInput("robot '" + urdf.name + "' has links that are not connected to the root"));
+        return core::fail(core::badInput("robot '" + urdf.name +
+                                         "' has links that are not connected to the root"));
 
     const std::size_t n = m->links_.size();
     m->lower_.resize(nq);
@@ -187,10 +193,14 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
             s.parent_p_joint = j.parent_T_joint.translation();
             s.axis = j.axis;
             s.q = j.qIndex;
-            if (j.type == JointType::Fixed) s.motion = 0;
-            else if (j.type == JointType::Prismatic) s.motion = 3;
-            else if ((j.axis - Eigen::Vector3d::UnitZ()).norm() < 1e-12) s.motion = 1;
-            else s.motion = 2;
+            if (j.type == JointType::Fixed)
+                s.motion = 0;
+            else if (j.type == JointType::Prismatic)
+                s.motion = 3;
+            else if ((j.axis - Eigen::Vector3d::UnitZ()).norm() < 1e-12)
+                s.motion = 1;
+            else
+                s.motion = 2;
         } else {
             m->steps_[i].parent_R_joint.setIdentity();
             m->steps_[i].parent_p_joint.setZero();
@@ -208,11 +218,14 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
         NamedConfiguration c{pose.name, m->neutral(), pose.description};
         for (const auto& [jointName, value] : pose.values) {
             auto qi = m->qIndex(jointName);
-            if (!qi) return core::fail(std::move(qi.error().within("in named pose '" + pose.name + "'")));
+            if (!qi)
+                return core::fail(
+                    std::move(qi.error().within("in named pose '" + pose.name + "'")));
             c.q[*qi] = value;
         }
         if (!m->withinLimits(c.q, 1e-9))
-            return core::fail(core::badInput("named pose '" + pose.name + "' is outside the joint limits"));
+            return core::fail(
+                core::badInput("named pose '" + pose.name + "' is outside the joint limits"));
         m->named_.push_back(std::move(c));
     }
     return std::shared_ptr<const RobotModel>(std::move(m));
@@ -227,7 +240,8 @@ std::optional<FrameId> RobotModel::findFrame(std::string_view name) const {
 Result<FrameId> RobotModel::frame(std::string_view name) const {
     if (auto f = findFrame(name)) return *f;
     std::vector<std::string> names;
-    for (const auto& l : links_) names.push_back(l.name);
+    for (const auto& l : links_)
+        names.push_back(l.name);
     return core::fail(core::notFound("robot '" + name_ + "' has no frame '" + std::string(name) +
                                      "' (closest: " + suggestions(name, names) + ")"));
 }
@@ -236,13 +250,13 @@ Result<int> RobotModel::qIndex(std::string_view jointName) const {
     std::vector<std::string> names;
     for (const auto& j : joints_) {
         if (j.name == jointName) {
-            if (j.qIndex < 0)
-                return core::fail(core::badInput("joint '" + j.name + "' is fixed"));
+            if (j.qIndex < 0) return core::fail(core::badInput("joint '" + j.name + "' is fixed"));
             return j.qIndex;
         }
         if (j.qIndex >= 0) names.push_back(j.name);
     }
-    return core::fail(core::notFound("robot '" + name_ + "' has no joint '" + std::string(jointName) +
+    return core::fail(core::notFound("robot '" + name_ + "' has no joint '" +
+                                     std::string(jointName) +
                                      "' (closest: " + suggestions(jointName, names) + ")"));
 }
 
@@ -262,7 +276,8 @@ bool RobotModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const 
 
 Eigen::VectorXd RobotModel::clamped(const Eigen::VectorXd& q) const {
     Eigen::VectorXd out = q;
-    for (int i = 0; i < nq_; ++i) out[i] = std::clamp(out[i], lower_[i], upper_[i]);
+    for (int i = 0; i < nq_; ++i)
+        out[i] = std::clamp(out[i], lower_[i], upper_[i]);
     return out;
 }
 
@@ -272,9 +287,9 @@ Result<Eigen::VectorXd> RobotModel::namedConfiguration(std::string_view name) co
         if (c.name == name) return c.q;
         names.push_back(c.name);
     }
-    return core::fail(core::notFound("robot '" + name_ + "' has no named configuration '" +
-                                     std::string(name) + "'" +
-                                     (names.empty() ? "" : " (closest: " + suggestions(name, names) + ")")));
+    return core::fail(core::notFound(
+        "robot '" + name_ + "' has no named configuration '" + std::string(name) + "'" +
+        (names.empty() ? "" : " (closest: " + suggestions(name, names) + ")")));
 }
 
 bool RobotModel::moves(int qIndex, FrameId f) const {
@@ -288,31 +303,31 @@ KinematicsData::KinematicsData(const RobotModel& model)
 
 namespace {
 
-inline void step(const RobotModel::Step& s, const double* q, const Eigen::Isometry3d& world_T_parent,
-                 Eigen::Isometry3d& out) {
+inline void step(const RobotModel::Step& s, const double* q,
+                 const Eigen::Isometry3d& world_T_parent, Eigen::Isometry3d& out) {
     const Eigen::Matrix3d& Rp = world_T_parent.linear();
     // world_T_joint = world_T_parent * parent_T_joint
     Eigen::Matrix3d R = Rp * s.parent_R_joint;
     Eigen::Vector3d p = world_T_parent.translation() + Rp * s.parent_p_joint;
     switch (s.motion) {
-        case 0: break;
-        case 1: {
-            // Rotation about the local z axis: mix the first two columns.
-            const double c = std::cos(q[s.q]), sn = std::sin(q[s.q]);
-            const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
-            R.col(0) = c * c0 + sn * c1;
-            R.col(1) = c * c1 - sn * c0;
-            break;
-        }
-        case 2: R = R * Eigen::AngleAxisd(q[s.q], s.axis).toRotationMatrix(); break;
-        case 3: p += R * (s.axis * q[s.q]); break;
-        default: break;
+    case 0: break;
+    case 1: {
+        // Rotation about the local z axis: mix the first two columns.
+        const double c = std::cos(q[s.q]), sn = std::sin(q[s.q]);
+        const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
+        R.col(0) = c * c0 + sn * c1;
+        R.col(1) = c * c1 - sn * c0;
+        break;
+    }
+    case 2: R = R * Eigen::AngleAxisd(q[s.q], s.axis).toRotationMatrix(); break;
+    case 3: p += R * (s.axis * q[s.q]); break;
+    default: break;
     }
     out.linear() = R;
     out.translation() = p;
 }
 
-}  // namespace
+} // namespace
 
 void forwardKinematics(const RobotModel& model, KinematicsData& data,
                        const Eigen::Ref<const Eigen::VectorXd>& q) {
@@ -344,8 +359,10 @@ void pointJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
         const Joint& j = model.joint(ji);
         const Eigen::Isometry3d& T = data.world_T_frame[std::size_t(j.childLink)];
         const Eigen::Vector3d axis = T.linear() * j.axis;
-        if (j.type == JointType::Prismatic) J.col(j.qIndex).head<3>() = axis;
-        else J.col(j.qIndex).head<3>() = axis.cross(world_p - T.translation());
+        if (j.type == JointType::Prismatic)
+            J.col(j.qIndex).head<3>() = axis;
+        else
+            J.col(j.qIndex).head<3>() = axis.cross(world_p - T.translation());
     }
 }
 
@@ -366,4 +383,4 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
     }
 }
 
-}  // namespace ts::robot
+} // namespace ts::robot

@@ -36,19 +36,19 @@ struct Joint {
     JointType type = JointType::Fixed;
     int parentLink = -1;
     int childLink = -1;
-    int qIndex = -1;  ///< -1 for fixed joints
+    int qIndex = -1; ///< -1 for fixed joints
     Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();
-    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the child link frame
-    double lower = 0;     ///< -inf when unbounded (continuous, base x/y/yaw)
-    double upper = 0;     ///< +inf when unbounded
-    double velocity = 0;  ///< 0 when the URDF gives none
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(); ///< unit, in the child link frame
+    double lower = 0;    ///< -inf when unbounded (continuous, base x/y/yaw)
+    double upper = 0;    ///< +inf when unbounded
+    double velocity = 0; ///< 0 when the URDF gives none
     bool isVirtual = false;
 };
 
 struct Link {
     std::string name;
-    int parent = -1;  ///< parent link index, -1 for the root
-    int joint = -1;   ///< joint from the parent, -1 for the root
+    int parent = -1; ///< parent link index, -1 for the root
+    int joint = -1;  ///< joint from the parent, -1 for the root
     std::vector<GeometryElement> visuals;
     std::vector<GeometryElement> collisions;
 };
@@ -67,15 +67,15 @@ struct NamedPose {
 };
 
 struct ModelOptions {
-    bool planarBase = false;  ///< prepend base_x/base_y/base_yaw virtual joints
-    std::string graspFrame;   ///< optional tool frame name (must exist)
+    bool planarBase = false; ///< prepend base_x/base_y/base_yaw virtual joints
+    std::string graspFrame;  ///< optional tool frame name (must exist)
     std::vector<NamedPose> namedPoses;
 };
 
 class RobotModel {
 public:
-    [[nodiscard]] static core::Result<std::shared_ptr<const RobotModel>> build(
-        const UrdfRobot& urdf, const ModelOptions& options = {});
+    [[nodiscard]] static core::Result<std::shared_ptr<const RobotModel>>
+    build(const UrdfRobot& urdf, const ModelOptions& options = {});
 
     [[nodiscard]] const std::string& name() const { return name_; }
     [[nodiscard]] int nq() const { return nq_; }
@@ -112,9 +112,7 @@ public:
     [[nodiscard]] core::Result<Eigen::VectorXd> namedConfiguration(std::string_view name) const;
 
     /// Link indices from the root to `f` inclusive (topological order).
-    [[nodiscard]] std::span<const int> chain(FrameId f) const {
-        return chains_[std::size_t(f)];
-    }
+    [[nodiscard]] std::span<const int> chain(FrameId f) const { return chains_[std::size_t(f)]; }
     /// Movable joints (joint indices) between the root and `f`, root first.
     [[nodiscard]] std::span<const int> supportingJoints(FrameId f) const {
         return supports_[std::size_t(f)];
@@ -129,7 +127,7 @@ public:
         Eigen::Vector3d axis;
         int parent = -1;
         int q = -1;
-        int motion = 0;  // 0 fixed, 1 revolute z, 2 revolute other, 3 prismatic
+        int motion = 0; // 0 fixed, 1 revolute z, 2 revolute other, 3 prismatic
     };
     [[nodiscard]] const std::vector<Step>& steps() const { return steps_; }
 
@@ -140,12 +138,12 @@ private:
 
     std::string name_;
     int nq_ = 0;
-    std::vector<Link> links_;    // topological order, root first
-    std::vector<Joint> joints_;  // joints_[i] has childLink == i + 1 for i < linkCount-1
-    std::vector<int> qJoint_;    // qIndex -> joint index
+    std::vector<Link> links_;   // topological order, root first
+    std::vector<Joint> joints_; // joints_[i] has childLink == i + 1 for i < linkCount-1
+    std::vector<int> qJoint_;   // qIndex -> joint index
     std::vector<std::vector<int>> chains_;
     std::vector<std::vector<int>> supports_;
-    std::vector<std::vector<char>> movedBy_;  // [link][qIndex]
+    std::vector<std::vector<char>> movedBy_; // [link][qIndex]
     std::map<std::string, int, std::less<>> frameByName_;
     FrameId graspFrame_ = -1;
     Eigen::VectorXd lower_, upper_, velocity_;
@@ -180,4 +178,4 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
 void pointJacobian(const RobotModel& model, const KinematicsData& data, FrameId frame,
                    const Eigen::Vector3d& world_p, Eigen::Ref<Eigen::MatrixXd> J);
 
-}  // namespace ts::robot
+} // namespace ts::robot

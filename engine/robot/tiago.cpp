@@ -12,13 +12,14 @@ NamedPose armPose(std::string name, const std::array<double, 8>& torsoArm, std::
     NamedPose p;
     p.name = std::move(name);
     p.description = std::move(description);
-    for (std::size_t i = 0; i < torsoArm.size(); ++i) p.values[kArmTorsoJoints[i]] = torsoArm[i];
+    for (std::size_t i = 0; i < torsoArm.size(); ++i)
+        p.values[kArmTorsoJoints[i]] = torsoArm[i];
     p.values["gripper_right_finger_joint"] = fingers;
     p.values["gripper_left_finger_joint"] = fingers;
     return p;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<NamedPose> namedPoses() {
     // torso, arm_1 .. arm_7 (tiago.md section 4, play_motion final waypoints).
@@ -98,4 +99,4 @@ core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath, const core::L
     return model;
 }
 
-}  // namespace ts::robot::tiago
+} // namespace ts::robot::tiago

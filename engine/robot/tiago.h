@@ -24,7 +24,7 @@ inline constexpr int kBaseX = 0;
 inline constexpr int kBaseY = 1;
 inline constexpr int kBaseYaw = 2;
 inline constexpr int kTorso = 3;
-inline constexpr int kArm1 = 4;  ///< arm_k_joint is kArm1 + k - 1
+inline constexpr int kArm1 = 4; ///< arm_k_joint is kArm1 + k - 1
 inline constexpr int kArm7 = 10;
 inline constexpr int kFingerRight = 11;
 inline constexpr int kFingerLeft = 12;
@@ -43,12 +43,12 @@ inline constexpr std::array<const char*, 8> kArmTorsoJoints{
 inline constexpr std::string_view kGraspFrame = "gripper_grasping_frame";
 inline constexpr std::string_view kBaseFrame = "base_footprint";
 inline constexpr std::string_view kToolFrame = "arm_tool_link";
-inline constexpr double kFingerOpen = 0.044;  ///< play_motion "open", per finger
+inline constexpr double kFingerOpen = 0.044; ///< play_motion "open", per finger
 
 /// The "arm up" configurations for carrying an object while the base moves (thesis 6.1.1:
 /// a fixed carrying configuration, with alternatives when it is not reachable).
 inline constexpr std::array<std::string_view, 3> kCarryConfigurations{"carry_high", "carry_tuck",
-                                                                     "carry_side"};
+                                                                      "carry_side"};
 
 /// Named poses (play_motion, tiago.md section 4) plus the carrying set.
 [[nodiscard]] std::vector<NamedPose> namedPoses();
@@ -66,4 +66,4 @@ inline void setBase(Eigen::VectorXd& q, double x, double y, double yaw) {
     q[kBaseYaw] = yaw;
 }
 
-}  // namespace ts::robot::tiago
+} // namespace ts::robot::tiago

@@ -21,10 +21,10 @@ using tinyxml2::XMLElement;
 
 const char* toString(JointType type) {
     switch (type) {
-        case JointType::Fixed: return "fixed";
-        case JointType::Revolute: return "revolute";
-        case JointType::Continuous: return "continuous";
-        case JointType::Prismatic: return "prismatic";
+    case JointType::Fixed: return "fixed";
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
     }
     return "unknown";
 }
@@ -45,16 +45,17 @@ constexpr std::size_t kMaxUrdfBytes = 16u << 20;
 
 class Parser {
 public:
-    Parser(std::string fileName, const core::LogSink& log) : file_(std::move(fileName)), log_(log) {}
+    Parser(std::string fileName, const core::LogSink& log)
+        : file_(std::move(fileName)), log_(log) {}
 
     Result<UrdfRobot> run(std::string_view text) {
         tinyxml2::XMLDocument doc;
         const auto rc = doc.Parse(text.data(), text.size());
         if (rc != tinyxml2::XML_SUCCESS) {
             const char* what = doc.ErrorStr();
-            return core::fail(core::badInput(
-                std::string("malformed XML: ") + (what ? what : "parse error"),
-                {file_, doc.ErrorLineNum(), 0}));
+            return core::fail(
+                core::badInput(std::string("malformed XML: ") + (what ? what : "parse error"),
+                               {file_, doc.ErrorLineNum(), 0}));
         }
         const XMLElement* root = doc.RootElement();
         if (!root || std::string_view(root->Name()) != "robot")
@@ -67,19 +68,23 @@ public:
         collectMaterials(root);
         for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
             const std::string_view tag = e->Name();
-            if (tag == "link") parseLink(e);
-            else if (tag == "joint") parseJoint(e);
-            else if (tag == "material") continue;
+            if (tag == "link")
+                parseLink(e);
+            else if (tag == "joint")
+                parseJoint(e);
+            else if (tag == "material")
+                continue;
             else if (tag == "transmission" || tag == "gazebo" || tag == "ros2_control")
-                continue;  // simulation and control metadata: irrelevant to kinematics
-            else warn(e, "ignoring unsupported element <" + std::string(tag) + ">");
+                continue; // simulation and control metadata: irrelevant to kinematics
+            else
+                warn(e, "ignoring unsupported element <" + std::string(tag) + ">");
         }
         checkTree(root);
         if (!errors_.empty()) {
             Error first = errors_.front();
             if (errors_.size() > 1)
-                first.message += " (and " + std::to_string(errors_.size() - 1) +
-                                 " more problem" + (errors_.size() > 2 ? "s" : "") + ")";
+                first.message += " (and " + std::to_string(errors_.size() - 1) + " more problem" +
+                                 (errors_.size() > 2 ? "s" : "") + ")";
             return core::fail(std::move(first));
         }
         return std::move(robot_);
@@ -104,13 +109,15 @@ private:
     bool numbers(const XMLElement* e, const char* name, double* out, int n, bool required) {
         const char* v = e->Attribute(name);
         if (!v) {
-            if (required) error(e, "<" + std::string(e->Name()) + "> needs attribute '" + name + "'");
+            if (required)
+                error(e, "<" + std::string(e->Name()) + "> needs attribute '" + name + "'");
             return false;
         }
         const char* p = v;
         const char* end = v + std::strlen(v);
         for (int i = 0; i < n; ++i) {
-            while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+            while (p < end && std::isspace(static_cast<unsigned char>(*p)))
+                ++p;
             if (p < end && *p == '+') ++p;
             double x = 0;
             auto [next, ec] = std::from_chars(p, end, x);
@@ -123,10 +130,11 @@ private:
             out[i] = x;
             p = next;
         }
-        while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+        while (p < end && std::isspace(static_cast<unsigned char>(*p)))
+            ++p;
         if (p != end) {
-            error(e, "attribute '" + std::string(name) + "' of <" + e->Name() + "> has extra text: \"" +
-                         v + "\"");
+            error(e, "attribute '" + std::string(name) + "' of <" + e->Name() +
+                         "> has extra text: \"" + v + "\"");
             return false;
         }
         return true;
@@ -256,7 +264,8 @@ private:
                 g.geometry = std::move(*geom);
                 if (visual) {
                     if (const XMLElement* m = c->FirstChildElement("material")) {
-                        if (auto rgba = color(m)) g.rgba = rgba;
+                        if (auto rgba = color(m))
+                            g.rgba = rgba;
                         else if (auto it = materials_.find(attr(m, "name")); it != materials_.end())
                             g.rgba = it->second;
                     }
@@ -278,13 +287,17 @@ private:
         j.line = e->GetLineNum();
         if (j.name.empty()) error(e, "<joint> needs a name attribute");
         const std::string type = attr(e, "type");
-        if (type == "fixed") j.type = JointType::Fixed;
-        else if (type == "revolute") j.type = JointType::Revolute;
-        else if (type == "continuous") j.type = JointType::Continuous;
-        else if (type == "prismatic") j.type = JointType::Prismatic;
+        if (type == "fixed")
+            j.type = JointType::Fixed;
+        else if (type == "revolute")
+            j.type = JointType::Revolute;
+        else if (type == "continuous")
+            j.type = JointType::Continuous;
+        else if (type == "prismatic")
+            j.type = JointType::Prismatic;
         else if (type == "planar" || type == "floating") {
-            warn(e, "joint '" + j.name + "': type '" + type +
-                        "' is not supported, treated as fixed");
+            warn(e,
+                 "joint '" + j.name + "': type '" + type + "' is not supported, treated as fixed");
             j.type = JointType::Fixed;
         } else {
             error(e, "joint '" + j.name + "' has unknown type '" + type +
@@ -292,16 +305,22 @@ private:
         }
         const XMLElement* p = e->FirstChildElement("parent");
         const XMLElement* c = e->FirstChildElement("child");
-        if (!p || attr(p, "link").empty()) error(e, "joint '" + j.name + "' needs <parent link=...>");
-        else j.parent = attr(p, "link");
-        if (!c || attr(c, "link").empty()) error(e, "joint '" + j.name + "' needs <child link=...>");
-        else j.child = attr(c, "link");
+        if (!p || attr(p, "link").empty())
+            error(e, "joint '" + j.name + "' needs <parent link=...>");
+        else
+            j.parent = attr(p, "link");
+        if (!c || attr(c, "link").empty())
+            error(e, "joint '" + j.name + "' needs <child link=...>");
+        else
+            j.child = attr(c, "link");
         j.parent_T_joint = origin(e);
         if (const XMLElement* a = e->FirstChildElement("axis")) {
             Eigen::Vector3d axis;
             if (numbers(a, "xyz", axis.data(), 3, true)) {
-                if (axis.norm() < 1e-12) error(a, "joint '" + j.name + "' has a zero axis");
-                else j.axis = axis.normalized();
+                if (axis.norm() < 1e-12)
+                    error(a, "joint '" + j.name + "' has a zero axis");
+                else
+                    j.axis = axis.normalized();
             }
         }
         const XMLElement* lim = e->FirstChildElement("limit");
@@ -313,7 +332,8 @@ private:
             if (j.velocity < 0) error(lim, "joint '" + j.name + "' has a negative velocity limit");
         }
         if (j.type == JointType::Revolute || j.type == JointType::Prismatic) {
-            if (!lim) error(e, "joint '" + j.name + "' (" + type + ") needs a <limit>");
+            if (!lim)
+                error(e, "joint '" + j.name + "' (" + type + ") needs a <limit>");
             else if (j.lower > j.upper)
                 error(lim, "joint '" + j.name + "' has lower limit above upper limit");
         }
@@ -335,8 +355,8 @@ private:
         for (const auto& l : robot_.links) {
             if (l.name.empty()) continue;
             if (!linkLine.emplace(l.name, l.line).second)
-                errors_.push_back(core::badInput("duplicate link name '" + l.name + "'",
-                                                 {file_, l.line, 0}));
+                errors_.push_back(
+                    core::badInput("duplicate link name '" + l.name + "'", {file_, l.line, 0}));
         }
         std::set<std::string> jointNames;
         std::map<std::string, std::string> parentOf;
@@ -352,15 +372,15 @@ private:
                 errors_.push_back(core::badInput(
                     "joint '" + j.name + "' names unknown child link '" + j.child + "'", at));
             if (j.parent == j.child)
-                errors_.push_back(
-                    core::badInput("joint '" + j.name + "' connects link '" + j.child +
-                                       "' to itself", at));
+                errors_.push_back(core::badInput(
+                    "joint '" + j.name + "' connects link '" + j.child + "' to itself", at));
             else if (!parentOf.emplace(j.child, j.parent).second)
                 errors_.push_back(core::badInput(
                     "link '" + j.child + "' is the child of more than one joint", at));
         }
         if (robot_.links.empty()) {
-            errors_.push_back(core::badInput("the robot has no links", {file_, root->GetLineNum(), 0}));
+            errors_.push_back(
+                core::badInput("the robot has no links", {file_, root->GetLineNum(), 0}));
             return;
         }
         if (!errors_.empty()) return;
@@ -369,9 +389,9 @@ private:
             if (parentOf.contains(l.name)) continue;
             ++roots;
             if (roots == 2)
-                errors_.push_back(core::badInput(
-                    "more than one root link ('" + l.name + "' has no parent joint)",
-                    {file_, l.line, 0}));
+                errors_.push_back(
+                    core::badInput("more than one root link ('" + l.name + "' has no parent joint)",
+                                   {file_, l.line, 0}));
         }
         if (roots == 0) {
             errors_.push_back(core::badInput("the joints form a cycle (no root link)",
@@ -387,9 +407,8 @@ private:
                 ++steps;
             }
             if (steps > robot_.links.size()) {
-                errors_.push_back(core::badInput("the joints form a cycle through link '" +
-                                                     l.name + "'",
-                                                 {file_, l.line, 0}));
+                errors_.push_back(core::badInput(
+                    "the joints form a cycle through link '" + l.name + "'", {file_, l.line, 0}));
                 return;
             }
         }
@@ -402,7 +421,7 @@ private:
     std::map<std::string, Eigen::Vector4d> materials_;
 };
 
-}  // namespace
+} // namespace
 
 Result<UrdfRobot> parseUrdf(std::string_view text, const std::string& fileName,
                             const core::LogSink& log) {
@@ -418,4 +437,4 @@ Result<UrdfRobot> loadUrdf(const std::string& path, const core::LogSink& log) {
     return parseUrdf(*text, path, log);
 }
 
-}  // namespace ts::robot
+} // namespace ts::robot

@@ -22,22 +22,22 @@
 namespace ts::robot {
 
 struct Box {
-    Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< full extents (m)
+    Eigen::Vector3d size = Eigen::Vector3d::Zero(); ///< full extents (m)
 };
 struct Cylinder {
     double radius = 0;
-    double length = 0;  ///< along the local z axis, centred
+    double length = 0; ///< along the local z axis, centred
 };
 struct Sphere {
     double radius = 0;
 };
 struct Capsule {
     double radius = 0;
-    double length = 0;  ///< distance between the hemisphere centres, along local z, centred
+    double length = 0; ///< distance between the hemisphere centres, along local z, centred
 };
 struct Mesh {
-    std::string filename;  ///< as written (may be package:// or relative)
-    std::string path;      ///< resolved against the URDF's folder; empty if not found
+    std::string filename; ///< as written (may be package:// or relative)
+    std::string path;     ///< resolved against the URDF's folder; empty if not found
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };
 using Geometry = std::variant<Box, Cylinder, Sphere, Capsule, Mesh>;
@@ -46,7 +46,7 @@ struct GeometryElement {
     std::string name;
     Eigen::Isometry3d link_T_geometry = Eigen::Isometry3d::Identity();
     Geometry geometry;
-    std::optional<Eigen::Vector4d> rgba;  ///< visuals only, from the material
+    std::optional<Eigen::Vector4d> rgba; ///< visuals only, from the material
 };
 
 struct UrdfLink {
@@ -65,10 +65,10 @@ struct UrdfJoint {
     std::string parent;
     std::string child;
     Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();
-    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit length, in the joint frame
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX(); ///< unit length, in the joint frame
     double lower = 0;
     double upper = 0;
-    double velocity = 0;  ///< m/s or rad/s; 0 when not given
+    double velocity = 0; ///< m/s or rad/s; 0 when not given
     double effort = 0;
     int line = 0;
 };
@@ -76,8 +76,8 @@ struct UrdfJoint {
 struct UrdfRobot {
     std::string name;
     std::vector<UrdfLink> links;
-    std::vector<UrdfJoint> joints;      ///< in document order
-    std::vector<std::string> warnings;  ///< "file:line: message"
+    std::vector<UrdfJoint> joints;     ///< in document order
+    std::vector<std::string> warnings; ///< "file:line: message"
     std::string sourceFile;
 };
 
@@ -96,4 +96,4 @@ struct UrdfRobot {
 [[nodiscard]] Eigen::Isometry3d poseFromXyzRpy(const Eigen::Vector3d& xyz,
                                                const Eigen::Vector3d& rpy);
 
-}  // namespace ts::robot
+} // namespace ts::robot

@@ -51,9 +51,11 @@ void expectAnchors(const Eigen::VectorXd& q, std::initializer_list<Anchor> ancho
     }
 }
 
-Eigen::VectorXd named(const char* name) { return *tiagoModel()->namedConfiguration(name); }
+Eigen::VectorXd named(const char* name) {
+    return *tiagoModel()->namedConfiguration(name);
+}
 
-}  // namespace
+} // namespace
 
 TEST(TiagoModel, Layout) {
     const RobotModel& m = *tiagoModel();
@@ -68,7 +70,8 @@ TEST(TiagoModel, Layout) {
     ASSERT_FALSE(missing);
     EXPECT_NE(missing.error().message.find("gripper_grasping_frame"), std::string::npos);
     EXPECT_FALSE(m.namedConfiguration("nope"));
-    for (auto name : tiago::kCarryConfigurations) EXPECT_TRUE(m.namedConfiguration(name));
+    for (auto name : tiago::kCarryConfigurations)
+        EXPECT_TRUE(m.namedConfiguration(name));
 }
 
 TEST(TiagoFk, AllZero) {
@@ -116,26 +119,26 @@ TEST(TiagoFk, Home) {
 }
 
 TEST(TiagoFk, OtherAnchors) {
-    expectAnchors(named("unfold_arm"),
-                  {{"arm_tool_link", 0.5135, -0.5333, 1.1106, 0.1589, -0.2806, -0.0359, 0.9459},
-                   {"gripper_grasping_frame", 0.6399, -0.5569, 1.1888, 0.7812, -0.2238, 0.1730,
-                    0.5565}});
-    expectAnchors(named("reach_max"),
-                  {{"arm_tool_link", 0.3852, -0.2149, 1.6572, -0.6042, -0.1992, -0.1842, 0.7492},
-                   {"gripper_grasping_frame", 0.5136, -0.2202, 1.7357, 0.1025, -0.2712, 0.0106,
-                    0.9570}});
-    expectAnchors(named("offer"),
-                  {{"arm_tool_link", 0.6728, 0.0582, 1.0094, -0.0030, -0.1396, 0.0175, 0.9900},
-                   {"gripper_grasping_frame", 0.8174, 0.0635, 1.0510, 0.6980, -0.0863, 0.1111,
-                    0.7022}});
+    expectAnchors(
+        named("unfold_arm"),
+        {{"arm_tool_link", 0.5135, -0.5333, 1.1106, 0.1589, -0.2806, -0.0359, 0.9459},
+         {"gripper_grasping_frame", 0.6399, -0.5569, 1.1888, 0.7812, -0.2238, 0.1730, 0.5565}});
+    expectAnchors(
+        named("reach_max"),
+        {{"arm_tool_link", 0.3852, -0.2149, 1.6572, -0.6042, -0.1992, -0.1842, 0.7492},
+         {"gripper_grasping_frame", 0.5136, -0.2202, 1.7357, 0.1025, -0.2712, 0.0106, 0.9570}});
+    expectAnchors(
+        named("offer"),
+        {{"arm_tool_link", 0.6728, 0.0582, 1.0094, -0.0030, -0.1396, 0.0175, 0.9900},
+         {"gripper_grasping_frame", 0.8174, 0.0635, 1.0510, 0.6980, -0.0863, 0.1111, 0.7022}});
     Eigen::VectorXd q = named("home");
     q[tiago::kTorso] = 0.35;
     q[tiago::kHead1] = 0.5;
     q[tiago::kHead2] = -0.5;
-    expectAnchors(q, {{"arm_tool_link", 0.1479, 0.1596, 0.8192, 0.6908, 0.0218, 0.7225, 0.0190},
-                      {"head_2_link", 0.1244, 0.0024, 1.3365, 0.6205, 0.3390, 0.0000, 0.7071},
-                      {"head_front_camera_link", 0.2280, 0.0590, 1.3632, -0.0612, 0.2397, 0.2397,
-                       0.9388}});
+    expectAnchors(
+        q, {{"arm_tool_link", 0.1479, 0.1596, 0.8192, 0.6908, 0.0218, 0.7225, 0.0190},
+            {"head_2_link", 0.1244, 0.0024, 1.3365, 0.6205, 0.3390, 0.0000, 0.7071},
+            {"head_front_camera_link", 0.2280, 0.0590, 1.3632, -0.0612, 0.2397, 0.2397, 0.9388}});
     Eigen::VectorXd open = Eigen::VectorXd::Zero(tiago::kNq);
     open[tiago::kFingerRight] = open[tiago::kFingerLeft] = 0.045;
     expectAnchors(open, {{"right_fingertip", 0.1141, -1.0299, 0.6615, -0.5, 0.5, 0.5, 0.5},
@@ -202,7 +205,7 @@ TEST(TiagoJacobian, MatchesFiniteDifferences) {
                 const auto& Tm = minus.world_T_frame[std::size_t(f)];
                 const Eigen::Vector3d v = (Tp.translation() - Tm.translation()) / (2 * h);
                 const Eigen::Matrix3d dR = (Tp.linear() - Tm.linear()) / (2 * h);
-                const Eigen::Matrix3d W = dR * T.linear().transpose();  // skew(omega)
+                const Eigen::Matrix3d W = dR * T.linear().transpose(); // skew(omega)
                 const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
                 EXPECT_LT((J.col(i).head<3>() - v).norm(), 1e-6) << "column " << i;
                 EXPECT_LT((J.col(i).tail<3>() - w).norm(), 1e-6) << "column " << i;

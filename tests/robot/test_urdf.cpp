@@ -50,7 +50,7 @@ std::string robotWith(const std::string& body) {
     return "<robot name=\"r\">\n" + body + "\n</robot>\n";
 }
 
-}  // namespace
+} // namespace
 
 TEST(Urdf, ParsesGenericRobot) {
     auto r = parseUrdf(kTwoLink, "arm2.urdf");
@@ -88,7 +88,7 @@ TEST(Urdf, ParsesGenericRobot) {
     forwardKinematics(m, data, q);
     EXPECT_TRUE(data.world_T_frame[std::size_t(*m.frame("tip"))].translation().isApprox(
         Eigen::Vector3d(0, 0, 0.55)));
-    q << M_PI / 2, 0.0, 0.0;  // shoulder about y swings the elbow to +x
+    q << M_PI / 2, 0.0, 0.0; // shoulder about y swings the elbow to +x
     forwardKinematics(m, data, q);
     EXPECT_TRUE(data.world_T_frame[std::size_t(*m.frame("lower"))].translation().isApprox(
         Eigen::Vector3d(0.5, 0, 0), 1e-12));
@@ -102,18 +102,21 @@ TEST(Urdf, ErrorsCarryLineNumbers) {
     ASSERT_TRUE(e.location);
     EXPECT_GT(e.location->line, 0);
 
-    e = parseError(robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
-                             "<joint name=\"j\" type=\"hinge\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
+    e = parseError(robotWith(
+        "<link name=\"a\"/>\n<link name=\"b\"/>\n"
+        "<joint name=\"j\" type=\"hinge\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
     ASSERT_TRUE(e.location);
     EXPECT_EQ(e.location->line, 4);
     EXPECT_NE(e.message.find("hinge"), std::string::npos);
 
-    e = parseError(robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
-                             "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"c\"/>"
-                             "<limit lower=\"0\" upper=\"1\"/></joint>"));
+    e = parseError(
+        robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
+                  "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"c\"/>"
+                  "<limit lower=\"0\" upper=\"1\"/></joint>"));
     EXPECT_NE(e.message.find("unknown child link 'c'"), std::string::npos);
 
-    e = parseError(robotWith("<link name=\"a\">\n<visual><geometry><box size=\"1 2\"/></geometry></visual></link>"));
+    e = parseError(robotWith(
+        "<link name=\"a\">\n<visual><geometry><box size=\"1 2\"/></geometry></visual></link>"));
     ASSERT_TRUE(e.location);
     EXPECT_EQ(e.location->line, 3);
 
@@ -130,14 +133,16 @@ TEST(Urdf, ErrorsCarryLineNumbers) {
         "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>"));
     EXPECT_NE(e.message.find("cycle"), std::string::npos);
 
-    e = parseError(robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
-                             "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
-                             "<limit lower=\"1\" upper=\"0\"/></joint>"));
+    e = parseError(
+        robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
+                  "<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+                  "<limit lower=\"1\" upper=\"0\"/></joint>"));
     EXPECT_NE(e.message.find("lower limit above upper"), std::string::npos);
 
-    e = parseError(robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
-                             "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
-                             "<origin xyz=\"0 nan 0\"/></joint>"));
+    e = parseError(
+        robotWith("<link name=\"a\"/>\n<link name=\"b\"/>\n"
+                  "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
+                  "<origin xyz=\"0 nan 0\"/></joint>"));
     EXPECT_NE(e.message.find("xyz"), std::string::npos);
 
     e = parseError("<world/>");

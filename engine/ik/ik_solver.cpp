@@ -1,0 +1,596 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ik/ik_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <set>
+
+#include <nlopt.h>
+
+namespace ts::ik {
+
+using robot::FrameId;
+using robot::JointType;
+
+const char* toString(IkMode mode) {
+    switch (mode) {
+    case IkMode::Arm: return "arm";
+    case IkMode::ArmTorso: return "arm+torso";
+    case IkMode::WholeBody: return "whole-body";
+    }
+    return "unknown";
+}
+
+const char* toString(IkStatus status) {
+    switch (status) {
+    case IkStatus::Success: return "success";
+    case IkStatus::NoSolution: return "no solution";
+    case IkStatus::CollidesWithReference: return "collides with the reference";
+    case IkStatus::CollidesWithObjects: return "collides with objects";
+    case IkStatus::Cancelled: return "cancelled";
+    }
+    return "unknown";
+}
+
+std::string IkResult::describe(const DistanceQuery* query) const {
+    std::string out = std::string("IK ") + toString(status);
+    if (!collidingObstacles.empty()) {
+        out += ":";
+        for (std::size_t i = 0; i < collidingObstacles.size(); ++i) {
+            out += i ? ", " : " ";
+            out += query ? query->obstacleName(collidingObstacles[i])
+                         : "#" + std::to_string(collidingObstacles[i]);
+        }
+    }
+    if (status != IkStatus::Success && status != IkStatus::Cancelled) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " (best: %.1f mm, %.2f deg)", positionError * 1e3,
+                      orientationError * 180.0 / M_PI);
+        out += buf;
+    }
+    return out;
+}
+
+namespace {
+
+constexpr double kRotationWeight = 0.1;   // LM weight of rad against m
+constexpr double kObjectiveScale = 100.0; // SLSQP objective scale (f ~ 1e-4 at 1 mm)
+constexpr double kTrustRevolute = 0.35;   // rad per SQP round
+constexpr double kTrustPrismatic = 0.15;  // m per SQP round
+constexpr int kLmIterations = 40;
+
+// The budget counts this thread's CPU time: on a loaded machine a wall-clock budget would
+// measure the other processes. Cancellation is checked at the same points.
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+class CpuDeadline {
+public:
+    CpuDeadline(double seconds, const core::CancelToken& token)
+        : start_(threadCpuSeconds()), budget_(seconds > 0 ? seconds : 1e300), token_(token) {}
+    [[nodiscard]] double elapsed() const { return threadCpuSeconds() - start_; }
+    [[nodiscard]] bool stop() const { return token_.cancelled() || elapsed() >= budget_; }
+
+private:
+    double start_;
+    double budget_;
+    const core::CancelToken& token_;
+};
+
+} // namespace
+
+struct IkSolver::Impl {
+    explicit Impl(const robot::RobotModel& m) : model(m), kin(m), J(6, m.nq()), Jp(3, m.nq()) {}
+
+    const robot::RobotModel& model;
+    robot::KinematicsData kin;
+    Eigen::MatrixXd J, Jp;
+    std::vector<int> active;
+    std::vector<char> isActive;
+    std::vector<FrameId> fingers;
+    IkOptions opt;
+    int iterations = 0;
+
+    // Current request.
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    Eigen::Matrix3d targetR = Eigen::Matrix3d::Identity();
+    FrameId frame = -1;
+    Eigen::VectorXd q; // full configuration scratch
+
+    // --- pose error -------------------------------------------------------------------
+    // e = [p_t - p; omega] with R_t = exp(omega) R.
+    void poseError(const Eigen::VectorXd& full, Eigen::Matrix<double, 6, 1>& e) {
+        robot::forwardKinematics(model, kin, full, frame);
+        const Eigen::Isometry3d& T = kin.world_T_frame[std::size_t(frame)];
+        e.head<3>() = target.translation() - T.translation();
+        Eigen::Quaterniond qe(targetR * T.linear().transpose());
+        if (qe.w() < 0) qe.coeffs() *= -1;
+        const Eigen::Vector3d v = qe.vec();
+        const double s = v.norm();
+        e.tail<3>() =
+            s < 1e-12 ? Eigen::Vector3d(2 * v) : Eigen::Vector3d(2 * std::atan2(s, qe.w()) / s * v);
+    }
+    bool within(const Eigen::Matrix<double, 6, 1>& e) const {
+        return e.head<3>().norm() <= opt.positionTolerance &&
+               e.tail<3>().norm() <= opt.orientationTolerance;
+    }
+    static double energy(const Eigen::Matrix<double, 6, 1>& e) {
+        return 0.5 * (e.head<3>().squaredNorm() + kRotationWeight * e.tail<3>().squaredNorm());
+    }
+
+    void clampActive(Eigen::VectorXd& full) const {
+        for (int i : active)
+            full[i] = std::clamp(full[i], model.lowerLimits()[i], model.upperLimits()[i]);
+    }
+
+    // --- Levenberg-Marquardt (Sugihara 2011: lambda = E + small bias) ------------------
+    bool levenbergMarquardt(Eigen::VectorXd& full, int maxIterations, double& finalEnergy) {
+        const int n = int(active.size());
+        Eigen::Matrix<double, 6, 1> e, en;
+        Eigen::MatrixXd Ja(6, n), H(n, n);
+        Eigen::VectorXd g(n), dq(n);
+        Eigen::VectorXd trial = full;
+        Eigen::Matrix<double, 6, 1> w;
+        w << 1, 1, 1, kRotationWeight, kRotationWeight, kRotationWeight;
+        poseError(full, e);
+        double E = energy(e);
+        int stalls = 0;
+        for (int it = 0; it < maxIterations; ++it) {
+            ++iterations;
+            if (within(e)) {
+                finalEnergy = E;
+                return true;
+            }
+            robot::frameJacobian(model, kin, frame, J);
+            for (int k = 0; k < n; ++k)
+                Ja.col(k) = J.col(active[std::size_t(k)]);
+            const double lambda = E + 1e-9;
+            H.noalias() = Ja.transpose() * w.asDiagonal() * Ja;
+            H.diagonal().array() += lambda;
+            g.noalias() = Ja.transpose() * (w.asDiagonal() * e);
+            dq = H.ldlt().solve(g);
+            trial = full;
+            for (int k = 0; k < n; ++k)
+                trial[active[std::size_t(k)]] += dq[k];
+            clampActive(trial);
+            poseError(trial, en);
+            const double En = energy(en);
+            if (En < E) {
+                stalls = En > 0.95 * E ? stalls + 1 : 0;
+                full = trial;
+                e = en;
+                E = En;
+                if (stalls > 4) break;
+            } else {
+                // The clamped step did not help: take a shorter step along it.
+                bool improved = false;
+                for (double scale = 0.5; scale > 0.05; scale *= 0.5) {
+                    trial = full;
+                    for (int k = 0; k < n; ++k)
+                        trial[active[std::size_t(k)]] += scale * dq[k];
+                    clampActive(trial);
+                    poseError(trial, en);
+                    const double Es = energy(en);
+                    if (Es < E) {
+                        full = trial;
+                        e = en;
+                        E = Es;
+                        improved = true;
+                        break;
+                    }
+                }
+                if (!improved) {
+                    poseError(full, e); // restore kin for the caller
+                    break;
+                }
+            }
+        }
+        finalEnergy = E;
+        return within(e);
+    }
+
+    // --- SLSQP objective: scale * (0.5 |dp|^2 + w (3 - tr(R R_t^T))) + alpha * sum t ----
+    struct SqpContext {
+        Impl* self;
+        const std::vector<LinkContact>* contacts;
+        const std::vector<Eigen::VectorXd>* gradients; // d sd / d q_active, per contact
+        Eigen::VectorXd q0;                            // active linearisation point
+        double alpha = 0;
+        int n = 0;
+        int m = 0;
+    };
+
+    double objective(const double* x, double* grad, const SqpContext& c) {
+        ++iterations;
+        for (int k = 0; k < c.n; ++k)
+            q[active[std::size_t(k)]] = x[k];
+        robot::forwardKinematics(model, kin, q, frame);
+        const Eigen::Isometry3d& T = kin.world_T_frame[std::size_t(frame)];
+        const Eigen::Vector3d dp = T.translation() - target.translation();
+        const Eigen::Matrix3d M = T.linear() * targetR.transpose();
+        const double wr = kRotationWeight;
+        double f = kObjectiveScale * (0.5 * dp.squaredNorm() + wr * (3.0 - M.trace()));
+        for (int k = 0; k < c.m; ++k)
+            f += c.alpha * x[c.n + k];
+        if (grad) {
+            robot::frameJacobian(model, kin, frame, J);
+            const Eigen::Vector3d v(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+            for (int k = 0; k < c.n; ++k) {
+                const auto col = J.col(active[std::size_t(k)]);
+                grad[k] = kObjectiveScale * (col.head<3>().dot(dp) - wr * col.tail<3>().dot(v));
+            }
+            for (int k = 0; k < c.m; ++k)
+                grad[c.n + k] = c.alpha;
+        }
+        return f;
+    }
+
+    static double objectiveThunk(unsigned, const double* x, double* grad, void* data) {
+        auto* c = static_cast<SqpContext*>(data);
+        return c->self->objective(x, grad, *c);
+    }
+
+    // c_k(x) = d_safe - (sd_k + g_k . (q - q0)) - t_k <= 0
+    static void constraintThunk(unsigned m, double* result, unsigned nx, const double* x,
+                                double* grad, void* data) {
+        auto* c = static_cast<SqpContext*>(data);
+        const double dsafe = c->self->opt.safetyDistance;
+        for (unsigned k = 0; k < m; ++k) {
+            const Eigen::VectorXd& g = (*c->gradients)[k];
+            double lin = (*c->contacts)[k].distance;
+            for (int i = 0; i < c->n; ++i)
+                lin += g[i] * (x[i] - c->q0[i]);
+            result[k] = dsafe - lin - x[c->n + int(k)];
+            if (grad) {
+                double* row = grad + std::size_t(k) * nx;
+                std::fill(row, row + nx, 0.0);
+                for (int i = 0; i < c->n; ++i)
+                    row[i] = -g[i];
+                row[c->n + int(k)] = -1.0;
+            }
+        }
+    }
+
+    // One SLSQP run. Without contacts it is the kinematic polish. Returns false on a
+    // library failure (the caller keeps the previous configuration).
+    bool slsqp(Eigen::VectorXd& full, const std::vector<LinkContact>& contacts,
+               const std::vector<Eigen::VectorXd>& gradients, double alpha, bool trustRegion,
+               int maxEval) {
+        const int n = int(active.size());
+        const int m = int(contacts.size());
+        const unsigned nx = unsigned(n + m);
+        nlopt_opt o = nlopt_create(NLOPT_LD_SLSQP, nx);
+        if (!o) return false;
+        std::vector<double> lb(nx), ub(nx), x(nx);
+        SqpContext c{this, &contacts, &gradients, Eigen::VectorXd(n), alpha, n, m};
+        for (int k = 0; k < n; ++k) {
+            const int i = active[std::size_t(k)];
+            const double qi = full[i];
+            c.q0[k] = qi;
+            double lo = model.lowerLimits()[i], hi = model.upperLimits()[i];
+            if (trustRegion) {
+                const double r = model.jointOfQ(i).type == JointType::Prismatic ? kTrustPrismatic
+                                                                                : kTrustRevolute;
+                lo = std::max(lo, qi - r);
+                hi = std::min(hi, qi + r);
+            }
+            lb[std::size_t(k)] = lo;
+            ub[std::size_t(k)] = hi;
+            x[std::size_t(k)] = std::clamp(qi, lo, hi);
+        }
+        for (int k = 0; k < m; ++k) {
+            lb[std::size_t(n + k)] = 0;
+            ub[std::size_t(n + k)] = 10;
+            x[std::size_t(n + k)] =
+                std::max(0.0, opt.safetyDistance - contacts[std::size_t(k)].distance);
+        }
+        q = full;
+        nlopt_set_lower_bounds(o, lb.data());
+        nlopt_set_upper_bounds(o, ub.data());
+        nlopt_set_min_objective(o, &Impl::objectiveThunk, &c);
+        if (m > 0) {
+            std::vector<double> tol(std::size_t(m), 1e-9);
+            nlopt_add_inequality_mconstraint(o, unsigned(m), &Impl::constraintThunk, &c,
+                                             tol.data());
+        }
+        nlopt_set_xtol_rel(o, 1e-10);
+        nlopt_set_ftol_abs(o, 1e-16);
+        nlopt_set_maxeval(o, maxEval);
+        double fmin = 0;
+        const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
+        nlopt_destroy(o);
+        if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED) return false;
+        for (int k = 0; k < n; ++k)
+            full[active[std::size_t(k)]] = x[std::size_t(k)];
+        clampActive(full);
+        return true;
+    }
+};
+
+IkSolver::IkSolver(robot::RobotModelPtr model, IkOptions options)
+    : model_(std::move(model)), options_(std::move(options)),
+      impl_(std::make_unique<Impl>(*model_)) {
+    configure();
+}
+IkSolver::~IkSolver() = default;
+IkSolver::IkSolver(IkSolver&&) noexcept = default;
+IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
+
+void IkSolver::setOptions(const IkOptions& options) {
+    options_ = options;
+    configure();
+}
+
+void IkSolver::configure() {
+    const robot::RobotModel& m = *model_;
+    const FrameId frame = m.graspFrame() >= 0 ? m.graspFrame() : m.linkCount() - 1;
+    active_.clear();
+    for (int ji : m.supportingJoints(frame)) {
+        const robot::Joint& j = m.joint(ji);
+        if (j.isVirtual && options_.mode != IkMode::WholeBody) continue;
+        if (options_.mode == IkMode::Arm && j.type == JointType::Prismatic && !j.isVirtual)
+            continue;
+        active_.push_back(j.qIndex);
+    }
+    std::sort(active_.begin(), active_.end());
+    impl_->active = active_;
+    impl_->isActive.assign(std::size_t(m.nq()), 0);
+    for (int i : active_)
+        impl_->isActive[std::size_t(i)] = 1;
+    impl_->opt = options_;
+    impl_->fingers = options_.fingerLinks;
+    if (impl_->fingers.empty() && m.graspFrame() >= 0) {
+        // Links hanging on a prismatic joint below the grasp frame's parent: the fingers.
+        const FrameId hand = m.link(m.graspFrame()).parent;
+        for (FrameId f = 0; f < m.linkCount(); ++f) {
+            auto chain = m.chain(f);
+            const bool belowHand = std::find(chain.begin(), chain.end(), hand) != chain.end();
+            if (!belowHand || f == hand) continue;
+            for (int ji : m.supportingJoints(f))
+                if (m.joint(ji).type == JointType::Prismatic && !m.joint(ji).isVirtual &&
+                    std::find(chain.begin(), chain.end(), m.joint(ji).parentLink) != chain.end() &&
+                    m.joint(ji).parentLink == hand)
+                    impl_->fingers.push_back(f);
+        }
+    }
+}
+
+std::pair<double, double> IkSolver::poseError(const Eigen::VectorXd& q,
+                                              const Eigen::Isometry3d& world_T_target,
+                                              FrameId frame) {
+    Impl& s = *impl_;
+    s.frame = frame >= 0 ? frame : model_->graspFrame();
+    s.target = world_T_target;
+    s.targetR = world_T_target.linear();
+    Eigen::Matrix<double, 6, 1> e;
+    s.poseError(q, e);
+    return {e.head<3>().norm(), e.tail<3>().norm()};
+}
+
+namespace {
+
+struct CollisionSummary {
+    std::vector<ObstacleKey> obstacles; // sd < 0, sorted unique
+    bool self = false;
+    bool hitsReference = false;
+    int newObjects = 0;
+    double penetration = 0; // sum of depths
+    double violation = 0;   // sum of max(0, d_safe - sd)
+    [[nodiscard]] bool free() const { return obstacles.empty() && !self; }
+};
+
+} // namespace
+
+IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery* query,
+                         const core::CancelToken& token) {
+    const robot::RobotModel& m = *model_;
+    Impl& s = *impl_;
+    const CpuDeadline deadline(options_.timeBudget, token);
+    IkResult result;
+    s.iterations = 0;
+    s.frame = request.frame >= 0 ? request.frame : m.graspFrame();
+    s.target = request.world_T_target;
+    s.targetR = request.world_T_target.linear();
+    Eigen::VectorXd seed = request.seed.size() == m.nq() ? request.seed : m.neutral();
+    seed = m.clamped(seed);
+    s.q = seed;
+    result.q = seed;
+    if (s.frame < 0 || active_.empty()) {
+        result.status = IkStatus::NoSolution;
+        return result;
+    }
+
+    std::vector<LinkContact> contacts;
+    std::vector<Eigen::VectorXd> gradients;
+    std::vector<LinkContact> relevant;
+    const double dsafe = options_.safetyDistance;
+
+    auto isFinger = [&](FrameId f) {
+        return std::find(s.fingers.begin(), s.fingers.end(), f) != s.fingers.end();
+    };
+    // Contacts at `full` (full FK first), without the grasped-object/finger pairs.
+    auto queryContacts = [&](const Eigen::VectorXd& full, double margin) {
+        robot::forwardKinematics(m, s.kin, full);
+        contacts.clear();
+        query->distances(s.kin, margin, contacts);
+        relevant.clear();
+        for (const auto& c : contacts) {
+            if (c.otherLink < 0 && request.grasped && c.obstacle == *request.grasped &&
+                isFinger(c.link))
+                continue;
+            relevant.push_back(c);
+        }
+    };
+    auto summarise = [&]() {
+        CollisionSummary sum;
+        for (const auto& c : relevant) {
+            sum.violation += std::max(0.0, dsafe - c.distance);
+            if (c.distance >= 0) continue;
+            sum.penetration -= c.distance;
+            if (c.otherLink >= 0)
+                sum.self = true;
+            else
+                sum.obstacles.push_back(c.obstacle);
+        }
+        std::sort(sum.obstacles.begin(), sum.obstacles.end());
+        sum.obstacles.erase(std::unique(sum.obstacles.begin(), sum.obstacles.end()),
+                            sum.obstacles.end());
+        for (ObstacleKey k : sum.obstacles) {
+            if (request.reference && k == *request.reference)
+                sum.hitsReference = true;
+            else if (std::find(request.alreadyBlocking.begin(), request.alreadyBlocking.end(), k) ==
+                     request.alreadyBlocking.end())
+                ++sum.newObjects;
+        }
+        return sum;
+    };
+    auto linearise = [&](const Eigen::VectorXd& full) {
+        // d sd / dq = -n . J_link(p_link) + n . J_other(p_other); kin holds full FK.
+        gradients.assign(relevant.size(), Eigen::VectorXd::Zero(Eigen::Index(active_.size())));
+        for (std::size_t k = 0; k < relevant.size(); ++k) {
+            const auto& c = relevant[k];
+            robot::pointJacobian(m, s.kin, c.link, c.pointOnLink, s.Jp);
+            Eigen::VectorXd& g = gradients[k];
+            for (std::size_t a = 0; a < active_.size(); ++a)
+                g[Eigen::Index(a)] = -c.normal.dot(s.Jp.col(active_[a]));
+            if (c.otherLink >= 0) {
+                robot::pointJacobian(m, s.kin, c.otherLink, c.pointOnOther, s.Jp);
+                for (std::size_t a = 0; a < active_.size(); ++a)
+                    g[Eigen::Index(a)] += c.normal.dot(s.Jp.col(active_[a]));
+            }
+        }
+        (void)full;
+    };
+
+    // Whole-body seeds: the base behind the target along its approach axis, facing it, with
+    // the target on the arm's (right) side.
+    auto sampleSeed = [&](Eigen::VectorXd& full, int attempt) {
+        for (int i : active_) {
+            const double lo = m.lowerLimits()[i], hi = m.upperLimits()[i];
+            if (std::isfinite(lo) && std::isfinite(hi))
+                full[i] = rng.uniform(lo, hi);
+            else
+                full[i] = seed[i] + rng.uniform(-M_PI, M_PI);
+        }
+        if (options_.mode == IkMode::WholeBody && m.nq() >= 3 && m.joint(0).isVirtual) {
+            const Eigen::Vector3d p = s.target.translation();
+            Eigen::Vector3d approach = s.targetR.col(0);
+            double heading = std::hypot(approach.x(), approach.y()) > 1e-3
+                                 ? std::atan2(approach.y(), approach.x())
+                                 : std::atan2(p.y() - seed[1], p.x() - seed[0]);
+            if (attempt % 4 == 3) heading = std::atan2(p.y() - seed[1], p.x() - seed[0]);
+            const double yaw = heading + rng.uniform(-0.5, 0.7);
+            const double d = rng.uniform(options_.baseDistanceMin, options_.baseDistanceMax);
+            const double side = rng.uniform(-0.35, 0.05); // arm on the right
+            full[0] = p.x() - d * std::cos(yaw) + side * std::sin(yaw);
+            full[1] = p.y() - d * std::sin(yaw) - side * std::cos(yaw);
+            full[2] = yaw;
+        }
+    };
+
+    Eigen::VectorXd q = seed;
+    Eigen::VectorXd bestQ = seed;
+    double bestEnergy = std::numeric_limits<double>::infinity();
+    bool reached = false; // some configuration reached the pose (ignoring obstacles)
+    std::optional<CollisionSummary> bestSummary;
+    Eigen::VectorXd bestCollidingQ;
+    int collisionAttempts = 0;
+
+    auto better = [&](const CollisionSummary& a, const CollisionSummary& b) {
+        // Thesis 6.1.1: fewest new objects in contact, not the reference; then least depth.
+        if (a.self != b.self) return !a.self;
+        if (a.hitsReference != b.hitsReference) return !a.hitsReference;
+        if (a.newObjects != b.newObjects) return a.newObjects < b.newObjects;
+        if (a.obstacles.size() != b.obstacles.size())
+            return a.obstacles.size() < b.obstacles.size();
+        return a.penetration < b.penetration;
+    };
+
+    auto finish = [&](IkStatus status, const Eigen::VectorXd& qf) {
+        result.status = status;
+        result.q = qf;
+        const auto [pe, oe] = poseError(qf, request.world_T_target, s.frame);
+        result.positionError = pe;
+        result.orientationError = oe;
+        result.iterations = s.iterations;
+        result.seconds = deadline.elapsed();
+        return result;
+    };
+
+    for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
+        if (attempt > 0 && deadline.stop()) break;
+        result.attempts = attempt + 1;
+        if (attempt > 0) sampleSeed(q, attempt);
+        if (attempt == 0 && options_.mode == IkMode::WholeBody) {
+            // Keep the caller's base unless it is far from the target.
+            const Eigen::Vector2d d(s.target.translation().x() - q[0],
+                                    s.target.translation().y() - q[1]);
+            if (d.norm() > 1.2) sampleSeed(q, attempt);
+        }
+        double E = 0;
+        bool ok = s.levenbergMarquardt(q, kLmIterations, E);
+        if (!ok && E < 1e-4) {
+            // Stalled close to the pose (typically on a joint limit): SLSQP handles the bounds
+            // as active constraints, then LM finishes.
+            if (s.slsqp(q, {}, {}, 0.0, false, 60)) ok = s.levenbergMarquardt(q, 30, E);
+        }
+        if (E < bestEnergy) {
+            bestEnergy = E;
+            bestQ = q;
+        }
+        if (!ok) continue;
+        reached = true;
+        if (!query) return finish(IkStatus::Success, q);
+
+        // Collision-aware rounds (SQP with penalty continuation).
+        queryContacts(q, dsafe + options_.contactMargin);
+        CollisionSummary sum = summarise();
+        if (sum.free()) return finish(IkStatus::Success, q);
+        if (!bestSummary || better(sum, *bestSummary)) {
+            bestSummary = sum;
+            bestCollidingQ = q;
+        }
+        ++collisionAttempts;
+        Eigen::VectorXd x = q;
+        double alpha = options_.penaltyInitial;
+        for (int round = 0; round < options_.penaltyRounds && !deadline.stop(); ++round) {
+            linearise(x);
+            if (!s.slsqp(x, relevant, gradients, alpha, true, 150)) break;
+            double Ex = 0;
+            Eigen::VectorXd polished = x;
+            const bool posed = s.levenbergMarquardt(polished, 10, Ex);
+            queryContacts(posed ? polished : x, dsafe + options_.contactMargin);
+            CollisionSummary now = summarise();
+            if (posed) {
+                if (now.free()) return finish(IkStatus::Success, polished);
+                if (better(now, *bestSummary)) {
+                    bestSummary = now;
+                    bestCollidingQ = polished;
+                }
+                queryContacts(x, dsafe + options_.contactMargin);
+                now = summarise();
+            }
+            if (now.violation > 1e-6) alpha *= options_.penaltyGrowth;
+        }
+        if (collisionAttempts >= options_.collisionAttempts) break;
+    }
+    if (token.cancelled()) return finish(IkStatus::Cancelled, bestQ);
+    if (bestSummary && !bestSummary->self) {
+        finish(bestSummary->hitsReference ? IkStatus::CollidesWithReference
+                                          : IkStatus::CollidesWithObjects,
+               bestCollidingQ);
+        result.collidingObstacles = bestSummary->obstacles;
+        return result;
+    }
+    finish(IkStatus::NoSolution, bestSummary ? bestCollidingQ : bestQ);
+    result.selfCollision = bestSummary && bestSummary->self;
+    (void)reached;
+    return result;
+}
+
+} // namespace ts::ik
