@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: Apache-2.0
+# PDDL front end (lexer, parser, writer, normaliser, grounder, validator, plan files) and the
+# searches over the ground task.
+set(TS_PDDL_SOURCES
+  lexer.cpp
+  diagnostics.cpp
+  ast.cpp
+  parser.cpp
+  writer.cpp
+  normalise.cpp
+  grounder.cpp
+  validator.cpp
+  plan_io.cpp)
+foreach(src search.cpp search_space.cpp heuristics.cpp split_disjunctions.cpp)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
+    list(APPEND TS_PDDL_SOURCES ${src})
+  endif()
+endforeach()
+ts_add_module(pddl SOURCES ${TS_PDDL_SOURCES} DEPS ts::core)

@@ -1,0 +1,1 @@
+(define (domain d) (:types a - b b - a) (:constants x - a) (:predicates (p ?x - a)))

@@ -1,0 +1,1 @@
+(define (problem q) (:domain f) (:objects b1 - b) (:init (p k) (= (w k) 2)) (:goal (and (r) (q k b1))) (:metric minimize (total-cost)))

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: Apache-2.0
+# PDDL front end: parser, writer, grounder, validator, plan files, fuzz regressions.
+ts_add_gtest(test_pddl_front
+  SOURCES test_parser.cpp test_writer.cpp test_grounder.cpp test_validator.cpp
+          test_fuzz_regressions.cpp
+  DEPS ts::pddl)
+target_compile_definitions(test_pddl_front PRIVATE
+  TS_PDDL_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/fuzz_pddl")
+
+# Optional: the shared benchmark suite (parse, ground, plan, validate), when present.
+ts_add_gtest(test_pddl_benchmarks SOURCES test_benchmarks.cpp DEPS ts::pddl LABELS benchmarks)

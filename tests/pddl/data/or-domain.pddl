@@ -1,0 +1,7 @@
+(define (domain alternatives)
+  (:requirements :disjunctive-preconditions)
+  (:predicates (a) (b) (c) (won))
+  (:action get-c :parameters () :precondition () :effect (c))
+  (:action make-b :parameters () :precondition (c) :effect (b))
+  (:action make-a :parameters () :precondition (and (b) (c)) :effect (a))
+  (:action win :parameters () :precondition (or (a) (b)) :effect (won)))

@@ -1,0 +1,16 @@
+(define (domain counter)
+  (:requirements :conditional-effects :negative-preconditions)
+  (:predicates (b0) (b1) (b2))
+  (:action increment
+    :parameters ()
+    :precondition ()
+    :effect (and (when (not (b0)) (b0))
+                 (when (b0) (not (b0)))
+                 (when (and (b0) (not (b1))) (b1))
+                 (when (and (b0) (b1)) (not (b1)))
+                 (when (and (b0) (b1) (not (b2))) (b2))
+                 (when (and (b0) (b1) (b2)) (not (b2)))))
+  (:action reset
+    :parameters ()
+    :precondition (b2)
+    :effect (and (not (b0)) (not (b1)) (not (b2)))))

@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: Apache-2.0
+#include <algorithm>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "ground_search.h"
+#include "library_problem.h"
+#include "pddl/grounder.h"
+#include "pddl/validator.h"
+#include "test_support.h"
+
+namespace ts::pddl {
+namespace {
+
+using testing::load;
+using testing::uniformCost;
+
+struct Case {
+    std::string domain;
+    std::string problem;
+    std::int64_t optimalCost;
+};
+
+const std::vector<Case> kCases = {
+    {"hanoi-domain.pddl", "hanoi-3.pddl", 7},
+    {"forall-domain.pddl", "forall-problem.pddl", 3},
+    {"exists-domain.pddl", "exists-problem.pddl", 2},
+    {"imply-domain.pddl", "imply-problem.pddl", 3},
+    {"when-domain.pddl", "when-problem.pddl", 6},
+    {"or-domain.pddl", "or-problem.pddl", 3},
+    {"equality-domain.pddl", "equality-problem.pddl", 2},
+    {"negative-domain.pddl", "negative-problem.pddl", 3},
+    {"costs-domain.pddl", "costs-problem.pddl", 7},
+    {"either-domain.pddl", "either-problem.pddl", 2},
+    {"tiago-domain.pddl", "tiago-one-cube.pddl", 4},
+    {"tiago-domain.pddl", "tiago-blocked.pddl", 5},
+};
+
+TEST(PddlGrounder, OptimalCostOfEveryConstructAndValidatedPlan) {
+    for (const auto& c : kCases) {
+        SCOPED_TRACE(c.problem);
+        auto l = load(c.domain, c.problem);
+        auto task = ground(l.domain, l.problem);
+        ASSERT_TRUE(task.has_value()) << task.error().format();
+        EXPECT_EQ(task->stats.actions, task->actions.size());
+        EXPECT_EQ(task->stats.facts, task->facts.size());
+        auto r = uniformCost(*task);
+        ASSERT_TRUE(r.solved);
+        EXPECT_EQ(r.cost, c.optimalCost);
+        // The lifted validator agrees with the ground task on every plan it yields.
+        auto report = validatePlan(l.domain, l.problem, testing::toSteps(*task, r.plan));
+        EXPECT_TRUE(report.valid) << report.summary();
+        EXPECT_EQ(report.cost, c.optimalCost);
+    }
+}
+
+TEST(PddlGrounder, ReachableStatesMatchLiftedSimulation) {
+    // Exhaustive: the ground task must have exactly the lifted state space.
+    for (const auto& c : kCases) {
+        if (c.domain == "tiago-domain.pddl" && c.problem == "tiago-blocked.pddl") continue;
+        SCOPED_TRACE(c.problem);
+        auto l = load(c.domain, c.problem);
+        auto task = ground(l.domain, l.problem);
+        ASSERT_TRUE(task.has_value()) << task.error().format();
+        const auto ground = uniformCost(*task, true).states;
+        const auto lifted = countReachableStates(l.domain, l.problem, 100000);
+        EXPECT_EQ(ground, lifted);
+    }
+}
+
+TEST(PddlGrounder, StaticPredicatesArePrunedAndNegationsCompiled) {
+    auto l = load("hanoi-domain.pddl", "hanoi-3.pddl");
+    auto task = ground(l.domain, l.problem);
+    ASSERT_TRUE(task.has_value());
+    for (const auto& f : task->facts)
+        EXPECT_EQ(f.find("smaller"), std::string::npos) << f;
+    // Discs can only go onto larger discs or pegs: 3 discs x legal targets x sources.
+    EXPECT_TRUE(task->unitCost);
+    for (const auto& a : task->actions)
+        EXPECT_TRUE(a.clauses.empty());
+
+    auto n = load("negative-domain.pddl", "negative-problem.pddl");
+    auto neg = ground(n.domain, n.problem);
+    ASSERT_TRUE(neg.has_value());
+    EXPECT_NE(std::find(neg->facts.begin(), neg->facts.end(), "(not (wet))"), neg->facts.end());
+    EXPECT_NE(std::find(neg->facts.begin(), neg->facts.end(), "(not (painted a))"),
+              neg->facts.end());
+    // The complement is true initially and maintained: dry adds (not (wet)).
+    for (const auto& a : neg->actions) {
+        if (a.name != "(dry)") continue;
+        const auto notWet = FactId(std::find(neg->facts.begin(), neg->facts.end(), "(not (wet))") -
+                                   neg->facts.begin());
+        EXPECT_NE(std::find(a.add.begin(), a.add.end(), notWet), a.add.end());
+    }
+}
+
+TEST(PddlGrounder, EqualityPrunesSelfLoops) {
+    auto l = load("equality-domain.pddl", "equality-problem.pddl");
+    auto task = ground(l.domain, l.problem);
+    ASSERT_TRUE(task.has_value());
+    EXPECT_EQ(task->actions.size(), 6u);
+}
+
+TEST(PddlGrounder, ActionCostsFromFunctionTables) {
+    auto l = load("costs-domain.pddl", "costs-problem.pddl");
+    auto task = ground(l.domain, l.problem);
+    ASSERT_TRUE(task.has_value());
+    EXPECT_FALSE(task->unitCost);
+    for (const auto& a : task->actions) {
+        if (a.name == "(drive a b)") {
+            EXPECT_EQ(a.cost, 10);
+        } else if (a.name == "(drive a c)") {
+            EXPECT_EQ(a.cost, 3);
+        } else if (a.name.rfind("(fly", 0) == 0) {
+            EXPECT_EQ(a.cost, 20);
+        }
+    }
+}
+
+TEST(PddlGrounder, UnreachableGoalIsUnsolvable) {
+    auto d = parseDomain(testing::readData("exists-domain.pddl"), "d");
+    ASSERT_TRUE(d.has_value());
+    auto p = parseProblem("(define (problem x) (:domain keys) (:objects k1 - key d1 - door)"
+                          " (:init (lying k1)) (:goal (open d1)))",
+                          "p", *d);
+    ASSERT_TRUE(p.has_value());
+    auto task = ground(*d, *p);
+    ASSERT_FALSE(task.has_value());
+    EXPECT_EQ(task.error().code, core::ErrorCode::Unsolvable);
+}
+
+TEST(PddlGrounder, MissingCostValueIsBadInput) {
+    auto d = parseDomain(testing::readData("costs-domain.pddl"), "d");
+    ASSERT_TRUE(d.has_value());
+    auto p =
+        parseProblem("(define (problem x) (:domain roads) (:objects a b - city)"
+                     " (:init (at a) (road a b)) (:goal (at b)) (:metric minimize (total-cost)))",
+                     "p", *d);
+    ASSERT_TRUE(p.has_value());
+    auto task = ground(*d, *p);
+    ASSERT_FALSE(task.has_value());
+    EXPECT_EQ(task.error().code, core::ErrorCode::BadInput);
+    EXPECT_NE(task.error().message.find("(distance a b)"), std::string::npos)
+        << task.error().message;
+}
+
+TEST(PddlGrounder, ConditionalEffectsKeepComplementsConsistent) {
+    // In every reachable state of the counter, p and (not p) are never both true or false.
+    auto l = load("when-domain.pddl", "when-problem.pddl");
+    auto task = ground(l.domain, l.problem);
+    ASSERT_TRUE(task.has_value());
+    std::vector<std::pair<FactId, FactId>> pairs;
+    for (std::size_t i = 0; i < task->facts.size(); ++i)
+        for (std::size_t j = 0; j < task->facts.size(); ++j)
+            if (task->facts[j] == "(not " + task->facts[i] + ")")
+                pairs.emplace_back(FactId(i), FactId(j));
+    ASSERT_FALSE(pairs.empty());
+    testing::State s = testing::initialState(*task);
+    for (int step = 0; step < 20; ++step) {
+        for (auto [p, np] : pairs)
+            EXPECT_NE(s[std::size_t(p)], s[std::size_t(np)]) << step;
+        for (const auto& a : task->actions)
+            if (a.name == "(increment)") s = testing::apply(a, s);
+    }
+}
+
+TEST(PddlGrounder, ThesisPickHasNoForallWhenNothingBlocks) {
+    auto l = load("tiago-domain.pddl", "tiago-one-cube.pddl");
+    auto task = ground(l.domain, l.problem);
+    ASSERT_TRUE(task.has_value());
+    for (const auto& a : task->actions)
+        EXPECT_TRUE(a.clauses.empty()) << a.name;
+}
+
+TEST(PddlGrounder, LearnedBlockFactsBecomeClausesNotSplitActions) {
+    auto d = parseDomain(testing::readData("tiago-domain.pddl"), "tiago");
+    ASSERT_TRUE(d.has_value());
+    auto free = parseProblem(testing::libraryProblem(25, 12, false), "free", *d);
+    auto hampered = parseProblem(testing::libraryProblem(25, 12, true), "hampered", *d);
+    ASSERT_TRUE(free && hampered) << (free ? hampered.error().format() : free.error().format());
+    auto a = ground(*d, *free);
+    auto b = ground(*d, *hampered);
+    ASSERT_TRUE(a && b);
+    // The same instantiations; the blocked picks carry one clause per learned fact.
+    EXPECT_EQ(a->actions.size(), b->actions.size());
+    std::size_t withClauses = 0;
+    for (const auto& act : b->actions) {
+        if (act.clauses.empty()) continue;
+        ++withClauses;
+        for (const auto& c : act.clauses)
+            EXPECT_EQ(c.size(), 2u) << act.name;
+    }
+    EXPECT_GT(withClauses, 0u);
+    std::size_t picks = 0;
+    for (const auto& act : a->actions)
+        picks += act.name.rfind("(pick", 0) == 0;
+    // Relaxed reachability: each cube from its shelf or the table (2 references), at its
+    // own pose or any of the 25 table places (26), with the arm at any of 51 poses.
+    EXPECT_EQ(picks, 25u * 2u * 26u * 51u);
+}
+
+TEST(PddlGrounder, ThesisBenchmarkDomainsGround) {
+    const std::string dir = testing::benchmarksDir() + "/tiago-thesis";
+    if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " not present";
+    for (const char* domainFile : {"domain.pddl", "domain-thesis-literal.pddl"}) {
+        auto d = parseDomainFile(dir + "/" + domainFile);
+        ASSERT_TRUE(d.has_value()) << d.error().format();
+        if (std::string(domainFile) == "domain.pddl") {
+            auto p = parseProblemFile(dir + "/library-n11-k11.pddl", *d);
+            ASSERT_TRUE(p.has_value()) << p.error().format();
+            auto t = ground(*d, *p);
+            ASSERT_TRUE(t.has_value()) << t.error().format();
+            EXPECT_GT(t->actions.size(), 0u);
+        }
+    }
+}
+
+TEST(PddlGrounder, DeadlineStopsGrounding) {
+    auto d = parseDomain(testing::readData("tiago-domain.pddl"), "tiago");
+    ASSERT_TRUE(d.has_value());
+    auto p = parseProblem(testing::libraryProblem(10, 4, true), "p", *d);
+    ASSERT_TRUE(p.has_value());
+    core::CancelSource cancel;
+    cancel.cancel();
+    auto t = ground(*d, *p, core::Deadline(0, cancel.token()));
+    ASSERT_FALSE(t.has_value());
+    EXPECT_EQ(t.error().code, core::ErrorCode::Cancelled);
+}
+
+} // namespace
+} // namespace ts::pddl
