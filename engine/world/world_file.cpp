@@ -686,6 +686,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
         if (parent[i]) referenced[*parent[i]] = true;
 
     std::vector<bool> added(pending.size(), false);
+    std::vector<EntityId> ids(pending.size(), kWorld);
     for (std::size_t i : order) {
         if (dropped[i]) continue;
         Pending& p = pending[i];
@@ -695,7 +696,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
             (e.kind == EntityKind::Furniture || referenced[i]))
             if (auto top = topSurfaceOf(e)) e.surfaces.push_back(*top);
         if (parent[i]) {
-            const Entity* pe = doc.scene.find(pending[*parent[i]].entity.name);
+            const Entity* pe = doc.scene.find(ids[*parent[i]]);
             e.parent = pe->id;
             if (p.hasSurfaceAttr && !p.surface.empty()) {
                 if (!pe->surface(p.surface)) {
@@ -712,11 +713,13 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
                 e.parentSurface = pe->surfaces.front().name;
             }
         }
+        const std::string name = e.name;
         auto id = doc.scene.add(std::move(e));
         if (!id) {
-            ctx.error(p.el, "'" + p.entity.name + "'", id.error().message);
+            ctx.error(p.el, "'" + name + "'", id.error().message);
             continue;
         }
+        ids[i] = *id;
         added[i] = true;
     }
 
