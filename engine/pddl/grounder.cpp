@@ -64,11 +64,19 @@ public:
         const auto nPred = t_.predicates.size();
         initByPred_.resize(nPred);
         reachedByPred_.resize(nPred);
+        std::size_t base = 0;
+        for (const auto& pr : t_.predicates) {
+            predBase_.push_back(base);
+            base += std::size_t(pr.arity) * t_.objects.size();
+        }
+        posIndex_[0].resize(base);
+        posIndex_[1].resize(base);
         for (const auto& [pred, args] : t_.init) {
             const std::int32_t id = intern(pred, args.data(), args.size());
             if (!inInit_[std::size_t(id)]) {
                 inInit_[std::size_t(id)] = 1;
                 initByPred_[std::size_t(pred)].push_back(id);
+                indexAtom(0, id);
             }
             reach(id);
         }
@@ -97,6 +105,10 @@ private:
     std::vector<char> processed_;
     std::vector<std::vector<std::int32_t>> initByPred_;
     std::vector<std::vector<std::int32_t>> reachedByPred_; ///< processed atoms
+    // Per predicate, argument position and object: the atoms with that object there
+    // ([0]: initial atoms, [1]: processed atoms), so joins scan only matching atoms.
+    std::vector<std::size_t> predBase_;
+    std::vector<std::vector<std::int32_t>> posIndex_[2];
     std::deque<std::int32_t> queue_;
     std::string keyBuf_;
 
@@ -143,6 +155,32 @@ private:
         reached_[std::size_t(id)] = 1;
         queue_.push_back(id);
     }
+    void indexAtom(int which, std::int32_t id) {
+        const auto pred = std::size_t(atomPred_[std::size_t(id)]);
+        const auto arity = std::size_t(t_.predicates[pred].arity);
+        const std::int32_t* a = argsOf(id);
+        for (std::size_t k = 0; k < arity; ++k)
+            posIndex_[which][predBase_[pred] + k * t_.objects.size() + std::size_t(a[k])].push_back(
+                id);
+    }
+
+    /// The smallest list of atoms that can match l under b: static atoms from the initial
+    /// state, fluent ones from the processed (reached) atoms.
+    const std::vector<std::int32_t>& candidates(const LLit& l, const std::vector<std::int32_t>& b) {
+        const auto pred = std::size_t(l.predicate);
+        const int which = t_.predicates[pred].isStatic ? 0 : 1;
+        const std::vector<std::int32_t>* best =
+            which == 0 ? &initByPred_[pred] : &reachedByPred_[pred];
+        for (std::size_t k = 0; k < l.args.size(); ++k) {
+            const std::int32_t v = value(l.args[k], b);
+            if (v < 0) continue;
+            const auto& list =
+                posIndex_[which][predBase_[pred] + k * t_.objects.size() + std::size_t(v)];
+            if (list.size() < best->size()) best = &list;
+        }
+        return *best;
+    }
+
     bool poll() {
         if ((++polls_ & 1023u) == 0 && deadline_.stop()) stopped_ = true;
         return !stopped_;
@@ -267,16 +305,14 @@ private:
                     std::find(vars.begin(), vars.end(), a.index) != vars.end())
                     touches = true;
             if (!touches) continue;
-            const auto& list = (isStatic ? initByPred_ : reachedByPred_)[std::size_t(l->predicate)];
+            const auto& list = candidates(*l, b);
             if (!best || list.size() < bestSize) {
                 best = l;
                 bestSize = list.size();
             }
         }
         if (best) {
-            const bool isStatic = t_.predicates[std::size_t(best->predicate)].isStatic;
-            const auto& list =
-                (isStatic ? initByPred_ : reachedByPred_)[std::size_t(best->predicate)];
+            const auto& list = candidates(*best, b);
             const auto saved = b;
             for (std::size_t i = 0; i < list.size(); ++i) {
                 if (unify(*best, list[i], b)) enumerate(vars, anchors, fluents, b, domains, fn);
@@ -333,6 +369,7 @@ private:
             processed_[std::size_t(id)] = 1;
             const auto pred = atomPred_[std::size_t(id)];
             reachedByPred_[std::size_t(pred)].push_back(id);
+            indexAtom(1, id);
             for (const auto& [ai, j] : triggers_[std::size_t(pred)]) {
                 const LAction& a = t_.actions[std::size_t(ai)];
                 member_ = &slotMember_[std::size_t(ai)];
@@ -379,7 +416,7 @@ private:
             const auto id = find(l.predicate, p, l.args.size());
             if (id >= 0 && processed_[std::size_t(id)]) join(ai, used, b);
         } else {
-            const auto& list = reachedByPred_[std::size_t(l.predicate)];
+            const auto& list = candidates(l, b);
             const auto saved = b;
             for (std::size_t i = 0; i < list.size(); ++i) {
                 if (unify(l, list[i], b)) join(ai, used, b);
@@ -410,7 +447,7 @@ private:
             if (e.adds.empty()) continue;
             std::vector<const LLit*> anchors;
             topLevelLits(e.condition, anchors);
-            auto eb = b;
+            auto& eb = b;
             enumerate(e.vars, anchors, false, eb, a.slotDomain, [&] {
                 if (relaxedFalse(e.condition, eb)) return;
                 for (const auto& add : e.adds) {
@@ -520,6 +557,52 @@ private:
         return {};
     }
 
+    /// Adds f's clauses to (units, clauses) without building intermediate CNFs for the
+    /// common conjunctive case. Returns false when f is false.
+    bool addCnf(const LFormula& f, std::vector<std::int32_t>& b,
+                const std::vector<std::vector<std::int32_t>>& domains, std::vector<Lit>& units,
+                std::vector<std::vector<Lit>>& clauses) {
+        switch (f.kind) {
+        case LFormula::Kind::True: return true;
+        case LFormula::Kind::False: return false;
+        case LFormula::Kind::Lit: {
+            const Lit l = evalLit(f.lit, b);
+            if (l == kLitFalse) return false;
+            if (l != kLitTrue) units.push_back(l);
+            return true;
+        }
+        case LFormula::Kind::And:
+            for (const auto& c : f.children)
+                if (!addCnf(c, b, domains, units, clauses)) return false;
+            return true;
+        case LFormula::Kind::Forall:
+            if (f.hasClauses) {
+                Cnf out;
+                for (const auto& clause : f.clauses)
+                    if (!forallClause(clause, f.vars, b, domains, out)) return false;
+                for (auto& c : out.clauses) {
+                    if (c.size() == 1)
+                        units.push_back(c[0]);
+                    else
+                        clauses.push_back(std::move(c));
+                }
+                return true;
+            }
+            [[fallthrough]];
+        default: {
+            Cnf c = toCnf(f, b, domains);
+            if (c.isFalse) return false;
+            for (auto& cl : c.clauses) {
+                if (cl.size() == 1)
+                    units.push_back(cl[0]);
+                else
+                    clauses.push_back(std::move(cl));
+            }
+            return true;
+        }
+        }
+    }
+
     /// One clause of a forall body, instantiated only where it can be false: through its
     /// negative literal with the fewest possible facts (all other instantiations satisfy
     /// that literal by the closed world). Returns false when some instance is false.
@@ -548,7 +631,8 @@ private:
         for (const LLit* l : varying) {
             if (!l->negated || l->predicate < 0) continue;
             const bool isStatic = t_.predicates[std::size_t(l->predicate)].isStatic;
-            const auto& list = (isStatic ? initByPred_ : reachedByPred_)[std::size_t(l->predicate)];
+            (void)isStatic;
+            const auto& list = candidates(*l, b);
             if (!anchor || list.size() < anchorSize) {
                 anchor = l;
                 anchorSize = list.size();
@@ -587,6 +671,19 @@ private:
 
     /// Clause simplification: units into `units`, tautologies and satisfied clauses
     /// dropped, false literals removed. Returns false when contradictory.
+    static bool simplifyUnits(std::vector<Lit>& units, std::vector<std::vector<Lit>>& clauses) {
+        std::sort(units.begin(), units.end());
+        units.erase(std::unique(units.begin(), units.end()), units.end());
+        for (std::size_t i = 0; i + 1 < units.size(); ++i)
+            if ((units[i] & 1) == 0 && units[i + 1] == units[i] + 1) return false;
+        if (clauses.empty()) return true;
+        Cnf cnf;
+        cnf.clauses = std::move(clauses);
+        for (Lit l : units)
+            cnf.clauses.push_back({l});
+        return simplify(cnf, units, clauses);
+    }
+
     static bool simplify(Cnf& cnf, std::vector<Lit>& units, std::vector<std::vector<Lit>>& rest) {
         std::unordered_set<Lit> unitSet;
         std::vector<std::vector<Lit>> clauses = std::move(cnf.clauses);
@@ -676,10 +773,9 @@ private:
     }
 
     core::Status instantiateOne(const LAction& a, std::vector<std::int32_t>& b) {
-        Cnf pre = toCnf(a.pre, b, a.slotDomain);
-        if (pre.isFalse || tooLarge_ || stopped_) return {};
         BaseAction g;
-        if (!simplify(pre, g.pre, g.clauses)) return {};
+        if (!addCnf(a.pre, b, a.slotDomain, g.pre, g.clauses) || tooLarge_ || stopped_) return {};
+        if (!simplifyUnits(g.pre, g.clauses)) return {};
         g.name = "(" + a.name;
         for (std::int32_t k = 0; k < a.visibleParams; ++k)
             g.name += " " + t_.objects[std::size_t(b[std::size_t(a.paramSlots[std::size_t(k)])])];
@@ -706,9 +802,20 @@ private:
             g.cost = 1;
         }
         for (const auto& e : a.effects) {
+            if (e.vars.empty() && e.condition.kind == LFormula::Kind::True) {
+                for (const auto& l : e.adds) {
+                    const Lit v = evalLit(l, b);
+                    if (v >= 0) g.add.push_back(v / 2);
+                }
+                for (const auto& l : e.dels) {
+                    const Lit v = evalLit(l, b);
+                    if (v >= 0) g.del.push_back(v / 2);
+                }
+                continue;
+            }
             std::vector<const LLit*> anchors;
             topLevelLits(e.condition, anchors);
-            auto eb = b;
+            auto& eb = b;
             enumerate(e.vars, anchors, true, eb, a.slotDomain, [&] {
                 Cnf cond = toCnf(e.condition, eb, a.slotDomain);
                 if (cond.isFalse) return;
@@ -925,11 +1032,11 @@ private:
             }
             return f;
         };
-        auto sorted = [](std::vector<FactId> v) {
+        auto sortInPlace = [](std::vector<FactId>& v) {
             std::sort(v.begin(), v.end());
             v.erase(std::unique(v.begin(), v.end()), v.end());
-            return v;
         };
+        task.actions.reserve(actions_.size());
         bool anyCost = false;
         for (auto& g : actions_) {
             GroundAction a;
@@ -940,7 +1047,8 @@ private:
                 std::vector<FactId> cl;
                 for (Lit l : c)
                     cl.push_back(fact(l));
-                a.clauses.push_back(sorted(std::move(cl)));
+                sortInPlace(cl);
+                a.clauses.push_back(std::move(cl));
             }
             for (auto x : g.add)
                 a.add.push_back(fact(x * 2));
@@ -953,10 +1061,26 @@ private:
             // Merge effects with equal conditions.
             std::map<std::vector<FactId>, std::size_t> byCond;
             for (const auto& e : g.effects) {
+                if (g.effects.size() == 1) {
+                    ConditionalEffect ce;
+                    for (Lit l : e.cond)
+                        ce.condition.push_back(fact(l));
+                    sortInPlace(ce.condition);
+                    for (auto x : e.add)
+                        ce.add.push_back(fact(x * 2));
+                    for (auto x : e.del)
+                        ce.del.push_back(fact(x * 2));
+                    for (Lit l : e.litAdd)
+                        ce.add.push_back(fact(l));
+                    for (Lit l : e.litDel)
+                        ce.del.push_back(fact(l));
+                    a.effects.push_back(std::move(ce));
+                    break;
+                }
                 std::vector<FactId> cond;
                 for (Lit l : e.cond)
                     cond.push_back(fact(l));
-                cond = sorted(std::move(cond));
+                sortInPlace(cond);
                 auto [it, inserted] = byCond.try_emplace(cond, a.effects.size());
                 if (inserted) a.effects.push_back({cond, {}, {}});
                 auto& ce = a.effects[it->second];
@@ -969,32 +1093,34 @@ private:
                 for (Lit l : e.litDel)
                     ce.del.push_back(fact(l));
             }
-            a.pre = sorted(std::move(a.pre));
-            a.add = sorted(std::move(a.add));
-            a.del = sorted(std::move(a.del));
+            sortInPlace(a.pre);
+            sortInPlace(a.add);
+            sortInPlace(a.del);
             for (auto& ce : a.effects) {
-                ce.add = sorted(std::move(ce.add));
-                ce.del = sorted(std::move(ce.del));
+                sortInPlace(ce.add);
+                sortInPlace(ce.del);
             }
             a.cost = g.cost;
             if (a.cost != 1) anyCost = true;
             task.actions.push_back(std::move(a));
+            g = BaseAction{}; // release as we go: keeps the peak memory down
         }
         for (Lit l : goalUnits_)
             task.goal.push_back(fact(l));
-        task.goal = sorted(std::move(task.goal));
+        sortInPlace(task.goal);
         for (const auto& c : goalClauses_) {
             std::vector<FactId> cl;
             for (Lit l : c)
                 cl.push_back(fact(l));
-            task.goalClauses.push_back(sorted(std::move(cl)));
+            sortInPlace(cl);
+            task.goalClauses.push_back(std::move(cl));
         }
         for (std::size_t l = 0; l < factOf.size(); ++l) {
             if (factOf[l] < 0) continue;
             const bool trueInit = inInit_[l / 2] != 0;
             if ((l & 1) ? !trueInit : trueInit) task.init.push_back(factOf[l]);
         }
-        task.init = sorted(std::move(task.init));
+        sortInPlace(task.init);
         task.unitCost = !t_.metric || !anyCost;
         if (task.unitCost)
             for (auto& a : task.actions)

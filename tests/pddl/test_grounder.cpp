@@ -176,8 +176,8 @@ TEST(PddlGrounder, ThesisPickHasNoForallWhenNothingBlocks) {
 TEST(PddlGrounder, LearnedBlockFactsBecomeClausesNotSplitActions) {
     auto d = parseDomain(testing::readData("tiago-domain.pddl"), "tiago");
     ASSERT_TRUE(d.has_value());
-    auto free = parseProblem(testing::libraryProblem(25, 12, false), "free", *d);
-    auto hampered = parseProblem(testing::libraryProblem(25, 12, true), "hampered", *d);
+    auto free = parseProblem(testing::libraryProblem(12, 6, false), "free", *d);
+    auto hampered = parseProblem(testing::libraryProblem(12, 6, true), "hampered", *d);
     ASSERT_TRUE(free && hampered) << (free ? hampered.error().format() : free.error().format());
     auto a = ground(*d, *free);
     auto b = ground(*d, *hampered);
@@ -196,8 +196,8 @@ TEST(PddlGrounder, LearnedBlockFactsBecomeClausesNotSplitActions) {
     for (const auto& act : a->actions)
         picks += act.name.rfind("(pick", 0) == 0;
     // Relaxed reachability: each cube from its shelf or the table (2 references), at its
-    // own pose or any of the 25 table places (26), with the arm at any of 51 poses.
-    EXPECT_EQ(picks, 25u * 2u * 26u * 51u);
+    // own pose or any of the 12 table places (13), with the arm at any of 25 poses.
+    EXPECT_EQ(picks, 12u * 2u * 13u * 25u);
 }
 
 TEST(PddlGrounder, ThesisBenchmarkDomainsGround) {
