@@ -92,6 +92,7 @@ struct IkSolver::Impl {
     Eigen::MatrixXd J, Jp;
     std::vector<int> active;
     std::vector<char> isActive;
+    std::vector<char> movingLinks; // [link]: moved by an active joint
     std::vector<FrameId> fingers;
     IkOptions opt;
     int iterations = 0;
@@ -342,6 +343,10 @@ void IkSolver::configure() {
     impl_->isActive.assign(std::size_t(m.nq()), 0);
     for (int i : active_)
         impl_->isActive[std::size_t(i)] = 1;
+    impl_->movingLinks.assign(std::size_t(m.linkCount()), 0);
+    for (FrameId f = 0; f < m.linkCount(); ++f)
+        for (int i : active_)
+            if (m.moves(i, f)) impl_->movingLinks[std::size_t(f)] = 1;
     impl_->opt = options_;
     impl_->fingers = options_.fingerLinks;
     if (impl_->fingers.empty() && m.graspFrame() >= 0) {
@@ -417,9 +422,12 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
     auto queryContacts = [&](const Eigen::VectorXd& full, double margin) {
         robot::forwardKinematics(m, s.kin, full);
         contacts.clear();
-        query->distances(s.kin, margin, contacts);
+        query->distances(s.kin, margin, s.movingLinks, contacts);
         relevant.clear();
         for (const auto& c : contacts) {
+            const bool moves = s.movingLinks[std::size_t(c.link)] ||
+                               (c.otherLink >= 0 && s.movingLinks[std::size_t(c.otherLink)]);
+            if (!moves) continue; // the solver cannot change this pair
             if (c.otherLink < 0 && request.grasped && c.obstacle == *request.grasped &&
                 isFinger(c.link))
                 continue;

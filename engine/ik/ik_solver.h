@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,8 +59,10 @@ public:
     virtual ~DistanceQuery() = default;
     /// Places the robot at the configuration whose full forward kinematics is in `kin` and
     /// appends every pair closer than `margin` to `out` (which the caller cleared).
+    /// `movingLinks` (indexed by link; empty = all) lists the links the solver can move:
+    /// pairs between two links outside it may be left out.
     virtual void distances(const robot::KinematicsData& kin, double margin,
-                           std::vector<LinkContact>& out) = 0;
+                           std::span<const char> movingLinks, std::vector<LinkContact>& out) = 0;
     /// For messages.
     [[nodiscard]] virtual std::string obstacleName(ObstacleKey key) const {
         return "#" + std::to_string(key);

@@ -100,3 +100,55 @@ core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath, const core::L
 }
 
 } // namespace ts::robot::tiago
+
+namespace ts::robot::tiago {
+
+std::vector<std::pair<std::string, std::string>> selfCollisionPairs() {
+    const std::vector<std::string> body{"base_link",
+                                        "base_antenna_left_link",
+                                        "base_antenna_right_link",
+                                        "wheel_left_link",
+                                        "wheel_right_link",
+                                        "caster_front_right_2_link",
+                                        "caster_front_left_2_link",
+                                        "caster_back_right_2_link",
+                                        "caster_back_left_2_link",
+                                        "torso_fixed_link",
+                                        "torso_fixed_column_link",
+                                        "torso_lift_link",
+                                        "head_1_link",
+                                        "head_2_link"};
+    const std::vector<std::string> distal{"arm_3_link",
+                                          "arm_4_link",
+                                          "arm_5_link",
+                                          "arm_6_link",
+                                          "arm_tool_link",
+                                          "wrist_ft_link",
+                                          "wrist_ft_tool_link",
+                                          "gripper_link",
+                                          "gripper_right_finger_link",
+                                          "gripper_left_finger_link"};
+    const std::vector<std::string> upperArm{"arm_1_link", "arm_2_link"};
+    const std::vector<std::string> hand{"arm_5_link",
+                                        "arm_6_link",
+                                        "wrist_ft_link",
+                                        "wrist_ft_tool_link",
+                                        "gripper_link",
+                                        "gripper_right_finger_link",
+                                        "gripper_left_finger_link"};
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (const auto& a : distal)
+        for (const auto& b : body) {
+            // The conservative arm_3 capsule overlaps the torso core at home and the head box
+            // at reach_max, where the real meshes do not touch: the upper arm is checked
+            // against the base and the fixed torso only.
+            if (a == "arm_3_link" && (b == "torso_lift_link" || b == "head_2_link")) continue;
+            pairs.emplace_back(a, b);
+        }
+    for (const auto& a : hand)
+        for (const auto& b : upperArm)
+            pairs.emplace_back(a, b);
+    return pairs;
+}
+
+} // namespace ts::robot::tiago

@@ -67,3 +67,14 @@ inline void setBase(Eigen::VectorXd& q, double x, double y, double yaw) {
 }
 
 } // namespace ts::robot::tiago
+
+namespace ts::robot::tiago {
+
+/// Link pairs the self-collision check tests (tiago.md section 5, "for our own checker"):
+/// the forearm, wrist and gripper links against the base, torso and head, and against the
+/// upper arm (arm_1, arm_2). Every other pair is disabled (adjacent, always touching, or
+/// never colliding). arm_3 is not checked against torso_lift_link and head_2_link: its
+/// bounding capsule overlaps them in poses the real robot reaches (home, reach_max).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> selfCollisionPairs();
+
+} // namespace ts::robot::tiago
