@@ -1,45 +1,423 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "main_window.h"
 
+#include <cctype>
+#include <limits>
+
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
-#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QPointer>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
+#include <QTime>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoView>
+#include <QVBoxLayout>
 
+#include "autosave.h"
+#include "commands.h"
+#include "core/paths.h"
+#include "core/rng.h"
 #include "core/version.h"
+#include "exports.h"
+#include "geometry/mesh_import.h"
+#include "goals_panel.h"
+#include "planning_panel.h"
+#include "properties_panel.h"
+#include "recent_files.h"
+#include "scene_tree.h"
+#include "tamp/symbolic_state.h"
+#include "viewport.h"
+#include "world/furniture.h"
+#include "world/support.h"
 
 namespace ts::widgets {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+namespace {
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+const QString kWorldFilter = QObject::tr("World files (*.xml);;All files (*)");
+
+bool isWorldFile(const QString& path) {
+    return QFileInfo(path).suffix().compare(QStringLiteral("xml"), Qt::CaseInsensitive) == 0;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
     setWindowTitle(QStringLiteral("tamp-studio"));
     setObjectName(QStringLiteral("MainWindow"));
-    viewport_ = new QLabel(tr("3-D view"), this);
+    setAcceptDrops(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
+                   QMainWindow::AllowNestedDocks);
+
+    doc_ = new Document(this);
+    recent_ = new RecentFiles(this);
+    autosave_ = new Autosave(doc_, this);
+    connect(autosave_, &Autosave::saved, this,
+            [this](const QString& path) { log(tr("Autosaved a copy to %1").arg(path)); });
+    connect(autosave_, &Autosave::failed, this,
+            [this](const QString& msg) { log(tr("Autosave failed: %1").arg(msg), true); });
+
+    viewport_ = new Viewport(doc_, this);
     viewport_->setObjectName(QStringLiteral("viewport"));
-    viewport_->setAlignment(Qt::AlignCenter);
     viewport_->setMinimumSize(320, 240);
-    viewport_->setStyleSheet(QStringLiteral("QLabel { background: #30343a; color: #aab; }"));
     setCentralWidget(viewport_);
+
+    buildActions();
+    buildDocks();
     buildMenus();
+    buildToolbar();
+
+    hoverLabel_ = new QLabel;
+    hoverLabel_->setObjectName(QStringLiteral("hoverLabel"));
+    cursorLabel_ = new QLabel;
+    cursorLabel_->setObjectName(QStringLiteral("cursorLabel"));
+    cursorLabel_->setMinimumWidth(220);
+    statusBar()->addPermanentWidget(hoverLabel_);
+    statusBar()->addPermanentWidget(cursorLabel_);
     statusBar()->showMessage(tr("Ready"));
+    connect(viewport_, &Viewport::hovered, this,
+            [this](const QString& entity, bool hit, const Eigen::Vector3d& p) {
+                hoverLabel_->setText(entity.isEmpty() ? QString() : tr("Hover: %1").arg(entity));
+                cursorLabel_->setText(hit ? QStringLiteral("x %1  y %2  z %3 m")
+                                                .arg(p.x(), 0, 'f', 3)
+                                                .arg(p.y(), 0, 'f', 3)
+                                                .arg(p.z(), 0, 'f', 3)
+                                          : QString());
+            });
+    connect(viewport_, &Viewport::message, this, [this](const QString& m) {
+        statusBar()->showMessage(m, 5000);
+        log(m);
+    });
+
+    connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &Document::selectionChanged, this, &MainWindow::updateActions);
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateActions);
+    connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openWorld);
+    connect(recent_, &RecentFiles::changed, this, [this] { recent_->populate(recentMenu_); });
+    recent_->populate(recentMenu_);
+
     resize(1280, 800);
+    if (restore) restoreSettings();
+    updateTitle();
+    updateActions();
+    log(tr("tamp-studio %1 started; viewport: %2")
+            .arg(QString::fromUtf8(core::kVersion), viewport_->backendDescription()));
+}
+
+MainWindow::~MainWindow() = default;
+
+// ---- construction ----------------------------------------------------------------------
+
+void MainWindow::buildActions() {
+    auto make = [this](const QString& text, const char* name, QKeySequence key = {}) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        if (!key.isEmpty()) a->setShortcut(key);
+        addAction(a);
+        return a;
+    };
+    actNew_ = make(tr("&New"), "actionNew", QKeySequence::New);
+    connect(actNew_, &QAction::triggered, this,
+            [this] { newFromTemplate(QStringLiteral("empty")); });
+    actOpen_ = make(tr("&Open…"), "actionOpen", QKeySequence::Open);
+    connect(actOpen_, &QAction::triggered, this, &MainWindow::openDialog);
+    actSave_ = make(tr("&Save"), "actionSave", QKeySequence::Save);
+    connect(actSave_, &QAction::triggered, this, &MainWindow::save);
+    actSaveAs_ = make(tr("Save &As…"), "actionSaveAs", QKeySequence::SaveAs);
+    connect(actSaveAs_, &QAction::triggered, this, &MainWindow::saveAs);
+    actRevert_ = make(tr("&Revert"), "actionRevert");
+    connect(actRevert_, &QAction::triggered, this, &MainWindow::revert);
+    actImport_ = make(tr("&Import Mesh…"), "actionImportMesh", QKeySequence(tr("Ctrl+I")));
+    connect(actImport_, &QAction::triggered, this, &MainWindow::importMeshDialog);
+    actQuit_ = make(tr("&Quit"), "actionQuit", QKeySequence::Quit);
+    connect(actQuit_, &QAction::triggered, this, &QWidget::close);
+
+    actUndo_ = make(tr("&Undo"), "actionUndo", QKeySequence::Undo);
+    connect(actUndo_, &QAction::triggered, this, &MainWindow::undo);
+    actRedo_ = make(tr("&Redo"), "actionRedo");
+    actRedo_->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+    connect(actRedo_, &QAction::triggered, this, &MainWindow::redo);
+    actCut_ = make(tr("Cu&t"), "actionCut", QKeySequence::Cut);
+    connect(actCut_, &QAction::triggered, this, &MainWindow::cutSelection);
+    actCopy_ = make(tr("&Copy"), "actionCopy", QKeySequence::Copy);
+    connect(actCopy_, &QAction::triggered, this, &MainWindow::copySelection);
+    actPaste_ = make(tr("&Paste"), "actionPaste", QKeySequence::Paste);
+    connect(actPaste_, &QAction::triggered, this, &MainWindow::paste);
+    actDuplicate_ = make(tr("D&uplicate"), "actionDuplicate", QKeySequence(tr("Ctrl+D")));
+    connect(actDuplicate_, &QAction::triggered, this, &MainWindow::duplicateSelection);
+    actDelete_ = make(tr("&Delete"), "actionDelete", QKeySequence::Delete);
+    connect(actDelete_, &QAction::triggered, this, &MainWindow::deleteSelection);
+    actRename_ = make(tr("Re&name"), "actionRename", QKeySequence(Qt::Key_F2));
+    connect(actRename_, &QAction::triggered, this, [this] {
+        const auto sel = doc_->selection();
+        if (sel.isEmpty()) return;
+        if (QTreeWidgetItem* row = tree_->itemFor(sel.front())) {
+            tree_->setCurrentItem(row);
+            tree_->editItem(row, 0);
+        }
+    });
+    actSelectAll_ = make(tr("Select &All"), "actionSelectAll", QKeySequence::SelectAll);
+    connect(actSelectAll_, &QAction::triggered, this, &MainWindow::selectAll);
+
+    actFit_ = make(tr("&Fit to Scene"), "actionFit", QKeySequence(Qt::Key_F));
+    actFit_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(actFit_, &QAction::triggered, viewport_, &Viewport::fitToScene);
+    actSetGoal_ = make(tr("Set &Goal"), "actionSetGoal", QKeySequence(tr("G")));
+    actSetGoal_->setCheckable(true);
+    actSetGoal_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(actSetGoal_, &QAction::toggled, this, [this](bool on) {
+        if (auto* b = goals_->findChild<QPushButton*>(QStringLiteral("setGoalButton"));
+            b && b->isChecked() != on)
+            b->setChecked(on);
+    });
+    actPlan_ = make(tr("&Plan"), "actionPlan", QKeySequence(tr("Ctrl+R")));
+    connect(actPlan_, &QAction::triggered, this, [this] { planning_->plan(); });
+    actCancel_ = make(tr("&Cancel Planning"), "actionCancelPlan", QKeySequence(tr("Ctrl+.")));
+    actCancel_->setEnabled(false);
+    connect(actCancel_, &QAction::triggered, this, [this] { planning_->cancel(); });
+    actSettings_ = make(tr("Planner &Settings…"), "actionPlannerSettings");
+    connect(actSettings_, &QAction::triggered, this, &MainWindow::plannerSettingsDialog);
+    actGridSnap_ = make(tr("Snap to &Grid"), "actionGridSnap", QKeySequence(tr("Ctrl+G")));
+    actGridSnap_->setCheckable(true);
+    connect(actGridSnap_, &QAction::toggled, viewport_, &Viewport::setGridSnap);
+}
+
+QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName, QWidget* content,
+                                 Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);
+    dock->setWidget(content);
+    addDockWidget(area, dock);
+    return dock;
+}
+
+void MainWindow::buildDocks() {
+    tree_ = new SceneTree(doc_);
+    connect(tree_, &SceneTree::reparentRequested, this, &MainWindow::reparent);
+    connect(tree_, &SceneTree::renameRequested, this, [this](quint32 id, const QString& name) {
+        if (name.isEmpty() || doc_->scene().find(name.toStdString())) {
+            error(tr("Rename"), name.isEmpty() ? tr("A name cannot be empty.")
+                                               : tr("The name “%1” is already used.").arg(name));
+            emit doc_->structureChanged();
+            return;
+        }
+        doc_->undoStack()->push(new RenameCommand(doc_, id, name));
+    });
+    QDockWidget* treeDock =
+        addDock(tr("Scene"), QStringLiteral("dockScene"), tree_, Qt::LeftDockWidgetArea);
+
+    // Palette: one button per thing to add.
+    auto* palette = new QWidget;
+    palette->setObjectName(QStringLiteral("palette"));
+    auto* grid = new QGridLayout(palette);
+    struct Entry {
+        QString label;
+        const char* name;
+        Primitive kind;
+    };
+    const Entry entries[] = {{tr("Table"), "paletteTable", Primitive::Table},
+                             {tr("Shelf"), "paletteShelf", Primitive::Shelf},
+                             {tr("Box"), "paletteBox", Primitive::Box},
+                             {tr("Cylinder"), "paletteCylinder", Primitive::Cylinder},
+                             {tr("Sphere"), "paletteSphere", Primitive::Sphere}};
+    int n = 0;
+    for (const Entry& e : entries) {
+        auto* b = new QToolButton;
+        b->setText(e.label);
+        b->setObjectName(QString::fromLatin1(e.name));
+        b->setToolTip(tr("Add a %1 (on the selected furniture, if any)").arg(e.label.toLower()));
+        b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        const Primitive kind = e.kind;
+        connect(b, &QToolButton::clicked, this, [this, kind] { addPrimitive(kind); });
+        grid->addWidget(b, n / 3, n % 3);
+        ++n;
+    }
+    auto* meshButton = new QToolButton;
+    meshButton->setDefaultAction(actImport_);
+    meshButton->setText(tr("Mesh…"));
+    meshButton->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    grid->addWidget(meshButton, n / 3, n % 3);
+    grid->setRowStretch(3, 1);
+    QDockWidget* paletteDock =
+        addDock(tr("Palette"), QStringLiteral("dockPalette"), palette, Qt::LeftDockWidgetArea);
+    splitDockWidget(treeDock, paletteDock, Qt::Vertical);
+
+    properties_ = new PropertiesPanel(doc_);
+    connect(properties_, &PropertiesPanel::errorOccurred, this,
+            [this](const QString& m) { error(tr("Properties"), m); });
+    QDockWidget* propDock = addDock(tr("Properties"), QStringLiteral("dockProperties"), properties_,
+                                    Qt::RightDockWidgetArea);
+
+    history_ = new QUndoView(doc_->undoStack());
+    history_->setObjectName(QStringLiteral("undoHistory"));
+    history_->setEmptyLabel(tr("<original world>"));
+    QDockWidget* historyDock =
+        addDock(tr("History"), QStringLiteral("dockHistory"), history_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(propDock, historyDock);
+    propDock->raise();
+
+    goals_ = new GoalsPanel(doc_);
+    connect(goals_, &GoalsPanel::setGoalModeRequested, this, [this](bool on) {
+        viewport_->setMode(on ? Viewport::Mode::SetGoal : Viewport::Mode::Edit);
+        if (actSetGoal_->isChecked() != on) actSetGoal_->setChecked(on);
+        statusBar()->showMessage(
+            on ? tr("Set goal: click the item(s), then a table or shelf board. Esc ends.")
+               : tr("Edit mode"),
+            5000);
+    });
+    connect(goals_, &GoalsPanel::refused, this, [this](const QString& why) {
+        statusBar()->showMessage(tr("Goal refused: %1").arg(why), 8000);
+        log(tr("Goal refused: %1").arg(why), true);
+    });
+    connect(goals_, &GoalsPanel::status, this, [this](const QString& m) {
+        statusBar()->showMessage(m, 5000);
+        log(m);
+    });
+    connect(viewport_, &Viewport::goalClicked, this,
+            [this](quint32 id, const Eigen::Vector3d&, Qt::KeyboardModifiers mods) {
+                goals_->handleClick(id, mods);
+            });
+    QDockWidget* goalsDock =
+        addDock(tr("Goals"), QStringLiteral("dockGoals"), goals_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(propDock, goalsDock);
+    propDock->raise();
+
+    planning_ = new PlanningPanel(doc_, viewport_);
+    connect(planning_, &PlanningPanel::message, this,
+            [this](const QString& m, bool warning) { log(m, warning); });
+    connect(planning_, &PlanningPanel::runningChanged, this, [this](bool running) {
+        actPlan_->setEnabled(!running);
+        actCancel_->setEnabled(running);
+        statusBar()->showMessage(
+            running ? tr("Planning in the background…") : tr("Planning finished"), 4000);
+    });
+    connect(planning_, &PlanningPanel::resultAvailable, this, [this](bool) { updateActions(); });
+    QDockWidget* planDock = addDock(tr("Planning"), QStringLiteral("dockPlanning"), planning_,
+                                    Qt::BottomDockWidgetArea);
+
+    log_ = new QPlainTextEdit;
+    log_->setObjectName(QStringLiteral("log"));
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(5000);
+    QDockWidget* logDock =
+        addDock(tr("Log"), QStringLiteral("dockLog"), log_, Qt::BottomDockWidgetArea);
+    logDock->setMinimumHeight(80);
+    tabifyDockWidget(planDock, logDock);
+    planDock->raise();
 }
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    QMenu* fromTemplate = file->addMenu(tr("New from &Template"));
+    fromTemplate->setObjectName(QStringLiteral("menuTemplates"));
+    file->insertAction(fromTemplate->menuAction(), actNew_);
+    for (const auto& [label, name] : {std::pair{tr("&Empty"), QStringLiteral("empty")},
+                                      std::pair{tr("&Tabletop"), QStringLiteral("tabletop")},
+                                      std::pair{tr("&Shelf"), QStringLiteral("shelf")},
+                                      std::pair{tr("&Library"), QStringLiteral("library")}}) {
+        QAction* a = fromTemplate->addAction(label);
+        a->setObjectName(QStringLiteral("template_") + name);
+        connect(a, &QAction::triggered, this, [this, n = name] { newFromTemplate(n); });
+    }
+    file->addAction(actOpen_);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recentMenu_->setObjectName(QStringLiteral("menuRecent"));
+    file->addSeparator();
+    file->addAction(actSave_);
+    file->addAction(actSaveAs_);
+    file->addAction(actRevert_);
+    file->addSeparator();
+    file->addAction(actImport_);
+    exportMenu_ = file->addMenu(tr("&Export"));
+    exportMenu_->setObjectName(QStringLiteral("menuExport"));
+    QAction* png = exportMenu_->addAction(tr("Viewport as &PNG…"));
+    png->setObjectName(QStringLiteral("actionExportPng"));
+    connect(png, &QAction::triggered, this, &MainWindow::exportPng);
+    for (auto [label, name, kind] :
+         {std::tuple{tr("PDDL of the current state…"), "actionExportPddl", 0},
+          std::tuple{tr("PDDL of the selected iteration…"), "actionExportIterationPddl", 1},
+          std::tuple{tr("Plan (IPC format)…"), "actionExportPlan", 2},
+          std::tuple{tr("Execution record (JSON)…"), "actionExportRecord", 3}}) {
+        QAction* a = exportMenu_->addAction(label);
+        a->setObjectName(QString::fromLatin1(name));
+        connect(a, &QAction::triggered, this, [this, k = kind] { exportDialog(k); });
+    }
+    file->addSeparator();
+    file->addAction(actQuit_);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->setObjectName(QStringLiteral("menuEdit"));
+    edit->addAction(actUndo_);
+    edit->addAction(actRedo_);
+    edit->addSeparator();
+    edit->addAction(actCut_);
+    edit->addAction(actCopy_);
+    edit->addAction(actPaste_);
+    edit->addAction(actDuplicate_);
+    edit->addAction(actDelete_);
+    edit->addAction(actRename_);
+    edit->addSeparator();
+    edit->addAction(actSelectAll_);
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("menuView"));
+    view->addAction(actFit_);
+    QMenu* named = view->addMenu(tr("&Named Views"));
+    int key = Qt::Key_1;
+    for (auto [label, v] : {std::pair{tr("&Isometric"), render::NamedView::Iso},
+                            std::pair{tr("&Top"), render::NamedView::Top},
+                            std::pair{tr("&Front"), render::NamedView::Front},
+                            std::pair{tr("&Side"), render::NamedView::Side}}) {
+        QAction* a = named->addAction(label);
+        a->setShortcut(QKeySequence(Qt::ALT | Qt::Key(key++)));
+        connect(a, &QAction::triggered, this, [this, v] { viewport_->setNamedView(v); });
+    }
+    view->addAction(actGridSnap_);
+    QAction* showCollision = view->addAction(tr("Show &Paths"));
+    showCollision->setCheckable(true);
+    showCollision->setChecked(true);
+    connect(showCollision, &QAction::toggled, viewport_, &Viewport::setShowPaths);
+    view->addSeparator();
+    docksMenu_ = view->addMenu(tr("&Docks"));
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        docksMenu_->addAction(d->toggleViewAction());
+
     QMenu* plan = menuBar()->addMenu(tr("&Plan"));
     plan->setObjectName(QStringLiteral("menuPlan"));
+    plan->addAction(actSetGoal_);
+    plan->addSeparator();
+    plan->addAction(actPlan_);
+    plan->addAction(actCancel_);
+    plan->addSeparator();
+    plan->addAction(actSettings_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("menuHelp"));
@@ -47,16 +425,624 @@ void MainWindow::buildMenus() {
     about->setObjectName(QStringLiteral("actionAbout"));
 }
 
+void MainWindow::buildToolbar() {
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("toolbarMain"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    bar->addAction(actOpen_);
+    bar->addAction(actSave_);
+    bar->addSeparator();
+    bar->addAction(actUndo_);
+    bar->addAction(actRedo_);
+    bar->addSeparator();
+    bar->addAction(actFit_);
+    bar->addSeparator();
+    bar->addAction(actSetGoal_);
+    bar->addAction(actPlan_);
+    bar->addAction(actCancel_);
+}
+
+// ---- settings ------------------------------------------------------------------------
+
+void MainWindow::restoreSettings() {
+    const QSettings s;
+    if (s.contains(QStringLiteral("window/geometry")))
+        restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    if (s.contains(QStringLiteral("window/state")))
+        restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    actGridSnap_->setChecked(s.value(QStringLiteral("view/gridSnap"), false).toBool());
+}
+
+void MainWindow::saveSettings() const {
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(QStringLiteral("view/gridSnap"), actGridSnap_->isChecked());
+}
+
+void MainWindow::rememberFolder(const QString& path) {
+    QSettings().setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
+}
+
+QString MainWindow::lastFolder() const {
+    const QString f = QSettings().value(QStringLiteral("lastFolder")).toString();
+    if (!f.isEmpty() && QFileInfo(f).isDir()) return f;
+    const std::string worlds = core::findDataFile("worlds");
+    return worlds.empty() ? QDir::homePath() : qs(worlds);
+}
+
+// ---- state display -------------------------------------------------------------------
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QStringLiteral("%1[*] — tamp-studio").arg(doc_->displayName()));
+    setWindowModified(doc_->isModified());
+    actRevert_->setEnabled(!doc_->filePath().isEmpty() && doc_->isModified());
+}
+
+void MainWindow::updateActions() {
+    const bool any = !doc_->selection().isEmpty();
+    bool entity = false;
+    for (Id id : doc_->selection())
+        entity |= id != kRobotId;
+    actUndo_->setEnabled(doc_->undoStack()->canUndo());
+    actRedo_->setEnabled(doc_->undoStack()->canRedo());
+    actUndo_->setText(doc_->undoStack()->canUndo()
+                          ? tr("&Undo %1").arg(doc_->undoStack()->undoText())
+                          : tr("&Undo"));
+    actRedo_->setText(doc_->undoStack()->canRedo()
+                          ? tr("&Redo %1").arg(doc_->undoStack()->redoText())
+                          : tr("&Redo"));
+    actCut_->setEnabled(entity);
+    actCopy_->setEnabled(entity);
+    actDuplicate_->setEnabled(entity);
+    actDelete_->setEnabled(entity);
+    actRename_->setEnabled(any && entity);
+    actPaste_->setEnabled(!clipboard_.empty());
+    actRevert_->setEnabled(!doc_->filePath().isEmpty() && doc_->isModified());
+}
+
+void MainWindow::log(const QString& line, bool warning) {
+    const QString text = QStringLiteral("%1  %2%3")
+                             .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")),
+                                  warning ? tr("warning: ") : QString(), line);
+    QPointer<QPlainTextEdit> target = log_;
+    QMetaObject::invokeMethod(
+        this,
+        [target, text] {
+            if (target) target->appendPlainText(text);
+        },
+        Qt::AutoConnection);
+}
+
+QString MainWindow::logText() const {
+    return log_->toPlainText();
+}
+
+void MainWindow::error(const QString& title, const QString& text) {
+    log(text, true);
+    if (showError_) {
+        showError_(title, text);
+        return;
+    }
+    QMessageBox::warning(this, title, text);
+}
+
+QMessageBox::StandardButton MainWindow::question(const QString& title, const QString& text,
+                                                 QMessageBox::StandardButtons buttons) {
+    if (ask_) return ask_(title, text, buttons);
+    return QMessageBox::question(this, title, text, buttons);
+}
+
+// ---- files ---------------------------------------------------------------------------
+
+bool MainWindow::maybeSave() {
+    if (!doc_->isModified()) return true;
+    const auto answer =
+        question(tr("Unsaved changes"),
+                 tr("“%1” has unsaved changes. Save them before closing?").arg(doc_->displayName()),
+                 QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
 bool MainWindow::openWorld(const QString& path) {
+    if (!maybeSave()) return false;
+    return loadWorld(path);
+}
+
+bool MainWindow::loadWorld(const QString& path) {
     const QFileInfo info(path);
     if (!info.isFile()) {
-        QMessageBox::warning(this, tr("Open world"), tr("Cannot open '%1': no such file.").arg(path));
+        error(tr("Open world"), tr("Cannot open “%1”: no such file.").arg(path));
+        recent_->remove(path);
         return false;
     }
-    worldPath_ = info.absoluteFilePath();
-    setWindowTitle(QStringLiteral("%1 — tamp-studio").arg(info.fileName()));
-    viewport_->setText(tr("3-D view\n%1").arg(info.fileName()));
+    try {
+        if (auto st = doc_->load(info.absoluteFilePath()); !st) {
+            error(tr("Open world"),
+                  tr("Cannot open “%1”:\n%2").arg(info.fileName(), qs(st.error().format())));
+            return false;
+        }
+    } catch (const std::exception& e) {
+        error(tr("Open world"),
+              tr("Cannot open “%1”: %2").arg(info.fileName(), QString::fromUtf8(e.what())));
+        return false;
+    }
+    autosave_->removeFile();
+    recent_->add(info.absoluteFilePath());
+    rememberFolder(info.absoluteFilePath());
+    for (const auto& w : doc_->world().warnings)
+        log(qs(w.format()), true);
+    log(tr("Opened %1 (%n entities)", nullptr, int(doc_->scene().size()))
+            .arg(info.absoluteFilePath()));
+    viewport_->fitToScene();
     return true;
+}
+
+bool MainWindow::saveWorld(const QString& path) {
+    if (auto st = doc_->save(path); !st) {
+        error(tr("Save world"), tr("Cannot save “%1”:\n%2").arg(path, qs(st.error().format())));
+        return false;
+    }
+    autosave_->removeFile();
+    recent_->add(doc_->filePath());
+    rememberFolder(doc_->filePath());
+    log(tr("Saved %1").arg(doc_->filePath()));
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->displayName()), 3000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (doc_->filePath().isEmpty()) return saveAs();
+    return saveWorld(doc_->filePath());
+}
+
+bool MainWindow::saveAs() {
+    QString start = doc_->filePath().isEmpty()
+                        ? QDir(lastFolder()).filePath(QStringLiteral("world.xml"))
+                        : doc_->filePath();
+    QString path = QFileDialog::getSaveFileName(this, tr("Save world as"), start, kWorldFilter);
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".xml");
+    return saveWorld(path);
+}
+
+void MainWindow::revert() {
+    if (doc_->filePath().isEmpty() || !doc_->isModified()) return;
+    if (question(tr("Revert"),
+                 tr("Discard every change since “%1” was saved?").arg(doc_->displayName()),
+                 QMessageBox::Yes | QMessageBox::No) != QMessageBox::Yes)
+        return;
+    loadWorld(doc_->filePath());
+}
+
+void MainWindow::openDialog() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open world"), lastFolder(), kWorldFilter);
+    if (!path.isEmpty()) openWorld(path);
+}
+
+bool MainWindow::newFromTemplate(const QString& name) {
+    if (!maybeSave()) return false;
+    world::WorldDocument world;
+    if (name != QStringLiteral("empty")) {
+        const std::string file = core::findDataFile("worlds/" + name.toStdString() + ".xml");
+        if (file.empty()) {
+            error(tr("New world"),
+                  tr("The template “%1” is not installed (worlds/%1.xml).").arg(name));
+            return false;
+        }
+        auto loaded = world::loadWorld(file);
+        if (!loaded) {
+            error(
+                tr("New world"),
+                tr("The template “%1” does not load:\n%2").arg(name, qs(loaded.error().format())));
+            return false;
+        }
+        world = std::move(*loaded);
+    }
+    world.warnings.clear();
+    doc_->reset(std::move(world), QString());
+    autosave_->removeFile();
+    log(tr("New world from template “%1”").arg(name));
+    viewport_->fitToScene();
+    return true;
+}
+
+bool MainWindow::offerRecovery() {
+    const auto candidates = Autosave::pendingRecoveries();
+    if (candidates.isEmpty()) return false;
+    const RecoveryCandidate& c = candidates.front();
+    const QString what =
+        c.originalPath.isEmpty() ? tr("an untitled world") : QFileInfo(c.originalPath).fileName();
+    const auto answer =
+        question(tr("Recover unsaved work"),
+                 tr("tamp-studio did not exit cleanly. An autosaved copy of %1 from %2 exists.\n"
+                    "Recover it?")
+                     .arg(what, c.written.toLocalTime().toString(Qt::TextDate)),
+                 QMessageBox::Yes | QMessageBox::No);
+    bool recovered = false;
+    if (answer == QMessageBox::Yes) {
+        auto loaded = world::loadWorld(c.autosavePath.toStdString());
+        if (!loaded) {
+            error(tr("Recover"),
+                  tr("The autosaved copy does not load:\n%1").arg(qs(loaded.error().format())));
+        } else {
+            loaded->warnings.clear();
+            doc_->reset(std::move(*loaded), c.originalPath, /*modified=*/true);
+            log(tr("Recovered the autosave of %1").arg(what));
+            viewport_->fitToScene();
+            recovered = true;
+        }
+    }
+    for (const auto& cand : candidates)
+        Autosave::discard(cand);
+    return recovered;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveSettings();
+    autosave_->removeFile();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) {
+        for (const QUrl& url : event->mimeData()->urls()) {
+            if (url.isLocalFile() && (isWorldFile(url.toLocalFile()) ||
+                                      geometry::isSupportedMeshExtension(
+                                          QFileInfo(url.toLocalFile()).suffix().toStdString()))) {
+                event->acceptProposedAction();
+                return;
+            }
+        }
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    for (const QUrl& url : event->mimeData()->urls()) {
+        if (!url.isLocalFile()) continue;
+        const QString path = url.toLocalFile();
+        if (isWorldFile(path)) {
+            event->acceptProposedAction();
+            openWorld(path);
+            return;
+        }
+        if (geometry::isSupportedMeshExtension(QFileInfo(path).suffix().toStdString())) {
+            event->acceptProposedAction();
+            importMesh(path);
+            return;
+        }
+    }
+}
+
+void MainWindow::exportPng() {
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export viewport"), QDir(lastFolder()).filePath(QStringLiteral("view.png")),
+        tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    const QImage img = viewport_->renderImage(viewport_->size());
+    if (img.isNull() || !img.save(path, "PNG"))
+        error(tr("Export"), tr("Cannot write “%1”.").arg(path));
+    else
+        log(tr("Exported the viewport to %1").arg(path));
+}
+
+void MainWindow::exportDialog(int kind) {
+    const auto result = planning_->result();
+    const QString base = doc_->filePath().isEmpty()
+                             ? QStringLiteral("world")
+                             : QFileInfo(doc_->filePath()).completeBaseName();
+    try {
+        if (kind == 0 || kind == 1) {
+            core::Result<PddlPair> pddl = core::fail(core::badInput("nothing to export"));
+            if (kind == 0) {
+                // The first iteration of a run on this very world is exactly what the planner saw.
+                if (result && !result->record.iterations.empty() && !doc_->undoStack()->canUndo() &&
+                    result->record.world == doc_->filePath().toStdString())
+                    pddl = iterationPddl(result->record, 0);
+                else
+                    pddl = currentStatePddl(doc_->world(), tamp::pddlName(base.toStdString()));
+            } else {
+                if (!result) {
+                    error(tr("Export"), tr("Plan first: the timeline is empty."));
+                    return;
+                }
+                pddl = iterationPddl(result->record, std::max(0, planning_->selectedIteration()));
+            }
+            if (!pddl) {
+                error(tr("Export PDDL"), qs(pddl.error().format()));
+                return;
+            }
+            const QString path = QFileDialog::getSaveFileName(
+                this, tr("Export PDDL problem"),
+                QDir(lastFolder()).filePath(base + QStringLiteral(".pddl")), tr("PDDL (*.pddl)"));
+            if (path.isEmpty()) return;
+            auto written = writePddl(*pddl, path.toStdString());
+            if (!written)
+                error(tr("Export PDDL"), qs(written.error().format()));
+            else
+                log(tr("Exported %1 and %2").arg(path, qs(*written)));
+            return;
+        }
+        if (!result) {
+            error(tr("Export"), tr("Plan first: there is no result to export."));
+            return;
+        }
+        const bool plan = kind == 2;
+        const QString path = QFileDialog::getSaveFileName(
+            this, plan ? tr("Export plan") : tr("Export execution record"),
+            QDir(lastFolder())
+                .filePath(base + (plan ? QStringLiteral(".plan") : QStringLiteral(".json"))),
+            plan ? tr("Plans (*.plan *.txt)") : tr("JSON (*.json)"));
+        if (path.isEmpty()) return;
+        const auto st = plan ? writePlan(result->record, path.toStdString())
+                             : result->record.write(path.toStdString());
+        if (!st)
+            error(tr("Export"), qs(st.error().format()));
+        else
+            log(tr("Exported %1").arg(path));
+    } catch (const std::exception& e) {
+        error(tr("Export"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::plannerSettingsDialog() {
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Planner settings"));
+    auto* form = new QFormLayout(&dialog);
+    const world::PlannerSettings cur = doc_->world().planner;
+    auto* seed = new QSpinBox;
+    seed->setRange(0, std::numeric_limits<int>::max());
+    seed->setValue(int(std::min<std::uint64_t>(cur.seed, std::numeric_limits<int>::max())));
+    form->addRow(tr("Seed"), seed);
+    auto* search = new QComboBox;
+    search->addItems({tr("FF (fast, satisficing)"), tr("FF then A* (optimal)")});
+    search->setCurrentIndex(cur.optimal ? 1 : 0);
+    form->addRow(tr("Task planner"), search);
+    auto* budget = new QDoubleSpinBox;
+    budget->setRange(1, 3600);
+    budget->setSuffix(tr(" s"));
+    budget->setValue(cur.timeBudget);
+    form->addRow(tr("Time budget"), budget);
+    auto* iterations = new QSpinBox;
+    iterations->setRange(1, 1000);
+    iterations->setValue(cur.maxIterations);
+    form->addRow(tr("Max. iterations"), iterations);
+    auto* top = new QCheckBox(tr("Top grasps"));
+    top->setChecked(cur.topGraspAllowed);
+    auto* side = new QCheckBox(tr("Side grasps"));
+    side->setChecked(cur.sideGraspAllowed);
+    form->addRow(tr("Grasps"), top);
+    form->addRow(QString(), side);
+    auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(box);
+    if (dialog.exec() != QDialog::Accepted) return;
+    world::PlannerSettings next = cur;
+    next.seed = std::uint64_t(seed->value());
+    next.optimal = search->currentIndex() == 1;
+    next.timeBudget = budget->value();
+    next.maxIterations = iterations->value();
+    next.topGraspAllowed = top->isChecked();
+    next.sideGraspAllowed = side->isChecked();
+    if (!(next == cur)) doc_->undoStack()->push(new PlannerSettingsCommand(doc_, next));
+}
+
+// ---- editing -------------------------------------------------------------------------
+
+void MainWindow::undo() {
+    doc_->undoStack()->undo();
+}
+void MainWindow::redo() {
+    doc_->undoStack()->redo();
+}
+
+void MainWindow::reparent(Id id, Id newParent) {
+    const world::Scene& scene = doc_->scene();
+    const auto* e = scene.find(toEntityId(id));
+    if (e == nullptr) return;
+    if (newParent != 0 && scene.isAncestor(toEntityId(id), toEntityId(newParent))) {
+        error(tr("Change reference"), tr("%1 cannot rest on its own child.").arg(qs(e->name)));
+        return;
+    }
+    // On furniture, express the pose in the surface the item is above (closest below it).
+    std::string surface;
+    if (const auto* p = scene.find(toEntityId(newParent)); p && !p->surfaces.empty()) {
+        const Eigen::Vector3d c = scene.worldAabb(e->id).centre();
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& s : p->surfaces) {
+            const auto pose = scene.surfacePose(p->id, s.name);
+            if (!pose) continue;
+            const Eigen::Vector3d local = pose->inverse() * c;
+            const bool inside =
+                std::abs(local.x()) <= s.sizeX / 2 && std::abs(local.y()) <= s.sizeY / 2;
+            const double d = inside ? std::abs(local.z()) : 1e3 + local.head<2>().norm();
+            if (d < best) best = d, surface = s.name;
+        }
+    }
+    if (toId(e->parent) == newParent && e->parentSurface == surface) return;
+    doc_->undoStack()->push(new ReparentCommand(doc_, id, newParent, surface));
+}
+
+Id MainWindow::addPrimitive(Primitive kind) {
+    world::Entity e;
+    const world::Scene& scene = doc_->scene();
+    const bool furniture = kind == Primitive::Table || kind == Primitive::Shelf;
+    core::Result<world::Entity> built = core::fail(core::internalError("unknown primitive"));
+    switch (kind) {
+    case Primitive::Table:
+        built = world::makeTable(doc_->uniqueName("table"), world::TableParams{});
+        break;
+    case Primitive::Shelf:
+        built = world::makeShelf(doc_->uniqueName("shelf"), world::ShelfParams{});
+        break;
+    case Primitive::Box:
+        e.name = doc_->uniqueName("box");
+        e.shapes.push_back({geometry::Box{Eigen::Vector3d::Constant(0.05)}, {}, {}});
+        e.colour = {0.85, 0.25, 0.2, 1.0};
+        built = e;
+        break;
+    case Primitive::Cylinder:
+        e.name = doc_->uniqueName("cylinder");
+        e.shapes.push_back({geometry::Cylinder{0.03, 0.12}, {}, {}});
+        e.colour = {0.2, 0.45, 0.85, 1.0};
+        built = e;
+        break;
+    case Primitive::Sphere:
+        e.name = doc_->uniqueName("sphere");
+        e.shapes.push_back({geometry::Sphere{0.04}, {}, {}});
+        e.colour = {0.25, 0.7, 0.3, 1.0};
+        built = e;
+        break;
+    }
+    if (!built) {
+        error(tr("Add"), qs(built.error().format()));
+        return 0;
+    }
+    world::Entity entity = std::move(*built);
+    if (!furniture) {
+        entity.kind = world::EntityKind::Item;
+        entity.graspable = true;
+    }
+    // Items go onto the selected furniture's first free spot; furniture goes beside the scene.
+    const auto sel = doc_->selection();
+    const world::Entity* target = sel.size() == 1 ? scene.find(toEntityId(sel.front())) : nullptr;
+    if (!furniture && target && !target->surfaces.empty()) {
+        core::Rng rng(scene.size() * 7919u + 17u);
+        const world::SurfaceRef ref{target->id, target->surfaces.front().name};
+        const auto spot = world::sampleFreeSpot(rng, scene, ref, world::footprintOf(entity));
+        entity.parent = target->id;
+        entity.parentSurface = ref.surface;
+        entity.local = spot.value_or(geometry::Pose{});
+        entity.local.position.z() = world::restingOffset(entity);
+    } else if (furniture) {
+        const geometry::Aabb b = scene.bounds();
+        const double x = b.empty() ? 0.0 : b.max.x() + 0.8;
+        entity.local = geometry::Pose::fromXyz(x, 0.0, 0.0);
+    } else {
+        const geometry::Aabb b = scene.bounds();
+        const double x = b.empty() ? 0.5 : b.max.x() + 0.3;
+        entity.local = geometry::Pose::fromXyz(x, 0.0, world::restingOffset(entity));
+    }
+    QString why;
+    QUndoCommand* cmd = makeAddCommand(doc_, {entity}, tr("Add %1").arg(qs(entity.name)), &why);
+    if (cmd == nullptr) {
+        error(tr("Add"), why);
+        return 0;
+    }
+    doc_->undoStack()->push(cmd);
+    const auto id = doc_->scene().idOf(entity.name);
+    return id ? toId(*id) : 0;
+}
+
+Id MainWindow::importMesh(const QString& path) {
+    auto mesh = geometry::importMesh(path.toStdString());
+    if (!mesh) {
+        error(tr("Import mesh"),
+              tr("Cannot import “%1”:\n%2").arg(path, qs(mesh.error().format())));
+        return 0;
+    }
+    std::string stem;
+    for (QChar c : QFileInfo(path).completeBaseName().toLower()) {
+        const char ch = c.toLatin1();
+        stem += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_') ? ch : '_';
+    }
+    if (stem.empty() || !std::isalpha(static_cast<unsigned char>(stem.front())))
+        stem = "mesh_" + stem;
+    world::Entity e;
+    e.name = doc_->uniqueName(stem);
+    e.kind = world::EntityKind::Item;
+    const geometry::Aabb box = (*mesh)->bounds();
+    e.graspable = box.size().maxCoeff() < 0.25;
+    e.colour = {0.75, 0.72, 0.65, 1.0};
+    e.shapes.push_back({geometry::Mesh{*mesh, path.toStdString(), 1.0}, {}, {}});
+    const geometry::Aabb b = doc_->scene().bounds();
+    e.local = geometry::Pose::fromXyz(b.empty() ? 0.5 : b.max.x() + 0.3, 0.0, -box.min.z());
+    QString why;
+    QUndoCommand* cmd =
+        makeAddCommand(doc_, {e}, tr("Import %1").arg(QFileInfo(path).fileName()), &why);
+    if (cmd == nullptr) {
+        error(tr("Import mesh"), why);
+        return 0;
+    }
+    doc_->undoStack()->push(cmd);
+    log(tr("Imported %1: %2 triangles").arg(path).arg((*mesh)->triangles.size()));
+    const auto id = doc_->scene().idOf(e.name);
+    return id ? toId(*id) : 0;
+}
+
+void MainWindow::importMeshDialog() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import mesh"), lastFolder(),
+        tr("Meshes (*.stl *.obj *.dae *.gltf *.glb *.ply);;All files (*)"));
+    if (!path.isEmpty()) {
+        rememberFolder(path);
+        importMesh(path);
+    }
+}
+
+void MainWindow::deleteSelection() {
+    QString why;
+    QUndoCommand* cmd = makeDeleteCommand(doc_, doc_->selection(), &why);
+    if (cmd) doc_->undoStack()->push(cmd);
+}
+
+void MainWindow::copySelection() {
+    clipboard_ = copyEntities(*doc_, doc_->selection());
+    pasteCount_ = 0;
+    updateActions();
+    if (!clipboard_.empty())
+        statusBar()->showMessage(tr("Copied %n entities", nullptr, int(clipboard_.size())), 3000);
+}
+
+void MainWindow::cutSelection() {
+    copySelection();
+    if (clipboard_.empty()) return;
+    QString why;
+    if (QUndoCommand* cmd = makeDeleteCommand(doc_, doc_->selection(), &why)) {
+        cmd->setText(tr("Cut"));
+        doc_->undoStack()->push(cmd);
+    }
+}
+
+void MainWindow::paste() {
+    if (clipboard_.empty()) return;
+    ++pasteCount_;
+    QString why;
+    QUndoCommand* cmd = makePasteCommand(
+        doc_, clipboard_, Eigen::Vector3d(0.08 * pasteCount_, 0.08 * pasteCount_, 0.0), tr("Paste"),
+        &why);
+    if (cmd == nullptr) {
+        error(tr("Paste"), why);
+        return;
+    }
+    doc_->undoStack()->push(cmd);
+}
+
+void MainWindow::duplicateSelection() {
+    auto copies = copyEntities(*doc_, doc_->selection());
+    if (copies.empty()) return;
+    QString why;
+    QUndoCommand* cmd = makePasteCommand(doc_, std::move(copies), Eigen::Vector3d(0.08, 0.08, 0.0),
+                                         tr("Duplicate"), &why);
+    if (cmd == nullptr) {
+        error(tr("Duplicate"), why);
+        return;
+    }
+    doc_->undoStack()->push(cmd);
+}
+
+void MainWindow::selectAll() {
+    QVector<Id> all;
+    for (auto id : doc_->scene().ids())
+        all.push_back(toId(id));
+    doc_->setSelection(all);
 }
 
 void MainWindow::showAbout() {
@@ -66,4 +1052,4 @@ void MainWindow::showAbout() {
                            .arg(QString::fromUtf8(core::kVersion)));
 }
 
-}  // namespace ts::widgets
+} // namespace ts::widgets

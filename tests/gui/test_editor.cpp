@@ -1,0 +1,502 @@
+// SPDX-License-Identifier: Apache-2.0
+// Editor tests: undo commands, file round trip, autosave recovery, dirty-close prompt, bad
+// files, viewport golden image and picking, click-to-goal, planning in the worker, cancel,
+// exports and "apply result".
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <thread>
+
+#include "autosave.h"
+#include "commands.h"
+#include "document.h"
+#include "exports.h"
+#include "goals_panel.h"
+#include "main_window.h"
+#include "planning.h"
+#include "planning_panel.h"
+#include "render/image.h"
+#include "tamp/task_planner.h"
+#include "viewport.h"
+#include "world/furniture.h"
+#include "world/world_file.h"
+
+using namespace ts;
+using namespace ts::widgets;
+
+namespace {
+
+QString source(const char* rel) {
+    return QStringLiteral(TS_SOURCE_DIR "/") + QString::fromLatin1(rel);
+}
+
+/// A table with a box on its top and a free sphere on the floor.
+world::WorldDocument smallWorld() {
+    world::WorldDocument w;
+    w.name = "small";
+    auto table =
+        world::makeTable("table", world::TableParams{}, geometry::Pose::fromXyz(1.0, 0.0, 0.0));
+    const auto tableId = w.scene.add(*table);
+    world::Entity box;
+    box.name = "box";
+    box.graspable = true;
+    box.colour = {0.9, 0.2, 0.2, 1.0};
+    box.shapes.push_back({geometry::Box{Eigen::Vector3d::Constant(0.06)}, {}, {}});
+    box.parent = *tableId;
+    box.parentSurface = "top";
+    box.local = geometry::Pose::fromXyz(0.1, 0.0, 0.03);
+    (void)w.scene.add(box);
+    world::Entity ball;
+    ball.name = "ball";
+    ball.graspable = true;
+    ball.shapes.push_back({geometry::Sphere{0.04}, {}, {}});
+    ball.local = geometry::Pose::fromXyz(0.0, -1.0, 0.04);
+    (void)w.scene.add(ball);
+    return w;
+}
+
+std::string xmlOf(const Document& d) {
+    return world::saveWorldToString(d.world());
+}
+
+Id idOf(const Document& d, const char* name) {
+    return toId(*d.scene().idOf(name));
+}
+
+/// Undo restores the exact world before, redo the exact world after.
+void checkRoundTrip(Document& doc, QUndoCommand* cmd) {
+    const std::string before = xmlOf(doc);
+    doc.undoStack()->push(cmd);
+    const std::string after = xmlOf(doc);
+    QVERIFY(before != after);
+    doc.undoStack()->undo();
+    QCOMPARE(xmlOf(doc), before);
+    doc.undoStack()->redo();
+    QCOMPARE(xmlOf(doc), after);
+}
+
+/// Pixel of a world point in a w × h view of `camera`.
+QPoint project(const render::Camera& camera, const Eigen::Vector3d& p, int w, int h) {
+    const Eigen::Vector4d clip = camera.projection(double(w) / h) * camera.view() * p.homogeneous();
+    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+    return {int((ndc.x() * 0.5 + 0.5) * w), int((1.0 - (ndc.y() * 0.5 + 0.5)) * h)};
+}
+
+} // namespace
+
+class TestEditor : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("tamp-studio-tests"));
+        QCoreApplication::setApplicationName(QStringLiteral("test_editor"));
+        QSettings().clear();
+        QDir(Autosave::folder()).removeRecursively();
+    }
+
+    void commandsRoundTrip() {
+        Document doc;
+        doc.reset(smallWorld(), {});
+        const Id box = idOf(doc, "box"), table = idOf(doc, "table"), ball = idOf(doc, "ball");
+
+        QString why;
+        world::Entity cyl;
+        cyl.name = "cyl";
+        cyl.shapes.push_back({geometry::Cylinder{0.03, 0.1}, {}, {}});
+        cyl.local = geometry::Pose::fromXyz(0.5, 0.5, 0.05);
+        checkRoundTrip(doc, makeAddCommand(&doc, {cyl}, QStringLiteral("Add"), &why));
+        checkRoundTrip(doc, makeDeleteCommand(&doc, {box}, &why));
+        doc.undoStack()->undo(); // the box is back with the same id
+        QVERIFY(doc.scene().contains(toEntityId(box)));
+        checkRoundTrip(doc, new RenameCommand(&doc, box, QStringLiteral("crate")));
+        const auto* e = doc.scene().find(toEntityId(ball));
+        geometry::Pose moved = e->local;
+        moved.position.x() += 0.3;
+        checkRoundTrip(doc, new MoveCommand(&doc, {{ball, e->local, moved}}, 7));
+        checkRoundTrip(doc, new ReparentCommand(&doc, ball, table, "top"));
+        world::Entity props = *doc.scene().find(toEntityId(box));
+        props.colour = {0.1, 0.2, 0.3, 1.0};
+        props.graspable = false;
+        checkRoundTrip(doc, new PropertiesCommand(&doc, box, props, QStringLiteral("Edit")));
+        checkRoundTrip(
+            doc, new GoalsCommand(&doc, {"(attached_to ball table)"}, QStringLiteral("Goal")));
+        world::RobotStart r;
+        r.x = -0.5;
+        r.yaw = 0.3;
+        checkRoundTrip(doc, new RobotStartCommand(&doc, r));
+        world::PlannerSettings ps;
+        ps.seed = 42;
+        checkRoundTrip(doc, new PlannerSettingsCommand(&doc, ps));
+        checkRoundTrip(doc,
+                       makePasteCommand(&doc, copyEntities(doc, {table}), Eigen::Vector3d(0, 2, 0),
+                                        QStringLiteral("Paste"), &why));
+        // The pasted table brought a copy of its children, under new unique names.
+        QVERIFY(doc.scene().find("table_2") != nullptr);
+        QCOMPARE(doc.scene().children(*doc.scene().idOf("table_2")).size(),
+                 doc.scene().children(toEntityId(table)).size());
+        checkRoundTrip(doc, new PlaceOnSurfaceCommand(&doc, idOf(doc, "cyl"), table, "top",
+                                                      geometry::Pose::fromXyz(-0.2, 0, 0.05)));
+        QCOMPARE(doc.scene().find("cyl")->parent, toEntityId(table));
+    }
+
+    void dragsMergeIntoOneStep() {
+        Document doc;
+        doc.reset(smallWorld(), {});
+        const Id ball = idOf(doc, "ball");
+        const std::string before = xmlOf(doc);
+        for (int i = 1; i <= 10; ++i) {
+            const auto* e = doc.scene().find(toEntityId(ball));
+            geometry::Pose p = e->local;
+            p.position.x() += 0.01;
+            doc.undoStack()->push(new MoveCommand(&doc, {{ball, e->local, p}}, 99));
+        }
+        QCOMPARE(doc.undoStack()->count(), 1);
+        QVERIFY(std::abs(doc.scene().find(toEntityId(ball))->local.position.x() - 0.1) < 1e-9);
+        doc.undoStack()->undo();
+        QCOMPARE(xmlOf(doc), before);
+        // A different serial starts a new step.
+        const auto* e = doc.scene().find(toEntityId(ball));
+        doc.undoStack()->push(
+            new MoveCommand(&doc, {{ball, e->local, geometry::Pose::fromXyz(1, 1, 0.04)}}, 100));
+        doc.undoStack()->push(
+            new MoveCommand(&doc, {{ball, e->local, geometry::Pose::fromXyz(2, 1, 0.04)}}, 101));
+        QCOMPARE(doc.undoStack()->count(), 2);
+    }
+
+    void addSaveReopenGivesSameWorld() {
+        MainWindow window;
+        window.setErrorHandler(
+            [](const QString& t, const QString& m) { QFAIL(qPrintable(t + ": " + m)); });
+        QVERIFY(window.newFromTemplate(QStringLiteral("empty")));
+        QVERIFY(window.addPrimitive(Primitive::Table) != 0);
+        const Id table = idOf(*window.document(), "table");
+        window.document()->setSelection({table});
+        const Id box = window.addPrimitive(Primitive::Box);
+        QVERIFY(box != 0);
+        QCOMPARE(window.document()->scene().find(toEntityId(box))->parent, toEntityId(table));
+        QVERIFY(window.addPrimitive(Primitive::Sphere) != 0);
+        QVERIFY(window.document()->isModified());
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("w.xml"));
+        QVERIFY(window.saveWorld(path));
+        QVERIFY(!window.document()->isModified());
+        const std::string saved = xmlOf(*window.document());
+        Document other;
+        QVERIFY(other.load(path).has_value());
+        QCOMPARE(xmlOf(other), saved);
+        QCOMPARE(other.scene().size(), window.document()->scene().size());
+    }
+
+    void badFileShowsMessageAndKeepsDocument() {
+        MainWindow window;
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        const std::string before = xmlOf(*window.document());
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("bad.xml"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<world version=\"1\">\n  <object>\n    <name name=\"a\"/>\n    <size x=\"-1\"/>\n "
+                " </object>\n</world>\n");
+        f.close();
+        QString shown;
+        window.setErrorHandler([&](const QString&, const QString& m) { shown = m; });
+        QVERIFY(!window.loadWorld(bad));
+        QVERIFY2(shown.contains(QStringLiteral("bad.xml:")), qPrintable(shown));
+        QCOMPARE(xmlOf(*window.document()), before);
+        QVERIFY(window.worldPath().endsWith(QStringLiteral("tabletop.xml")));
+    }
+
+    void dirtyClosePrompts() {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.newFromTemplate(QStringLiteral("empty")));
+        window.addPrimitive(Primitive::Box);
+        int asked = 0;
+        window.setQuestionHandler(
+            [&](const QString&, const QString&, QMessageBox::StandardButtons b) {
+                ++asked;
+                return (b & QMessageBox::Cancel) ? QMessageBox::Cancel : QMessageBox::No;
+            });
+        QVERIFY(!window.close());
+        QCOMPARE(asked, 1);
+        QVERIFY(window.isVisible());
+        window.setQuestionHandler(
+            [&](const QString&, const QString&, QMessageBox::StandardButtons) {
+                ++asked;
+                return QMessageBox::Discard;
+            });
+        QVERIFY(window.close());
+        QCOMPARE(asked, 2);
+    }
+
+    void autosaveRecovery() {
+        QDir(Autosave::folder()).removeRecursively();
+        QString crashedCopy;
+        {
+            MainWindow window;
+            QVERIFY(window.newFromTemplate(QStringLiteral("empty")));
+            QVERIFY(!window.autosave()->saveNow()); // clean: nothing written
+            window.addPrimitive(Primitive::Cylinder);
+            QVERIFY(window.autosave()->saveNow());
+            QVERIFY(QFile::exists(window.autosave()->path()));
+            // Simulate a crash: move the files to a name of a process that does not exist.
+            const QString dead =
+                QDir(Autosave::folder()).filePath(QStringLiteral("autosave-999999999"));
+            QVERIFY(QFile::rename(window.autosave()->path(), dead + QStringLiteral(".xml")));
+            QSettings side(dead + QStringLiteral(".ini"), QSettings::IniFormat);
+            side.setValue(QStringLiteral("pid"), 999999999);
+            side.setValue(QStringLiteral("original"), QString());
+            side.sync();
+            crashedCopy = dead + QStringLiteral(".xml");
+            window.setQuestionHandler(
+                [](const QString&, const QString&, QMessageBox::StandardButtons) {
+                    return QMessageBox::Discard;
+                });
+        }
+        QCOMPARE(Autosave::pendingRecoveries().size(), 1);
+        MainWindow next;
+        int asked = 0;
+        next.setQuestionHandler([&](const QString&, const QString&, QMessageBox::StandardButtons) {
+            ++asked;
+            return QMessageBox::Yes;
+        });
+        QVERIFY(next.offerRecovery());
+        QCOMPARE(asked, 1);
+        QVERIFY(next.document()->scene().find("cylinder") != nullptr);
+        QVERIFY(next.document()->isModified());
+        QVERIFY(!QFile::exists(crashedCopy));
+        QVERIFY(Autosave::pendingRecoveries().isEmpty());
+        // A clean exit leaves no autosave behind.
+        QVERIFY(next.autosave()->saveNow());
+        next.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
+        next.show();
+        QVERIFY(next.close());
+        QVERIFY(!QFile::exists(next.autosave()->path()));
+    }
+
+    void viewportMatchesGoldenAndPicks() {
+        Document doc;
+        doc.reset(smallWorld(), {});
+        Viewport view(&doc);
+        view.resize(320, 240);
+        view.fitToScene();
+        const QImage img =
+            view.renderImage(QSize(320, 240)).convertToFormat(QImage::Format_RGBA8888);
+        if (img.isNull()) QSKIP("no renderer on this machine (neither OpenGL nor OSMesa)");
+        qInfo("viewport back end: %s", qPrintable(view.backendDescription()));
+        render::Image actual(img.width(), img.height());
+        for (int y = 0; y < img.height(); ++y)
+            std::memcpy(actual.at(0, y), img.constScanLine(y), std::size_t(img.width()) * 4);
+        const QString golden = source("tests/gui/golden/viewport_small.png");
+        if (!QFile::exists(golden) || qEnvironmentVariableIsSet("TS_UPDATE_GOLDEN")) {
+            QVERIFY(render::writePng(actual, golden.toStdString()).has_value());
+            qWarning("wrote the golden image %s", qPrintable(golden));
+        }
+        auto expected = render::readPng(golden.toStdString());
+        QVERIFY(expected.has_value());
+        const auto cmp = render::compareImages(*expected, actual, {12, 0.01});
+        if (!cmp.matches) {
+            (void)render::writePng(actual,
+                                   (QDir::tempPath() + "/viewport_small_actual.png").toStdString());
+        }
+        QVERIFY2(cmp.matches, cmp.summary().c_str());
+
+        // Picking: the pixel over each entity's centre returns that entity.
+        for (const char* name : {"box", "ball", "table"}) {
+            const Id id = idOf(doc, name);
+            Eigen::Vector3d c = doc.scene().worldAabb(toEntityId(id)).centre();
+            if (std::string(name) == "table")
+                c.z() = doc.scene().worldAabb(toEntityId(id)).max.z() - 0.005;
+            const QPoint px = project(view.camera(), c, 320, 240);
+            const auto hit = view.pickAt(px);
+            QVERIFY2(hit.has_value(), name);
+            QCOMPARE(hit->entityId, id);
+        }
+        const auto floor =
+            view.pickAt(project(view.camera(), Eigen::Vector3d(-1.0, 1.0, 0.0), 320, 240));
+        QVERIFY(floor.has_value());
+        QVERIFY(floor->floor);
+    }
+
+    void clickToGoalOnTabletop() {
+        MainWindow window;
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        Document* doc = window.document();
+        doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
+        GoalsPanel* goals = window.goalsPanel();
+        const Id table1 = idOf(*doc, "table-1"), table2 = idOf(*doc, "table-2"),
+                 cube = idOf(*doc, "cube1");
+        // Furniture first: refused with the reason.
+        goals->handleClick(table1, Qt::NoModifier);
+        QVERIFY(goals->lastRefusal().contains(QStringLiteral("furniture")));
+        goals->handleClick(cube, Qt::NoModifier);
+        QCOMPARE(goals->pendingItems(), QVector<Id>{cube});
+        goals->handleClick(table2, Qt::NoModifier);
+        QVERIFY(goals->lastRefusal().isEmpty());
+        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
+        doc->undoStack()->undo();
+        QVERIFY(doc->world().goals.empty());
+        doc->undoStack()->redo();
+        QCOMPARE(goalSentence(QStringLiteral("(attached_to cube1 table-2)")),
+                 QStringLiteral("cube1 rests on table-2"));
+        // Too small a destination is refused.
+        QVERIFY(goalRefusal(doc->scene(), table1, table2).contains(QStringLiteral("furniture")));
+        QVERIFY(goalRefusal(doc->scene(), cube, idOf(*doc, "sphere1")).size() > 0);
+    }
+
+    void exportedPddlParsesInOurPlanner() {
+        auto w = world::loadWorld(source("worlds/tabletop.xml").toStdString());
+        QVERIFY(w.has_value());
+        auto pddl = currentStatePddl(*w, "tabletop");
+        QVERIFY2(pddl.has_value(), pddl ? "" : pddl.error().format().c_str());
+        auto planner = tamp::makePddlPlanner();
+        if (!planner) QSKIP("no PDDL planner in this build");
+        const auto outcome = planner->plan(pddl->domain, pddl->problem, {});
+        QVERIFY2(outcome.status != tamp::PlanStatus::Failed, outcome.error.format().c_str());
+        QCOMPARE(outcome.status, tamp::PlanStatus::Solved);
+        QTemporaryDir dir;
+        auto domainPath = writePddl(*pddl, dir.filePath(QStringLiteral("p.pddl")).toStdString());
+        QVERIFY(domainPath.has_value());
+        QFile problem(dir.filePath(QStringLiteral("p.pddl")));
+        QVERIFY(problem.open(QIODevice::ReadOnly));
+        QCOMPARE(problem.readAll().toStdString(), pddl->problem);
+    }
+
+    void planInWorkerAnimateApplyUndo() {
+        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
+        MainWindow window;
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        Document* doc = window.document();
+        const std::string before = xmlOf(*doc);
+        PlanningPanel* panel = window.planningPanel();
+        QSignalSpy done(panel->controller(), &PlanningController::finished);
+        QVERIFY(panel->plan());
+        QVERIFY(panel->controller()->running());
+        QVERIFY(done.wait(240000));
+        const auto result = panel->result();
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        // The animation reaches the final state: the goal item rests on table-2's top.
+        Animation& anim = panel->animation();
+        QVERIFY(anim.duration() > 0);
+        const auto end = anim.at(anim.duration());
+        const Id cyl = idOf(*doc, "cylinder1");
+        QVERIFY(end.items.contains(cyl));
+        const auto top = doc->scene().surfacePose(*doc->scene().idOf("table-2"), "top");
+        const Eigen::Vector3d local = top->inverse() * end.items.at(cyl).position;
+        QVERIFY2(
+            std::abs(local.x()) < 0.4 && std::abs(local.y()) < 0.4 && local.z() > 0 &&
+                local.z() < 0.2,
+            qPrintable(QStringLiteral("%1 %2 %3").arg(local.x()).arg(local.y()).arg(local.z())));
+        // Export round trip of the record, then apply and undo.
+        QTemporaryDir dir;
+        const QString json = dir.filePath(QStringLiteral("r.json"));
+        QVERIFY(result->record.write(json.toStdString()).has_value());
+        auto back = tamp::ExecutionRecord::read(json.toStdString());
+        QVERIFY(back.has_value());
+        QCOMPARE(back->executedPlan, result->record.executedPlan);
+        auto iter = iterationPddl(result->record, 0);
+        QVERIFY(iter.has_value());
+        QCOMPARE(iter->problem, result->record.iterations.front().problemText);
+        QVERIFY(panel->applyResult());
+        QCOMPARE(doc->scene().find("cylinder1")->parent, *doc->scene().idOf("table-2"));
+        doc->undoStack()->undo();
+        QCOMPARE(xmlOf(*doc), before);
+    }
+
+    void cancelStopsQuicklyAndNextRunWorks() {
+        // A backend whose every action takes long but polls its stop condition, and a
+        // planner that polls too: the loop's cancel path without geometry.
+        struct SlowBackend : tamp::Backend {
+            tamp::WorldSnapshot snap;
+            tamp::WorldSnapshot snapshot() const override { return snap; }
+            tamp::ActionOutcome wait(const core::Deadline& stop) {
+                while (!stop.stop())
+                    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                tamp::ActionOutcome o;
+                o.failure.kind = tamp::FailureKind::Cancelled;
+                return o;
+            }
+            tamp::ActionOutcome pick(const tamp::PickRequest&, const core::Deadline& s) override {
+                return wait(s);
+            }
+            tamp::ActionOutcome place(const tamp::PlaceRequest&, const core::Deadline& s) override {
+                return wait(s);
+            }
+            tamp::ActionOutcome moveBase(const tamp::MoveBaseRequest&,
+                                         const core::Deadline& s) override {
+                return wait(s);
+            }
+            tamp::ActionOutcome moveArm(const tamp::MoveArmRequest&,
+                                        const core::Deadline& s) override {
+                return wait(s);
+            }
+            std::optional<tamp::BasePose> sampleBasePose(const std::string&, core::Rng&) override {
+                return tamp::BasePose{};
+            }
+            std::optional<tamp::ArmPosInfo> samplePlacePosition(const std::string&,
+                                                                const std::string& support,
+                                                                const std::vector<tamp::Vec3>&,
+                                                                core::Rng&) override {
+                tamp::ArmPosInfo info;
+                info.support = support;
+                info.sampled = true;
+                return info;
+            }
+            std::optional<std::string> provablyUnreachable(const std::string&,
+                                                           const std::string&) const override {
+                return std::nullopt;
+            }
+            tamp::GoalCheck checkGoal(const std::vector<tamp::Atom>&) const override {
+                return {true, {}};
+            }
+        };
+        auto w = world::loadWorld(source("worlds/tabletop.xml").toStdString());
+        QVERIFY(w.has_value());
+        PlanningController controller;
+        controller.setBackendFactory(
+            [](const world::WorldDocument& doc) -> core::Result<std::unique_ptr<tamp::Backend>> {
+                auto b = std::make_unique<SlowBackend>();
+                for (const char* n : {"table-1", "table-2"}) {
+                    tamp::ItemInfo i;
+                    i.name = n;
+                    i.support = true;
+                    b->snap.items.push_back(i);
+                }
+                tamp::ItemInfo c;
+                c.name = "cylinder1";
+                c.reference = "table-1";
+                c.graspable = true;
+                b->snap.items.push_back(c);
+                (void)doc;
+                return std::unique_ptr<tamp::Backend>(std::move(b));
+            });
+        w->goals = {"(attached_to cylinder1 table-2)"};
+        for (int run = 0; run < 2; ++run) {
+            QSignalSpy done(&controller, &PlanningController::finished);
+            QString why;
+            QVERIFY2(controller.start(*w, QStringLiteral("tabletop"), &why), qPrintable(why));
+            QTest::qWait(300); // well inside an action
+            QVERIFY(controller.running());
+            controller.cancel();
+            QVERIFY(done.wait(5000));
+            qInfo("run %d: cancel latency %lld ms", run + 1, controller.lastCancelLatencyMs());
+            QVERIFY(controller.lastResult() != nullptr);
+            QCOMPARE(controller.lastResult()->status, tamp::SolveStatus::Cancelled);
+            QVERIFY(!controller.running());
+        }
+    }
+};
+
+QTEST_MAIN(TestEditor)
+#include "test_editor.moc"

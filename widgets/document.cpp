@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "document.h"
+
+#include <QFileInfo>
+
+#include "world/furniture.h"
+
+namespace ts::widgets {
+
+Document::Document(QObject* parent) : QObject(parent) {
+    connect(&undo_, &QUndoStack::cleanChanged, this,
+            [this](bool) { emit modifiedChanged(isModified()); });
+}
+
+QString Document::displayName() const {
+    return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).fileName();
+}
+
+bool Document::isModified() const {
+    return forcedModified_ || !undo_.isClean();
+}
+
+core::Status Document::load(const QString& path) {
+    auto loaded = world::loadWorld(path.toStdString());
+    if (!loaded) return core::fail(loaded.error());
+    reset(std::move(*loaded), QFileInfo(path).absoluteFilePath());
+    return {};
+}
+
+void Document::reset(world::WorldDocument world, const QString& path, bool modified) {
+    world_ = std::move(world);
+    undo_.clear();
+    undo_.setClean();
+    selection_.clear();
+    forcedModified_ = modified;
+    if (path_ != path) {
+        path_ = path;
+        emit filePathChanged(path_);
+    }
+    emit worldReset();
+    emit goalsChanged();
+    emit plannerSettingsChanged();
+    emit selectionChanged();
+    emit modifiedChanged(isModified());
+}
+
+core::Status Document::save(const QString& path) {
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    if (auto st = world::saveWorld(world_, abs.toStdString()); !st) return st;
+    undo_.setClean();
+    forcedModified_ = false;
+    if (path_ != abs) {
+        path_ = abs;
+        emit filePathChanged(path_);
+    }
+    emit modifiedChanged(false);
+    return {};
+}
+
+core::Status Document::saveCopy(const QString& path) const {
+    return world::saveWorld(world_, path.toStdString());
+}
+
+std::string Document::toXml() const {
+    return world::saveWorldToString(world_);
+}
+
+world::WorldDocument Document::snapshot() const {
+    world::WorldDocument copy = world_;
+    copy.warnings.clear();
+    return copy;
+}
+
+void Document::restoreWorld(const world::WorldDocument& world) {
+    const auto goals = world_.goals;
+    const auto planner = world_.planner;
+    world_ = world;
+    pruneSelection();
+    emit worldReset();
+    if (goals != world_.goals) emit goalsChanged();
+    if (!(planner == world_.planner)) emit plannerSettingsChanged();
+}
+
+core::Status Document::setLocalPose(Id id, const geometry::Pose& local) {
+    if (auto st = world_.scene.setLocalPose(toEntityId(id), local); !st) return st;
+    emit entityChanged(id);
+    return {};
+}
+
+core::Status Document::setRobotStart(const world::RobotStart& start) {
+    world_.robot = start;
+    emit entityChanged(kRobotId);
+    return {};
+}
+
+core::Status Document::rename(Id id, const QString& name) {
+    if (auto st = world_.scene.rename(toEntityId(id), name.toStdString()); !st) return st;
+    emit structureChanged();
+    emit entityChanged(id);
+    return {};
+}
+
+core::Status Document::reparent(Id id, Id parent, const std::string& surface) {
+    if (auto st = world_.scene.reparent(toEntityId(id), toEntityId(parent), surface); !st)
+        return st;
+    emit structureChanged();
+    emit entityChanged(id);
+    return {};
+}
+
+core::Status Document::setProperties(Id id, const world::Entity& p) {
+    world::Entity* e = world_.scene.findMutable(toEntityId(id));
+    if (e == nullptr) return core::fail(core::notFound("no entity with id " + std::to_string(id)));
+    const world::Entity before = *e;
+    e->kind = p.kind;
+    e->shapes = p.shapes;
+    e->surfaces = p.surfaces;
+    e->colour = p.colour;
+    e->graspable = p.graspable;
+    e->furniture = p.furniture;
+    e->table = p.table;
+    e->shelf = p.shelf;
+    if (e->furniture != world::FurnitureType::None) {
+        if (auto st = world::rebuildFurniture(*e); !st) {
+            *e = before;
+            return st;
+        }
+    }
+    world_.scene.touch();
+    if (!(e->local == p.local)) {
+        if (auto st = world_.scene.setLocalPose(toEntityId(id), p.local); !st) {
+            *e = before;
+            return st;
+        }
+    }
+    emit entityChanged(id);
+    return {};
+}
+
+void Document::setGoals(const std::vector<std::string>& goals) {
+    world_.goals = goals;
+    emit goalsChanged();
+}
+
+void Document::setPlannerSettings(const world::PlannerSettings& settings) {
+    world_.planner = settings;
+    emit plannerSettingsChanged();
+}
+
+void Document::setSelection(const QVector<Id>& ids) {
+    QVector<Id> clean;
+    for (Id id : ids)
+        if ((id == kRobotId || world_.scene.contains(toEntityId(id))) && !clean.contains(id))
+            clean.push_back(id);
+    if (clean == selection_) return;
+    selection_ = clean;
+    emit selectionChanged();
+}
+
+void Document::toggleSelected(Id id) {
+    QVector<Id> next = selection_;
+    if (next.contains(id))
+        next.removeAll(id);
+    else
+        next.push_back(id);
+    setSelection(next);
+}
+
+void Document::pruneSelection() {
+    QVector<Id> kept;
+    for (Id id : selection_)
+        if (id == kRobotId || world_.scene.contains(toEntityId(id))) kept.push_back(id);
+    if (kept != selection_) {
+        selection_ = kept;
+        emit selectionChanged();
+    }
+}
+
+std::string Document::uniqueName(const std::string& stem) const {
+    if (!world_.scene.find(stem)) return stem;
+    std::string base = stem;
+    // "cube_3" → stem "cube" so duplicates count up instead of piling suffixes.
+    if (const auto us = base.rfind('_');
+        us != std::string::npos && us + 1 < base.size() &&
+        base.find_first_not_of("0123456789", us + 1) == std::string::npos)
+        base = base.substr(0, us);
+    for (int n = 2;; ++n) {
+        std::string candidate = base + "_" + std::to_string(n);
+        if (!world_.scene.find(candidate)) return candidate;
+    }
+}
+
+} // namespace ts::widgets

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "goals_panel.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "commands.h"
+#include "world/support.h"
+
+namespace ts::widgets {
+
+namespace {
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+QStringList atomTokens(const QString& atom) {
+    QString t = atom;
+    t.replace(QLatin1Char('('), QLatin1Char(' ')).replace(QLatin1Char(')'), QLatin1Char(' '));
+    return t.split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts);
+}
+} // namespace
+
+QString goalSentence(const QString& atom) {
+    QStringList tok = atomTokens(atom);
+    bool negated = false;
+    if (!tok.isEmpty() && tok.front() == QStringLiteral("not")) {
+        negated = true;
+        tok.removeFirst();
+    }
+    if (tok.isEmpty()) return atom;
+    const QString p = tok.front();
+    QString s;
+    if (p == QStringLiteral("attached_to") && tok.size() == 3)
+        s = negated ? QObject::tr("%1 is not on %2").arg(tok[1], tok[2])
+                    : QObject::tr("%1 rests on %2").arg(tok[1], tok[2]);
+    else if (p == QStringLiteral("obj_at") && tok.size() == 3)
+        s = QObject::tr("%1 %2at position %3")
+                .arg(tok[1], negated ? QObject::tr("is not ") : QString(), tok[2]);
+    else if (p == QStringLiteral("holding") && tok.size() >= 2)
+        s = QObject::tr("the robot %1holds %2")
+                .arg(negated ? QObject::tr("no longer ") : QString(), tok.back());
+    else if (p == QStringLiteral("base_at") && tok.size() == 2)
+        s = QObject::tr("the base %1at %2")
+                .arg(negated ? QObject::tr("is not ") : QObject::tr("is "), tok[1]);
+    else
+        return atom;
+    return s;
+}
+
+QString goalRefusal(const world::Scene& scene, Id item, Id owner) {
+    const auto* e = scene.find(toEntityId(item));
+    const auto* o = scene.find(toEntityId(owner));
+    if (e == nullptr || o == nullptr) return QObject::tr("That entity no longer exists.");
+    if (e->kind == world::EntityKind::Furniture || e->furniture != world::FurnitureType::None)
+        return QObject::tr("%1 is furniture: the robot does not move furniture.").arg(qs(e->name));
+    if (!e->graspable) return QObject::tr("%1 is not graspable.").arg(qs(e->name));
+    if (item == owner) return QObject::tr("%1 cannot rest on itself.").arg(qs(e->name));
+    if (o->surfaces.empty())
+        return QObject::tr("%1 has no support surface to put things on.").arg(qs(o->name));
+    if (scene.isAncestor(e->id, o->id))
+        return QObject::tr("%1 rests on %2: it cannot go onto it.").arg(qs(o->name), qs(e->name));
+    // The item's footprint must fit on at least one surface of the destination.
+    const world::Footprint fp = world::footprintOf(*e);
+    const double needX = fp.radius > 0 ? 2 * fp.radius : std::min(fp.sizeX, fp.sizeY);
+    const double needY = fp.radius > 0 ? 2 * fp.radius : std::max(fp.sizeX, fp.sizeY);
+    for (const auto& s : o->surfaces) {
+        const double lo = std::min(s.sizeX, s.sizeY), hi = std::max(s.sizeX, s.sizeY);
+        const bool fitsPlan = needX <= lo && needY <= hi;
+        const bool fitsHeight = s.clearance <= 0 || fp.height <= s.clearance;
+        if (fitsPlan && fitsHeight) return {};
+    }
+    return QObject::tr("%1 is too small for %2 (%3 × %4 × %5 m).")
+        .arg(qs(o->name), qs(e->name))
+        .arg(fp.radius > 0 ? 2 * fp.radius : fp.sizeX, 0, 'f', 3)
+        .arg(fp.radius > 0 ? 2 * fp.radius : fp.sizeY, 0, 'f', 3)
+        .arg(fp.height, 0, 'f', 3);
+}
+
+GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+    setObjectName(QStringLiteral("goalsPanel"));
+    auto* v = new QVBoxLayout(this);
+    mode_ = new QPushButton(tr("Set goal…"));
+    mode_->setObjectName(QStringLiteral("setGoalButton"));
+    mode_->setCheckable(true);
+    mode_->setToolTip(tr("Click an item (Ctrl-click for several), then a table or shelf board"));
+    connect(mode_, &QPushButton::toggled, this, [this](bool on) {
+        if (!on) cancelPending();
+        emit setGoalModeRequested(on);
+    });
+    v->addWidget(mode_);
+    hint_ = new QLabel;
+    hint_->setWordWrap(true);
+    v->addWidget(hint_);
+    list_ = new QTreeWidget;
+    list_->setObjectName(QStringLiteral("goalsList"));
+    list_->setColumnCount(2);
+    list_->setHeaderLabels({tr("Goal"), tr("PDDL")});
+    list_->setRootIsDecorated(false);
+    list_->header()->setStretchLastSection(true);
+    connect(list_, &QTreeWidget::itemDoubleClicked, this, [this] { editCurrent(); });
+    v->addWidget(list_, 1);
+    auto* row = new QHBoxLayout;
+    auto button = [&](const QString& text, const char* name, auto fn) {
+        auto* b = new QPushButton(text);
+        b->setObjectName(QString::fromLatin1(name));
+        connect(b, &QPushButton::clicked, this, fn);
+        row->addWidget(b);
+    };
+    button(tr("Edit"), "goalEdit", [this] { editCurrent(); });
+    button(tr("Up"), "goalUp", [this] { moveCurrent(-1); });
+    button(tr("Down"), "goalDown", [this] { moveCurrent(+1); });
+    button(tr("Delete"), "goalDelete", [this] { deleteCurrent(); });
+    v->addLayout(row);
+    connect(doc_, &Document::goalsChanged, this, &GoalsPanel::rebuild);
+    connect(doc_, &Document::worldReset, this, [this] {
+        pending_.clear();
+        rebuild();
+    });
+    rebuild();
+}
+
+void GoalsPanel::rebuild() {
+    const int current = list_->indexOfTopLevelItem(list_->currentItem());
+    list_->clear();
+    for (const auto& g : doc_->world().goals) {
+        auto* item = new QTreeWidgetItem(list_);
+        item->setText(0, goalSentence(qs(g)));
+        item->setText(1, qs(g));
+    }
+    if (current >= 0 && current < list_->topLevelItemCount())
+        list_->setCurrentItem(list_->topLevelItem(current));
+    QString pending;
+    for (Id id : pending_)
+        if (const auto* e = doc_->scene().find(toEntityId(id)))
+            pending += (pending.isEmpty() ? "" : ", ") + qs(e->name);
+    hint_->setText(!mode_->isChecked() ? tr("%n goal(s).", nullptr, int(doc_->world().goals.size()))
+                   : pending.isEmpty() ? tr("Click the item(s) to move.")
+                                       : tr("Now click where %1 should go.").arg(pending));
+}
+
+void GoalsPanel::refuse(const QString& reason) {
+    lastRefusal_ = reason;
+    emit refused(reason);
+}
+
+void GoalsPanel::cancelPending() {
+    pending_.clear();
+    rebuild();
+}
+
+void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods) {
+    lastRefusal_.clear();
+    if (!mode_->isChecked()) {
+        const QSignalBlocker block(mode_);
+        mode_->setChecked(true);
+    }
+    const world::Scene& scene = doc_->scene();
+    const auto* e = scene.find(toEntityId(id));
+    if (e == nullptr) {
+        if (!pending_.isEmpty()) refuse(tr("Click a table or a shelf board as the destination."));
+        return;
+    }
+    const bool additive = mods & (Qt::ControlModifier | Qt::ShiftModifier);
+    const bool isItem = e->kind == world::EntityKind::Item;
+    // A click on something with surfaces while items wait is a destination, unless the user
+    // is adding to the item set.
+    if (!pending_.isEmpty() && !e->surfaces.empty() && !(additive && isItem) &&
+        !pending_.contains(id)) {
+        std::vector<std::string> goals = doc_->world().goals;
+        QStringList added;
+        for (Id item : pending_) {
+            const QString why = goalRefusal(scene, item, id);
+            if (!why.isEmpty()) {
+                refuse(why);
+                return;
+            }
+        }
+        for (Id item : pending_) {
+            const auto* it = scene.find(toEntityId(item));
+            // A new goal for an item replaces its old placement goal.
+            const QString prefix = QStringLiteral("(attached_to %1 ").arg(qs(it->name));
+            std::erase_if(goals, [&](const std::string& g) { return qs(g).startsWith(prefix); });
+            const std::string atom = "(attached_to " + it->name + " " + e->name + ")";
+            goals.push_back(atom);
+            added << qs(atom);
+        }
+        doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals),
+                                                 tr("Goal: %1").arg(added.join(QLatin1Char(' ')))));
+        pending_.clear();
+        emit status(tr("Added %1").arg(added.join(QStringLiteral(", "))));
+        rebuild();
+        return;
+    }
+    if (!isItem) {
+        refuse(
+            e->furniture != world::FurnitureType::None || e->kind == world::EntityKind::Furniture
+                ? tr("%1 is furniture: click an item first, then the furniture.").arg(qs(e->name))
+                : tr("%1 cannot be moved by the robot.").arg(qs(e->name)));
+        return;
+    }
+    if (!e->graspable) {
+        refuse(tr("%1 is not graspable.").arg(qs(e->name)));
+        return;
+    }
+    if (additive) {
+        if (pending_.contains(id))
+            pending_.removeAll(id);
+        else
+            pending_.push_back(id);
+    } else {
+        pending_ = {id};
+    }
+    doc_->setSelection(pending_);
+    rebuild();
+}
+
+void GoalsPanel::editCurrent() {
+    const int row = list_->indexOfTopLevelItem(list_->currentItem());
+    if (row < 0) return;
+    std::vector<std::string> goals = doc_->world().goals;
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, tr("Edit goal"), tr("PDDL atom:"),
+                                               QLineEdit::Normal, qs(goals[std::size_t(row)]), &ok)
+                             .trimmed();
+    if (!ok || text.isEmpty() || text.toStdString() == goals[std::size_t(row)]) return;
+    if (!text.startsWith(QLatin1Char('(')) ||
+        text.count(QLatin1Char('(')) != text.count(QLatin1Char(')'))) {
+        refuse(tr("“%1” is not a PDDL atom like (attached_to cube1 table).").arg(text));
+        return;
+    }
+    goals[std::size_t(row)] = text.toStdString();
+    doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), tr("Edit goal")));
+}
+
+void GoalsPanel::moveCurrent(int delta) {
+    const int row = list_->indexOfTopLevelItem(list_->currentItem());
+    std::vector<std::string> goals = doc_->world().goals;
+    const int to = row + delta;
+    if (row < 0 || to < 0 || to >= int(goals.size())) return;
+    std::swap(goals[std::size_t(row)], goals[std::size_t(to)]);
+    doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), tr("Reorder goals")));
+    list_->setCurrentItem(list_->topLevelItem(to));
+}
+
+void GoalsPanel::deleteCurrent() {
+    const int row = list_->indexOfTopLevelItem(list_->currentItem());
+    std::vector<std::string> goals = doc_->world().goals;
+    if (row < 0 || row >= int(goals.size())) return;
+    goals.erase(goals.begin() + row);
+    doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), tr("Delete goal")));
+}
+
+} // namespace ts::widgets

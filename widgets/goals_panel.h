@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// The goals dock: the world's goal atoms as readable sentences and PDDL, with edit, reorder
+// and delete (all undoable), and the click-to-goal flow the viewport's set-goal mode feeds:
+// click one or more items (Ctrl/Shift adds), then a table or shelf board to add
+// (attached_to ITEM OWNER) for each. Invalid goals are refused at once with the reason.
+
+#include <QStringList>
+#include <QVector>
+#include <QWidget>
+
+#include "document.h"
+
+class QLabel;
+class QPushButton;
+class QTreeWidget;
+
+namespace ts::widgets {
+
+/// "cube1 rests on table-2" for (attached_to cube1 table-2); the atom itself otherwise.
+[[nodiscard]] QString goalSentence(const QString& atom);
+
+/// Why `item` cannot be put on `owner`, or empty when the goal is acceptable.
+[[nodiscard]] QString goalRefusal(const world::Scene& scene, Id item, Id owner);
+
+class GoalsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit GoalsPanel(Document* doc, QWidget* parent = nullptr);
+
+    /// Items picked so far in set-goal mode (waiting for a destination).
+    [[nodiscard]] QVector<Id> pendingItems() const { return pending_; }
+    /// The last refusal shown (for tests), empty when the last click was accepted.
+    [[nodiscard]] QString lastRefusal() const { return lastRefusal_; }
+
+public slots:
+    /// A click in set-goal mode on entity `id` (0: floor/background).
+    void handleClick(quint32 id, Qt::KeyboardModifiers mods);
+    void cancelPending();
+
+signals:
+    void setGoalModeRequested(bool on);
+    void refused(const QString& reason);
+    void status(const QString& text);
+
+private:
+    void rebuild();
+    void editCurrent();
+    void moveCurrent(int delta);
+    void deleteCurrent();
+    void refuse(const QString& reason);
+
+    Document* doc_;
+    QTreeWidget* list_ = nullptr;
+    QLabel* hint_ = nullptr;
+    QPushButton* mode_ = nullptr;
+    QVector<Id> pending_;
+    QString lastRefusal_;
+};
+
+} // namespace ts::widgets

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "planning.h"
+
+#include <exception>
+
+#if __has_include("tamp/geometric_backend.h")
+#include "robot/tiago.h"
+#include "tamp/geometric_backend.h"
+#define TS_HAVE_GEOMETRIC_BACKEND 1
+#endif
+
+namespace ts::widgets {
+
+bool geometricBackendAvailable() {
+#ifdef TS_HAVE_GEOMETRIC_BACKEND
+    return true;
+#else
+    return false;
+#endif
+}
+
+BackendFactory defaultBackendFactory() {
+    return [](const world::WorldDocument& world) -> core::Result<std::unique_ptr<tamp::Backend>> {
+#ifdef TS_HAVE_GEOMETRIC_BACKEND
+        // The model is immutable and shared between runs.
+        static const auto model = robot::tiago::loadTiago();
+        if (!model) return core::fail(model.error());
+        tamp::GeometricOptions options;
+        options.topGrasp = world.planner.topGraspAllowed;
+        options.sideGrasp = world.planner.sideGraspAllowed;
+        auto backend = tamp::GeometricBackend::create(world, *model, world.planner.seed, options);
+        if (!backend) return core::fail(backend.error());
+        return std::unique_ptr<tamp::Backend>(std::move(*backend));
+#else
+        (void)world;
+        return core::fail(core::internalError(
+            "this build has no geometric backend (engine/tamp/geometric_backend.h)"));
+#endif
+    };
+}
+
+PlanningController::PlanningController(QObject* parent) : QObject(parent) {
+    backendFactory_ = defaultBackendFactory();
+    plannerFactory_ = [] { return tamp::makePddlPlanner(); };
+    worker_ = new QObject;
+    worker_->moveToThread(&thread_);
+    connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    thread_.setObjectName(QStringLiteral("planning"));
+    thread_.start();
+}
+
+PlanningController::~PlanningController() {
+    cancel_.cancel();
+    thread_.quit();
+    thread_.wait();
+}
+
+void PlanningController::cancel() {
+    if (!running_) return;
+    cancelClock_.start();
+    cancel_.cancel();
+}
+
+bool PlanningController::start(const world::WorldDocument& world, const QString& worldName,
+                               QString* error) {
+    if (running_) {
+        if (error) *error = tr("A plan is already being computed.");
+        return false;
+    }
+    auto goal = tamp::parseGoal(world.goals);
+    if (!goal) {
+        if (error) *error = QString::fromStdString(goal.error().format());
+        return false;
+    }
+    if (goal->empty()) {
+        if (error) *error = tr("The world has no goals. Use “Set goal” to add one.");
+        return false;
+    }
+    auto domain = tamp::loadTiagoDomain();
+    if (!domain) {
+        if (error) *error = QString::fromStdString(domain.error().format());
+        return false;
+    }
+    cancel_ = core::CancelSource();
+    cancelLatencyMs_ = -1;
+    running_ = true;
+    clock_.start();
+    const int serial = ++runSerial_;
+    tamp::SolveOptions options;
+    options.goal = std::move(*goal);
+    options.seed = world.planner.seed;
+    options.optimal = world.planner.optimal;
+    options.timeoutSeconds = world.planner.timeBudget;
+    options.maxIterations = world.planner.maxIterations;
+    options.cancel = cancel_.token();
+    options.worldName = worldName.toStdString();
+    emit started();
+
+    // Everything the worker needs is copied into the job; it shares nothing with the GUI.
+    auto job = [this, serial, copy = world, options = std::move(options),
+                domainText = std::move(*domain), backendFactory = backendFactory_,
+                plannerFactory = plannerFactory_]() {
+        std::shared_ptr<tamp::SolveResult> result;
+        QString failure;
+        try {
+            auto backend = backendFactory(copy);
+            auto planner = plannerFactory ? plannerFactory() : nullptr;
+            if (!backend) {
+                failure = QString::fromStdString(backend.error().format());
+            } else if (!planner) {
+                failure = tr("this build has no PDDL planner");
+            } else {
+                auto sink = [this](const tamp::Event& ev) {
+                    QMetaObject::invokeMethod(
+                        this, [this, ev] { emit progress(ev); }, Qt::QueuedConnection);
+                };
+                result = std::make_shared<tamp::SolveResult>(
+                    tamp::solve(**backend, *planner, domainText, options, sink));
+            }
+        } catch (const std::exception& e) {
+            failure = tr("internal error while planning: %1").arg(QString::fromUtf8(e.what()));
+        } catch (...) {
+            failure = tr("internal error while planning");
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this, serial, result, failure] {
+                if (serial != runSerial_) return;
+                running_ = false;
+                if (cancelClock_.isValid()) {
+                    cancelLatencyMs_ = cancelClock_.elapsed();
+                    cancelClock_.invalidate();
+                }
+                last_ = result;
+                emit finished(result, failure);
+            },
+            Qt::QueuedConnection);
+    };
+    QMetaObject::invokeMethod(worker_, std::move(job), Qt::QueuedConnection);
+    return true;
+}
+
+} // namespace ts::widgets

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+// Planning off the GUI thread: a worker object on a QThread runs the task-and-motion loop
+// over a copy of the world; the controller (GUI thread) starts runs, forwards the loop's
+// events, and cancels by setting the run's CancelToken directly (the worker's event loop is
+// busy inside solve(), so a queued "stop" would arrive too late).
+
+#include <functional>
+#include <memory>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QThread>
+
+#include "core/cancel.h"
+#include "core/result.h"
+#include "tamp/backend.h"
+#include "tamp/events.h"
+#include "tamp/loop.h"
+#include "tamp/task_planner.h"
+#include "world/world_file.h"
+
+namespace ts::widgets {
+
+/// Builds the geometric backend over a world copy (runs on the worker thread).
+using BackendFactory =
+    std::function<core::Result<std::unique_ptr<tamp::Backend>>(const world::WorldDocument&)>;
+using PlannerFactory = std::function<std::unique_ptr<tamp::TaskPlanner>()>;
+
+/// The engine's geometric backend when this build has one, else a factory that fails.
+[[nodiscard]] BackendFactory defaultBackendFactory();
+[[nodiscard]] bool geometricBackendAvailable();
+
+class PlanningController : public QObject {
+    Q_OBJECT
+public:
+    explicit PlanningController(QObject* parent = nullptr);
+    ~PlanningController() override;
+
+    void setBackendFactory(BackendFactory f) { backendFactory_ = std::move(f); }
+    void setPlannerFactory(PlannerFactory f) { plannerFactory_ = std::move(f); }
+
+    /// Starts a run over a copy of `world` (its goals and planner settings). False (with
+    /// `error`) when a run is active or the goals do not parse.
+    bool start(const world::WorldDocument& world, const QString& worldName, QString* error);
+    /// Sets the cancel flag; the loop stops within its polling interval.
+    void cancel();
+    [[nodiscard]] bool running() const { return running_; }
+    [[nodiscard]] std::shared_ptr<const tamp::SolveResult> lastResult() const { return last_; }
+    /// Milliseconds from the last cancel() to the run's end (-1 before any cancel).
+    [[nodiscard]] qint64 lastCancelLatencyMs() const { return cancelLatencyMs_; }
+    /// Seconds since the current run started.
+    [[nodiscard]] double elapsed() const { return running_ ? clock_.elapsed() / 1000.0 : 0.0; }
+
+signals:
+    void started();
+    void progress(const ts::tamp::Event& event);
+    /// `result` is null when the run could not start (error says why).
+    void finished(std::shared_ptr<const ts::tamp::SolveResult> result, const QString& error);
+
+private:
+    QThread thread_;
+    QObject* worker_ = nullptr; // lives on thread_
+    BackendFactory backendFactory_;
+    PlannerFactory plannerFactory_;
+    core::CancelSource cancel_;
+    bool running_ = false;
+    std::shared_ptr<const tamp::SolveResult> last_;
+    QElapsedTimer clock_;
+    QElapsedTimer cancelClock_;
+    qint64 cancelLatencyMs_ = -1;
+    int runSerial_ = 0;
+};
+
+} // namespace ts::widgets
