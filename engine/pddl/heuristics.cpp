@@ -6,6 +6,7 @@
 #include <cassert>
 #include <functional>
 #include <map>
+#include <tuple>
 
 namespace ts::pddl {
 
@@ -76,7 +77,13 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
 
     actionCost_.resize(task.actions.size());
     actionDel_.resize(task.actions.size());
-    std::vector<std::int32_t> pre;
+    struct RawOp {
+        ActionId action;
+        std::vector<std::int32_t> pre; // sorted nodes
+        std::vector<FactId> add;       // sorted
+        std::int64_t cost;
+    };
+    std::vector<RawOp> raw;
     for (std::size_t a = 0; a < task.actions.size(); ++a) {
         const GroundAction& action = task.actions[a];
         actionCost_[a] = priced(task, action, costType);
@@ -89,27 +96,80 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
             base.push_back(node);
         }
         if (impossible) continue;
-        auto addOp = [&](std::vector<std::int32_t> nodes, const std::vector<FactId>& adds) {
+        auto addOp = [&](std::vector<std::int32_t> nodes, std::vector<FactId> adds) {
             if (adds.empty()) return;
             std::sort(nodes.begin(), nodes.end());
             nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-            Op op{ActionId(a),
-                  std::int32_t(opPre_.size()),
-                  std::int32_t(nodes.size()),
-                  std::int32_t(opAdd_.size()),
-                  std::int32_t(adds.size()),
-                  actionCost_[a]};
-            opPre_.insert(opPre_.end(), nodes.begin(), nodes.end());
-            opAdd_.insert(opAdd_.end(), adds.begin(), adds.end());
-            ops_.push_back(op);
+            std::sort(adds.begin(), adds.end());
+            raw.push_back({ActionId(a), std::move(nodes), std::move(adds), actionCost_[a]});
         };
         addOp(base, action.add);
         for (const auto& effect : action.effects) {
-            pre = base;
+            std::vector<std::int32_t> pre = base;
             pre.insert(pre.end(), effect.condition.begin(), effect.condition.end());
             addOp(pre, effect.add);
         }
     }
+
+    // Merge operators that differ in one precondition fact (see Op). Groups are formed
+    // greedily, largest first; keys are compared as vectors, so the result is deterministic.
+    using Key = std::tuple<std::int64_t, std::vector<FactId>, std::vector<std::int32_t>>;
+    std::map<Key, std::vector<std::pair<FactId, std::int32_t>>> groups; // -> (fact, raw op)
+    for (std::size_t o = 0; o < raw.size(); ++o) {
+        const RawOp& r = raw[o];
+        for (std::size_t i = 0; i < r.pre.size(); ++i) {
+            if (r.pre[i] >= facts_) continue; // only facts vary
+            std::vector<std::int32_t> rest = r.pre;
+            rest.erase(rest.begin() + std::ptrdiff_t(i));
+            groups[Key{r.cost, r.add, std::move(rest)}].emplace_back(r.pre[i], std::int32_t(o));
+        }
+    }
+    std::vector<const std::pair<const Key, std::vector<std::pair<FactId, std::int32_t>>>*> order;
+    for (const auto& g : groups)
+        if (g.second.size() >= 2) order.push_back(&g);
+    std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) {
+        return x->second.size() > y->second.size();
+    });
+    std::vector<char> assigned(raw.size(), 0);
+    auto emit = [&](ActionId action, const std::vector<std::int32_t>& nodes,
+                    const std::vector<FactId>& adds, std::int64_t cost) -> Op& {
+        Op op{action,
+              std::int32_t(opPre_.size()),
+              std::int32_t(nodes.size()),
+              std::int32_t(opAdd_.size()),
+              std::int32_t(adds.size()),
+              cost};
+        opPre_.insert(opPre_.end(), nodes.begin(), nodes.end());
+        opAdd_.insert(opAdd_.end(), adds.begin(), adds.end());
+        ops_.push_back(op);
+        return ops_.back();
+    };
+    for (const auto* g : order) {
+        std::vector<std::pair<FactId, ActionId>> members;
+        for (const auto& [f, o] : g->second)
+            if (!assigned[std::size_t(o)]) members.emplace_back(f, raw[std::size_t(o)].action);
+        std::sort(members.begin(), members.end());
+        members.erase(std::unique(members.begin(), members.end(),
+                                  [](const auto& x, const auto& y) { return x.first == y.first; }),
+                      members.end());
+        if (members.size() < 2) continue;
+        for (const auto& [f, o] : g->second)
+            assigned[std::size_t(o)] = 1;
+        std::vector<FactId> alternatives;
+        for (const auto& m : members)
+            alternatives.push_back(m.first);
+        std::int32_t choice = clauseNode(alternatives);
+        std::vector<std::int32_t> nodes = std::get<2>(g->first);
+        nodes.push_back(choice);
+        std::sort(nodes.begin(), nodes.end());
+        Op& op = emit(-1, nodes, std::get<1>(g->first), std::get<0>(g->first));
+        op.choiceNode = choice;
+        op.choiceBegin = std::int32_t(choices_.size());
+        op.choiceCount = std::int32_t(members.size());
+        choices_.insert(choices_.end(), members.begin(), members.end());
+    }
+    for (std::size_t o = 0; o < raw.size(); ++o)
+        if (!assigned[o]) emit(raw[o].action, raw[o].pre, raw[o].add, raw[o].cost);
     taskGoal_ = task.goal;
     taskGoalClauses_ = task.goalClauses;
     for (const auto& clause : task.goalClauses)
@@ -164,8 +224,27 @@ void RelaxedExploration::setGoal(std::span<const FactId> goal,
 }
 
 void RelaxedExploration::push(std::int64_t cost, std::int32_t node) {
-    heap_.emplace_back(cost, node);
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    constexpr std::int64_t kMaxBucket = 1 << 16;
+    if (!useHeap_ && cost >= kMaxBucket) {
+        // Large costs: move to a binary heap for the rest of this evaluation.
+        for (std::size_t b = bucketCursor_; b < buckets_.size(); ++b) {
+            for (std::size_t i = b == bucketCursor_ ? bucketHead_ : 0; i < buckets_[b].size(); ++i)
+                heap_.emplace_back(std::int64_t(b), buckets_[b][i]);
+            buckets_[b].clear();
+        }
+        bucketHead_ = 0;
+        std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+        bucketCount_ = 0;
+        useHeap_ = true;
+    }
+    if (useHeap_) {
+        heap_.emplace_back(cost, node);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        return;
+    }
+    if (std::size_t(cost) >= buckets_.size()) buckets_.resize(std::size_t(cost) + 1);
+    buckets_[std::size_t(cost)].push_back(node);
+    ++bucketCount_;
 }
 
 template <bool kMax>
@@ -176,6 +255,12 @@ std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAt
     for (std::size_t o = 0; o < ops_.size(); ++o)
         remaining_[o] = ops_[o].preCount;
     heap_.clear();
+    for (std::size_t b = 0; b < buckets_.size(); ++b)
+        buckets_[b].clear();
+    bucketCount_ = 0;
+    bucketCursor_ = 0;
+    bucketHead_ = 0;
+    useHeap_ = false;
     std::size_t goalLeft = goalNodes_.size();
     std::int64_t goalCost = 0;
     if (goalLeft == 0 && stopAtGoal) return 0;
@@ -184,9 +269,8 @@ std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAt
         if (f >= facts_) return;
         nodeCost_[std::size_t(f)] = 0;
         nodeSupport_[std::size_t(f)] = -1;
-        heap_.emplace_back(0, f);
+        push(0, f);
     });
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 
     auto fire = [&](std::int32_t o) {
         const Op& op = ops_[std::size_t(o)];
@@ -221,11 +305,29 @@ std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAt
         return false;
     };
 
-    while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-        auto [c, n] = heap_.back();
-        heap_.pop_back();
+    for (;;) {
+        std::int64_t c;
+        std::int32_t n;
+        if (useHeap_) {
+            if (heap_.empty()) break;
+            std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+            c = heap_.back().first;
+            n = heap_.back().second;
+            heap_.pop_back();
+        } else {
+            // First in, first out within a bucket: ties go to the earlier-reached fact.
+            if (bucketCount_ == 0) break;
+            while (bucketHead_ == buckets_[bucketCursor_].size()) {
+                buckets_[bucketCursor_].clear();
+                bucketHead_ = 0;
+                ++bucketCursor_;
+            }
+            c = std::int64_t(bucketCursor_);
+            n = buckets_[bucketCursor_][bucketHead_++];
+            --bucketCount_;
+        }
         if (c > nodeCost_[std::size_t(n)]) continue;
+        if (n >= facts_) continue;
         for (std::int32_t k = factClausesBegin_[std::size_t(n)];
              k < factClausesBegin_[std::size_t(n) + 1]; ++k) {
             std::int32_t cl = factClauses_[std::size_t(k)];
@@ -273,10 +375,11 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
         if (opMark_[std::size_t(support)] == epoch_) continue;
         opMark_[std::size_t(support)] = epoch_;
         const Op& op = ops_[std::size_t(support)];
-        if (actionMark_[std::size_t(op.action)] != epoch_) {
-            actionMark_[std::size_t(op.action)] = epoch_;
-            relaxedPlan.push_back(op.action);
-            h += actionCost_[std::size_t(op.action)];
+        ActionId action = supportingAction(op);
+        if (actionMark_[std::size_t(action)] != epoch_) {
+            actionMark_[std::size_t(action)] = epoch_;
+            relaxedPlan.push_back(action);
+            h += actionCost_[std::size_t(action)];
         }
         for (std::int32_t i = op.preCount - 1; i >= 0; --i)
             stack_.push_back(opPre_[std::size_t(op.preBegin + i)]);
@@ -284,44 +387,13 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
     return h;
 }
 
-std::vector<char> RelaxedExploration::reachable(const std::uint64_t* state,
-                                                const std::vector<char>& forbidden) {
-    std::vector<char> reached(std::size_t(nodes_), 0);
-    for (std::size_t o = 0; o < ops_.size(); ++o)
-        remaining_[o] = ops_[o].preCount;
-    stack_.clear();
-    auto reach = [&](std::int32_t f) {
-        if (!reached[std::size_t(f)]) {
-            reached[std::size_t(f)] = 1;
-            stack_.push_back(f);
-        }
-    };
-    auto fire = [&](std::int32_t o) {
-        const Op& op = ops_[std::size_t(o)];
-        if (std::size_t(op.action) < forbidden.size() && forbidden[std::size_t(op.action)]) return;
-        for (std::int32_t i = 0; i < op.addCount; ++i)
-            reach(opAdd_[std::size_t(op.addBegin + i)]);
-    };
-    forEachBit(state, wordsFor(std::size_t(facts_)), [&](std::int32_t f) {
-        if (f < facts_) reach(f);
-    });
-    for (std::int32_t o : zeroPreOps_)
-        fire(o);
-    while (!stack_.empty()) {
-        std::int32_t n = stack_.back();
-        stack_.pop_back();
-        if (n < facts_)
-            for (std::int32_t k = factClausesBegin_[std::size_t(n)];
-                 k < factClausesBegin_[std::size_t(n) + 1]; ++k)
-                reach(factClauses_[std::size_t(k)]);
-        for (std::int32_t k = nodeOpsBegin_[std::size_t(n)]; k < nodeOpsBegin_[std::size_t(n) + 1];
-             ++k) {
-            std::int32_t o = nodeOps_[std::size_t(k)];
-            if (--remaining_[std::size_t(o)] == 0) fire(o);
-        }
-    }
-    reached.resize(std::size_t(facts_));
-    return reached;
+ActionId RelaxedExploration::supportingAction(const Op& op) const {
+    if (op.choiceCount == 0) return op.action;
+    FactId f = nodeSupport_[std::size_t(op.choiceNode)];
+    if (op.choiceNode < facts_) f = op.choiceNode;
+    auto begin = choices_.begin() + op.choiceBegin, end = begin + op.choiceCount;
+    auto it = std::lower_bound(begin, end, std::pair<FactId, ActionId>{f, -1});
+    return it != end && it->first == f ? it->second : begin->second;
 }
 
 // ---------------------------------------------------------------------------------------

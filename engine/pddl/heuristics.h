@@ -50,22 +50,25 @@ public:
     /// distinct actions (in extraction order, goal side first).
     [[nodiscard]] std::int64_t hFF(const std::uint64_t* state, std::vector<ActionId>& relaxedPlan);
 
-    /// Facts reachable in the relaxation from `state` when the actions flagged in
-    /// `forbidden` are left out (used by the goal agenda). Returns one flag per fact.
-    [[nodiscard]] std::vector<char> reachable(const std::uint64_t* state,
-                                              const std::vector<char>& forbidden);
-
+    /// Relaxed operators after merging (see the constructor).
     [[nodiscard]] std::size_t operatorCount() const { return ops_.size(); }
 
 private:
+    /// A relaxed operator. Operators of equal cost and adds whose preconditions differ in one
+    /// fact only (pick with any current arm position) are merged into one whose differing
+    /// facts form a clause node; `choices` then maps that clause's supporting fact to the
+    /// concrete action. Values are unchanged: a clause costs what its cheapest fact costs.
     struct Op {
-        ActionId action;
+        ActionId action; ///< -1 for a merged operator
         std::int32_t preBegin;
         std::int32_t preCount;
         std::int32_t addBegin;
         std::int32_t addCount;
         std::int64_t cost;
+        std::int32_t choiceNode = -1;
+        std::int32_t choiceBegin = 0, choiceCount = 0; ///< into choices_, sorted by fact
     };
+    [[nodiscard]] ActionId supportingAction(const Op& op) const;
     template <bool kMax> std::int64_t explore(const std::uint64_t* state, bool stopAtGoal);
     void push(std::int64_t cost, std::int32_t node);
 
@@ -90,9 +93,11 @@ private:
     std::vector<std::int32_t> nodeSupport_; ///< fact: op; clause: fact
     std::vector<std::int32_t> remaining_;
     std::vector<std::int64_t> opPreCost_;
+    std::vector<std::pair<FactId, ActionId>> choices_;
     std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
-    std::vector<std::vector<std::int32_t>> buckets_;
-    bool useBuckets_ = false;
+    std::vector<std::vector<std::int32_t>> buckets_; ///< monotone bucket queue, small costs
+    std::size_t bucketCursor_ = 0, bucketHead_ = 0, bucketCount_ = 0;
+    bool useHeap_ = false;
     std::vector<std::uint32_t> opMark_, actionMark_, nodeMark_;
     std::uint32_t epoch_ = 0;
     std::vector<std::int32_t> stack_;

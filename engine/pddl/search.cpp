@@ -112,26 +112,61 @@ private:
     std::uint64_t evaluations_ = 0;
 };
 
+// Facts relaxed-reachable from `state` without the actions that delete `kept`.
+std::vector<char> reachableWithout(const GroundTask& task, std::vector<char> reached, FactId kept) {
+    auto holds = [&](FactId f) { return reached[std::size_t(f)] != 0; };
+    std::vector<char> usable(task.actions.size(), 1);
+    for (std::size_t k = 0; k < task.actions.size(); ++k) {
+        const auto& del = task.actions[k].del;
+        usable[k] = !std::binary_search(del.begin(), del.end(), kept);
+    }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t k = 0; k < task.actions.size(); ++k) {
+            if (!usable[k]) continue;
+            const GroundAction& a = task.actions[k];
+            if (!std::all_of(a.pre.begin(), a.pre.end(), holds)) continue;
+            if (!std::all_of(a.clauses.begin(), a.clauses.end(),
+                             [&](const auto& c) { return std::any_of(c.begin(), c.end(), holds); }))
+                continue;
+            auto reach = [&](const std::vector<FactId>& adds) {
+                for (FactId f : adds)
+                    if (!reached[std::size_t(f)]) {
+                        reached[std::size_t(f)] = 1;
+                        changed = true;
+                    }
+            };
+            reach(a.add);
+            bool allEffects = true;
+            for (const auto& e : a.effects) {
+                if (std::all_of(e.condition.begin(), e.condition.end(), holds))
+                    reach(e.add);
+                else
+                    allEffects = false;
+            }
+            if (allEffects) usable[k] = 0; // nothing more to gain from it
+        }
+    }
+    return reached;
+}
+
 // The goal agenda (Koehler & Hoffmann 2000, as in FF): goal B is ordered before goal A when
 // B is not relaxed-reachable from the initial state plus A without deleting A. Entries are
 // the layers of the ordering graph's condensation; clauses join the last entry.
-std::vector<std::vector<FactId>> goalAgenda(const SearchSpace& space, RelaxedExploration& rx) {
+std::vector<std::vector<FactId>> goalAgenda(const SearchSpace& space) {
     const GroundTask& task = space.task();
     std::size_t n = task.goal.size();
     if (n <= 1) return {task.goal};
     std::vector<std::vector<char>> before(n, std::vector<char>(n, 0)); // before[b][a]
-    std::vector<std::uint64_t> init = space.initialState();
+    std::vector<char> init(task.facts.size(), 0);
+    for (FactId f : task.init)
+        init[std::size_t(f)] = 1;
     bool any = false;
     for (std::size_t ai = 0; ai < n; ++ai) {
         FactId a = task.goal[ai];
-        std::vector<char> forbidden(task.actions.size(), 0);
-        for (std::size_t k = 0; k < task.actions.size(); ++k) {
-            const auto& del = task.actions[k].del;
-            forbidden[k] = std::binary_search(del.begin(), del.end(), a);
-        }
-        std::vector<std::uint64_t> s = init;
-        s[std::size_t(a) >> 6] |= 1ull << (a & 63);
-        std::vector<char> reach = rx.reachable(s.data(), forbidden);
+        std::vector<char> start = init;
+        start[std::size_t(a)] = 1;
+        std::vector<char> reach = reachableWithout(task, std::move(start), a);
         for (std::size_t bi = 0; bi < n; ++bi)
             if (bi != ai && !reach[std::size_t(task.goal[bi])]) {
                 before[bi][ai] = 1;
@@ -176,9 +211,8 @@ Outcome enforcedHillClimbing(const SearchSpace& space, FFEvaluator& ff,
                              const SearchOptions& options, SearchLimits& limits,
                              SearchStats& stats) {
     const GroundTask& task = space.task();
-    std::vector<std::vector<FactId>> agenda = options.goalAgenda
-                                                  ? goalAgenda(space, ff.exploration())
-                                                  : std::vector<std::vector<FactId>>{task.goal};
+    std::vector<std::vector<FactId>> agenda =
+        options.goalAgenda ? goalAgenda(space) : std::vector<std::vector<FactId>>{task.goal};
     std::vector<std::uint64_t> current = space.initialState();
     std::vector<ActionId> plan;
     StateRegistry local(space.words());

@@ -9,3 +9,6 @@ target_compile_definitions(test_pddl_front PRIVATE
 
 # Optional: the shared benchmark suite (parse, ground, plan, validate), when present.
 ts_add_gtest(test_pddl_benchmarks SOURCES test_benchmarks.cpp DEPS ts::pddl LABELS benchmarks)
+
+# Searches and heuristics on hand-built ground tasks (the planner contract test).
+ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp DEPS ts::pddl)
