@@ -1,0 +1,715 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "tamp/geometric_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include "collision/collision_world.h"
+#include "collision/scene_collision.h"
+#include "core/stopwatch.h"
+#include "ik/grasp.h"
+#include "ik/ik_solver.h"
+#include "ik/robot_collision.h"
+#include "motion/arm_planner.h"
+#include "motion/joint_space.h"
+#include "nav/grid_planner.h"
+#include "nav/path_follower.h"
+#include "robot/tiago.h"
+#include "world/grid_map.h"
+#include "world/support.h"
+
+namespace ts::tamp {
+namespace {
+
+namespace tiago = robot::tiago;
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+constexpr double kPi = std::numbers::pi;
+
+} // namespace
+
+struct GeometricBackend::Impl {
+    GeometricOptions options;
+    world::Scene scene;
+    collision::CollisionWorld cw;
+    std::unique_ptr<collision::SceneCollision> sc;
+    robot::RobotModelPtr model;
+    robot::KinematicsData kin;
+    std::unique_ptr<ik::RobotCollision> rc;
+    Eigen::VectorXd q;
+    core::Rng ikRng, rrtRng;
+    std::uint64_t rrtCounter = 0;
+    std::map<std::string, world::EntityId> byPddl;
+    std::map<std::uint32_t, std::string> pddlOf;
+    std::optional<world::EntityId> held;
+    Isometry3d gripper_T_held = Isometry3d::Identity();
+    robot::FrameId grasp = -1;
+    std::vector<world::EntityId> blacklist; // ignored by the arm planner (grasped item)
+
+    Impl(const world::WorldDocument& doc, robot::RobotModelPtr m, std::uint64_t seed,
+         const GeometricOptions& opt)
+        : options(opt), scene(doc.scene), model(std::move(m)), kin(*model),
+          ikRng(core::Rng(seed).fork("tamp.ik")), rrtRng(core::Rng(seed).fork("tamp.rrt")) {}
+
+    // --- names -------------------------------------------------------------------------
+    [[nodiscard]] std::string nameOf(world::EntityId id) const {
+        auto it = pddlOf.find(world::toIndex(id));
+        return it == pddlOf.end() ? std::string() : it->second;
+    }
+    [[nodiscard]] std::optional<world::EntityId> entity(const std::string& pddl) const {
+        auto it = byPddl.find(pddl);
+        if (it == byPddl.end()) return std::nullopt;
+        return it->second;
+    }
+    std::string obstacleName(ik::ObstacleKey key) const {
+        return nameOf(world::EntityId(static_cast<std::uint32_t>(key)));
+    }
+
+    // --- robot in the collision world (ik::RobotCollision) --------------------------------
+    void placeRobot(const Eigen::VectorXd& config) { rc->setConfiguration(config); }
+
+    /// Robot (and held item) in collision with the scene at `config`, ignoring `ignored`.
+    bool robotCollides(const Eigen::VectorXd& config, const std::vector<world::EntityId>& ignored) {
+        rc->setConfiguration(config);
+        std::vector<collision::ObjectId> ignore;
+        for (auto e : ignored)
+            for (auto o : sc->objectsOf(e))
+                ignore.push_back(o);
+        return rc->sceneCollision(ignore);
+    }
+
+    // --- trajectories --------------------------------------------------------------------
+    void appendArm(JointTrajectory& out, const motion::JointTrajectory& t, double t0) const {
+        if (out.jointNames.empty())
+            for (const char* n : tiago::kArmTorsoJoints)
+                out.jointNames.emplace_back(n);
+        for (const auto& s : t.sampleAtRate(options.trajectoryRate)) {
+            out.times.push_back(t0 + s.time);
+            out.points.push_back(s.position);
+        }
+    }
+    void appendStill(JointTrajectory& out, const Eigen::VectorXd& config, double t) const {
+        if (out.jointNames.empty())
+            for (const char* n : tiago::kArmTorsoJoints)
+                out.jointNames.emplace_back(n);
+        std::vector<double> p(tiago::kArmTorsoIndices.size());
+        for (std::size_t i = 0; i < p.size(); ++i)
+            p[i] = config[tiago::kArmTorsoIndices[i]];
+        out.times.push_back(t);
+        out.points.push_back(std::move(p));
+    }
+    static void gripperKnot(JointTrajectory& g, double t, double opening) {
+        if (g.jointNames.empty())
+            g.jointNames = {"gripper_right_finger_joint", "gripper_left_finger_joint"};
+        g.times.push_back(t);
+        g.points.push_back({opening, opening});
+    }
+
+    static std::vector<double> armOf(const Eigen::VectorXd& config) {
+        std::vector<double> v;
+        for (int i : tiago::kArmTorsoIndices)
+            v.push_back(config[i]);
+        return v;
+    }
+
+    /// RRTConnect from the current arm configuration to any of `goals` (full configs at the
+    /// current base). On success q takes the reached goal.
+    std::optional<std::string> planArm(const std::vector<Eigen::VectorXd>& goals,
+                                       const std::vector<world::EntityId>& ignored,
+                                       const core::Deadline& stop, ActionOutcome& out,
+                                       double& clock) {
+        core::Stopwatch sw;
+        Eigen::VectorXd base = q;
+        motion::FunctionValidity validity([&](std::span<const double> a) {
+            Eigen::VectorXd c = base;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                c[tiago::kArmTorsoIndices[i]] = a[i];
+            return !robotCollides(c, ignored);
+        });
+        motion::ArmPlanner planner(motion::tiagoArmTorsoSpace(), validity, 0.03);
+        motion::ArmPlanRequest r;
+        r.start = armOf(q);
+        for (const auto& g : goals)
+            r.goals.push_back(armOf(g));
+        r.timeLimit = options.armPlanTime;
+        if (stop.expired()) r.timeLimit = 0.05;
+        r.seed = rrtRng.next() + rrtCounter++;
+        r.cancel = stop.token();
+        r.smoothingTimeLimit = 0.2;
+        motion::ArmPlan plan = planner.plan(r);
+        out.times.armPlanning += sw.seconds();
+        placeRobot(q);
+        if (!plan.solved()) {
+            std::string why = std::string(motion::toString(plan.status)) +
+                              (plan.message.empty() ? "" : ": " + plan.message);
+            if (plan.collision)
+                why += " (" + plan.collision->first + " / " + plan.collision->second + ")";
+            return why;
+        }
+        appendArm(out.trajectory.arm, plan.trajectory, clock);
+        clock += plan.trajectory.duration();
+        Eigen::VectorXd reached = goals[std::min(plan.goalIndex, goals.size() - 1)];
+        for (int i : tiago::kArmTorsoIndices)
+            q[i] = reached[i];
+        placeRobot(q);
+        return std::nullopt;
+    }
+
+    /// Drives the base on the grid to `target` (q's base entries change).
+    std::optional<ActionFailure> driveBase(const BasePose& target, const core::Deadline& stop,
+                                           ActionOutcome& out, double& clock) {
+        core::Stopwatch sw;
+        world::GridMapOptions go;
+        go.include = {Eigen::Vector2d(q[tiago::kBaseX], q[tiago::kBaseY]),
+                      Eigen::Vector2d(target.x, target.y)};
+        if (held) go.ignore = {*held};
+        world::GridMap map = world::buildGridMap(scene, go);
+        nav::GridPathRequest r;
+        r.start = {q[tiago::kBaseX], q[tiago::kBaseY], q[tiago::kBaseYaw]};
+        r.goal = {target.x, target.y, target.theta};
+        r.timeLimit = options.basePlanTime;
+        r.cancel = stop.token();
+        nav::GridPath path = nav::planGridPath(map.dilated, r);
+        std::optional<nav::Pose2> creep;
+        if (path.status == nav::NavStatus::GoalOccupied) {
+            // The whole-body IK may put the base closer to furniture than the dilated grid
+            // allows (it checks the real base shape): drive to the nearest free cell, then
+            // creep straight to the pose (thesis 6.4.1 moves the robot to the adjacent free
+            // cell in the symmetric case of an occupied start).
+            geometry::Cell goalCell = map.dilated.cellAt(target.x, target.y);
+            if (auto c = nav::nearestFreeCell(map.dilated, goalCell, 12)) {
+                nav::GridPathRequest r2 = r;
+                r2.goal = {map.dilated.centreX(*c), map.dilated.centreY(*c), target.theta};
+                path = nav::planGridPath(map.dilated, r2);
+                creep = nav::Pose2{target.x, target.y, target.theta};
+            }
+        }
+        out.times.basePlanning += sw.seconds();
+        if (!path.solved())
+            return ActionFailure{FailureKind::NoBasePath,
+                                 std::string(nav::toString(path.status)) +
+                                     (path.message.empty() ? "" : ": " + path.message),
+                                 {}};
+        std::vector<nav::PathPoint> pts;
+        pts.push_back({r.start, nav::Drive::Forward});
+        for (const auto& w : path.waypoints)
+            pts.push_back(w);
+        if (creep) pts.push_back({*creep, nav::Drive::Forward});
+        nav::BaseTrajectory traj = nav::followPath(pts);
+        for (const auto& s : traj.sampleAtRate(std::max(1.0, options.trajectoryRate / 2))) {
+            out.trajectory.base.times.push_back(clock + s.time);
+            out.trajectory.base.poses.push_back({s.pose.x, s.pose.y, s.pose.theta});
+        }
+        clock += traj.duration();
+        tiago::setBase(q, target.x, target.y, target.theta);
+        placeRobot(q);
+        return std::nullopt;
+    }
+
+    // --- grasps and IK -------------------------------------------------------------------
+    /// Grasp candidates for an entity (its first shape), those facing the robot first.
+    std::vector<Isometry3d> graspCandidates(world::EntityId item) const {
+        const world::Entity* e = scene.find(item);
+        if (!e || e->shapes.empty()) return {};
+        geometry::Pose world_T_shape = scene.globalPose(item) * e->shapes.front().entity_T_shape;
+        ik::GraspOptions go;
+        go.allowTop = options.topGrasp;
+        go.allowSide = options.sideGrasp;
+        auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, go);
+        ik::sortByApproach(cands, Vector3d(q[tiago::kBaseX], q[tiago::kBaseY], 0.0));
+        std::vector<Isometry3d> out;
+        for (const auto& c : cands)
+            out.push_back(c.world_T_grasp);
+        if (int(out.size()) > options.maxGraspCandidates)
+            out.resize(std::size_t(options.maxGraspCandidates));
+        return out;
+    }
+
+    struct IkOutcome {
+        bool ok = false;
+        Eigen::VectorXd q;
+        std::size_t candidate = 0;
+        bool wholeBody = false;
+        ActionFailure failure;
+    };
+
+    /// Arm first, then whole body, over the targets; the best failure when none works.
+    IkOutcome solveIk(const std::vector<Isometry3d>& targets, std::optional<world::EntityId> ref,
+                      std::optional<world::EntityId> grasped, const core::Deadline& stop,
+                      ActionOutcome& out) {
+        core::Stopwatch sw;
+        IkOutcome best;
+        best.failure = {FailureKind::NoIk, "no grasp candidate is reachable", {}};
+        std::size_t fewest = std::numeric_limits<std::size_t>::max();
+        bool sawReference = false;
+        for (ik::IkMode mode : {ik::IkMode::ArmTorso, ik::IkMode::WholeBody}) {
+            ik::IkOptions io;
+            io.mode = mode;
+            io.timeBudget = options.ikTimeBudget * (mode == ik::IkMode::WholeBody ? 2.0 : 1.0);
+            io.positionTolerance = 2e-3;
+            io.orientationTolerance = 2e-2;
+            ik::IkSolver solver(model, io);
+            for (std::size_t i = 0; i < targets.size(); ++i) {
+                if (stop.stop()) {
+                    best.failure = {FailureKind::Cancelled, "stopped", {}};
+                    out.times.ik += sw.seconds();
+                    return best;
+                }
+                ik::IkRequest r;
+                r.world_T_target = targets[i];
+                r.seed = q;
+                if (ref) r.reference = world::toIndex(*ref);
+                if (grasped) r.grasped = world::toIndex(*grasped);
+                ik::IkResult res = solver.solve(r, ikRng, rc.get(), stop.token());
+                placeRobot(q);
+                if (res.ok()) {
+                    out.times.ik += sw.seconds();
+                    return {true, res.q, i, mode == ik::IkMode::WholeBody, {}};
+                }
+                if (res.status == ik::IkStatus::CollidesWithObjects) {
+                    std::vector<std::string> names;
+                    for (auto k : res.collidingObstacles) {
+                        std::string n = obstacleName(k);
+                        if (!n.empty() && std::find(names.begin(), names.end(), n) == names.end())
+                            names.push_back(n);
+                    }
+                    if (!names.empty() && names.size() < fewest) {
+                        fewest = names.size();
+                        best.failure = {FailureKind::IkCollidesWithItems, res.describe(rc.get()),
+                                        names};
+                    }
+                } else if (res.status == ik::IkStatus::CollidesWithReference) {
+                    sawReference = true;
+                }
+            }
+        }
+        if (fewest == std::numeric_limits<std::size_t>::max() && sawReference)
+            best.failure = {FailureKind::IkCollidesWithReference,
+                            "every IK solution collides with the reference",
+                            {}};
+        out.times.ik += sw.seconds();
+        return best;
+    }
+
+    std::vector<Eigen::VectorXd> carryConfigs() const {
+        std::vector<Eigen::VectorXd> out;
+        for (auto name : tiago::kCarryConfigurations) {
+            auto c = model->namedConfiguration(name);
+            if (!c) continue;
+            Eigen::VectorXd full = q;
+            for (int i : tiago::kArmTorsoIndices)
+                full[i] = (*c)[i];
+            out.push_back(full);
+        }
+        return out;
+    }
+
+    /// Moves the base when the IK solution needs it, then plans the arm to `goal`.
+    std::optional<ActionFailure> reach(const IkOutcome& ik,
+                                       const std::vector<world::EntityId>& ignored,
+                                       const core::Deadline& stop, ActionOutcome& out,
+                                       double& clock) {
+        Eigen::VectorXd goal = ik.q;
+        if (ik.wholeBody) {
+            // Carry position while driving, then the arm from the new base.
+            BasePose target{goal[tiago::kBaseX], goal[tiago::kBaseY], goal[tiago::kBaseYaw]};
+            if (auto f = driveBase(target, stop, out, clock)) return f;
+        }
+        if (auto why = planArm({goal}, ignored, stop, out, clock))
+            return ActionFailure{FailureKind::NoArmPath, "arm path to the target: " + *why, {}};
+        q = goal;
+        placeRobot(q);
+        return std::nullopt;
+    }
+
+    std::optional<ActionFailure> retreat(const std::vector<world::EntityId>& ignored,
+                                         const core::Deadline& stop, ActionOutcome& out,
+                                         double& clock) {
+        auto why = planArm(carryConfigs(), ignored, stop, out, clock);
+        if (why)
+            return ActionFailure{
+                FailureKind::NoArmPath, "no carrying configuration is reachable: " + *why, {}};
+        return std::nullopt;
+    }
+};
+
+GeometricBackend::GeometricBackend(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+GeometricBackend::~GeometricBackend() = default;
+
+core::Result<std::unique_ptr<GeometricBackend>>
+GeometricBackend::create(const world::WorldDocument& document, robot::RobotModelPtr model,
+                         std::uint64_t seed, const GeometricOptions& options) {
+    if (!model) return core::fail(core::internalError("no robot model"));
+    if (model->nq() != tiago::kNq)
+        return core::fail(core::badInput("the geometric executors need the TIAGo model"));
+    auto impl = std::make_unique<Impl>(document, model, seed, options);
+    impl->grasp = model->graspFrame();
+    if (impl->grasp < 0) {
+        auto f = model->frame(tiago::kGraspFrame);
+        if (!f) return core::fail(f.error());
+        impl->grasp = *f;
+    }
+    std::map<std::string, int> used;
+    document.scene.forEach([&](const world::Entity& e) {
+        if (e.kind == world::EntityKind::Frame) return;
+        std::string n = pddlName(e.name);
+        if (used[n]++ > 0) n += "_" + std::to_string(used[n]);
+        impl->byPddl[n] = e.id;
+        impl->pddlOf[world::toIndex(e.id)] = n;
+    });
+    impl->sc = std::make_unique<collision::SceneCollision>(impl->scene, impl->cw);
+    impl->rc = std::make_unique<ik::RobotCollision>(model, impl->cw);
+    Eigen::VectorXd q = model->neutral();
+    std::string armPose = document.robot.armPose.empty()
+                              ? std::string(tiago::kCarryConfigurations[0])
+                              : document.robot.armPose;
+    if (auto c = model->namedConfiguration(armPose)) q = *c;
+    tiago::setBase(q, document.robot.x, document.robot.y, document.robot.yaw);
+    impl->q = q;
+    impl->placeRobot(q);
+    impl->options.topGrasp = impl->options.topGrasp && document.planner.topGraspAllowed;
+    impl->options.sideGrasp = impl->options.sideGrasp && document.planner.sideGraspAllowed;
+    return std::unique_ptr<GeometricBackend>(new GeometricBackend(std::move(impl)));
+}
+
+const world::Scene& GeometricBackend::scene() const {
+    return impl_->scene;
+}
+
+WorldSnapshot GeometricBackend::snapshot() const {
+    const Impl& m = *impl_;
+    WorldSnapshot w;
+    w.arm = "robot";
+    w.base = {m.q[tiago::kBaseX], m.q[tiago::kBaseY], m.q[tiago::kBaseYaw]};
+    m.scene.forEach([&](const world::Entity& e) {
+        if (e.kind == world::EntityKind::Frame) return;
+        ItemInfo it;
+        it.name = m.nameOf(e.id);
+        if (e.parent != world::kWorld) {
+            const world::Entity* p = m.scene.find(e.parent);
+            if (p && p->kind != world::EntityKind::Frame) it.reference = m.nameOf(e.parent);
+        }
+        it.graspable = e.graspable && e.kind == world::EntityKind::Item;
+        it.support = !e.surfaces.empty();
+        geometry::Pose pose = m.scene.globalPose(e.id);
+        it.position = {pose.position.x(), pose.position.y(), pose.position.z()};
+        it.yaw = pose.yaw();
+        Vector3d size = m.scene.worldAabb(e.id).size();
+        it.size = {size.x(), size.y(), size.z()};
+        w.items.push_back(std::move(it));
+    });
+    return w;
+}
+
+ActionOutcome GeometricBackend::pick(const PickRequest& r, const core::Deadline& stop) {
+    Impl& m = *impl_;
+    ActionOutcome out;
+    auto item = m.entity(r.item);
+    auto ref = m.entity(r.reference);
+    if (!item || !ref) {
+        out.failure = {FailureKind::InvalidRequest, "unknown item or reference", {}};
+        return out;
+    }
+    if (m.held) {
+        out.failure = {FailureKind::InvalidRequest, "the gripper is not empty", {}};
+        return out;
+    }
+    double clock = r.startTime;
+    out.trajectory.startTime = clock;
+    Eigen::VectorXd q0 = m.q;
+    auto targets = m.graspCandidates(*item);
+    if (targets.empty()) {
+        out.failure = {FailureKind::NoIk, r.item + " is too wide for the gripper", {}};
+        return out;
+    }
+    auto ik = m.solveIk(targets, ref, item, stop, out);
+    if (!ik.ok) {
+        out.failure = ik.failure;
+        return out;
+    }
+    Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
+    if (auto f = m.reach(ik, {*item}, stop, out, clock)) {
+        m.q = q0;
+        m.placeRobot(m.q);
+        out.failure = *f;
+        return out;
+    }
+    // Close the gripper, attach the item (blacklisted against the robot from now on).
+    clock += 0.5;
+    Impl::gripperKnot(out.trajectory.gripper, clock, 0.0);
+    robot::forwardKinematics(*m.model, m.kin, m.q);
+    Isometry3d world_T_gripper = m.kin.world_T_frame[std::size_t(m.grasp)];
+    m.gripper_T_held = world_T_gripper.inverse() * m.scene.globalPose(*item).isometry();
+    {
+        const world::Entity* ie = m.scene.find(*item);
+        m.rc->attach(ie->shapes.front().shape, m.grasp,
+                     m.gripper_T_held * ie->shapes.front().entity_T_shape.isometry(),
+                     world::toIndex(*item), r.item);
+        for (auto o : m.sc->objectsOf(*item))
+            m.cw.setEnabled(o, false);
+    }
+    (void)m.scene.reparent(*item, world::kWorld);
+    m.held = item;
+    out.trajectory.attachments.push_back({clock, r.item, r.arm, {}, 0.0});
+    if (auto f = m.retreat({*ref}, stop, out, clock)) {
+        out.failure = *f;
+        out.ok = false;
+        // The item stays in the gripper geometrically; the loop ends on NoArmPath.
+        return out;
+    }
+    out.ok = true;
+    out.finalBase = {m.q[tiago::kBaseX], m.q[tiago::kBaseY], m.q[tiago::kBaseYaw]};
+    out.trajectory.endTime = clock;
+    return out;
+}
+
+ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadline& stop) {
+    Impl& m = *impl_;
+    ActionOutcome out;
+    auto item = m.entity(r.item);
+    auto ref = m.entity(r.reference);
+    if (!item || !ref || !m.held || *m.held != *item) {
+        out.failure = {FailureKind::InvalidRequest, r.item + " is not in the gripper", {}};
+        return out;
+    }
+    double clock = r.startTime;
+    out.trajectory.startTime = clock;
+    // The sampled yaw and its quarter turns (boxes and cylinders look the same).
+    std::vector<Isometry3d> targets;
+    for (int k = 0; k < 4; ++k) {
+        Isometry3d world_T_item = Isometry3d::Identity();
+        world_T_item.linear() =
+            Eigen::AngleAxisd(r.yaw + k * kPi / 2, Vector3d::UnitZ()).toRotationMatrix();
+        world_T_item.translation() = Vector3d(r.position.x, r.position.y, r.position.z + 0.005);
+        targets.push_back(world_T_item * m.gripper_T_held.inverse());
+    }
+    Eigen::VectorXd q0 = m.q;
+    auto ik = m.solveIk(targets, ref, std::nullopt, stop, out);
+    if (!ik.ok) {
+        out.failure = ik.failure;
+        return out;
+    }
+    if (auto f = m.reach(ik, {}, stop, out, clock)) {
+        m.q = q0;
+        m.placeRobot(m.q);
+        out.failure = *f;
+        return out;
+    }
+    // Release onto the surface: the item's frame rests at the sampled position.
+    clock += 0.5;
+    Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
+    double yaw = r.yaw + double(ik.candidate) * kPi / 2;
+    geometry::Pose rest = geometry::Pose::fromXyzYaw(r.position.x, r.position.y, r.position.z, yaw);
+    m.held.reset();
+    m.rc->detach();
+    for (auto o : m.sc->objectsOf(*item))
+        m.cw.setEnabled(o, true);
+    (void)m.scene.setGlobalPose(*item, rest);
+    auto under = world::surfaceUnder(m.scene, *item, {0.02, -1.0});
+    if (under && under->owner == *ref)
+        (void)m.scene.reparent(*item, under->owner, under->surface);
+    else
+        (void)m.scene.reparent(*item, *ref);
+    m.sc->sync(m.scene);
+    out.trajectory.attachments.push_back({clock, r.item, r.reference, r.position, yaw});
+    out.itemPosition = r.position;
+    out.itemYaw = yaw;
+    if (auto f = m.retreat({*item}, stop, out, clock)) {
+        out.failure = *f;
+        return out;
+    }
+    out.ok = true;
+    out.finalBase = {m.q[tiago::kBaseX], m.q[tiago::kBaseY], m.q[tiago::kBaseYaw]};
+    out.trajectory.endTime = clock;
+    return out;
+}
+
+ActionOutcome GeometricBackend::moveBase(const MoveBaseRequest& r, const core::Deadline& stop) {
+    Impl& m = *impl_;
+    ActionOutcome out;
+    double clock = r.startTime;
+    out.trajectory.startTime = clock;
+    if (auto f = m.driveBase(r.target, stop, out, clock)) {
+        out.failure = *f;
+        return out;
+    }
+    out.ok = true;
+    out.finalBase = r.target;
+    out.trajectory.endTime = clock;
+    return out;
+}
+
+ActionOutcome GeometricBackend::moveArm(const MoveArmRequest& r, const core::Deadline& stop) {
+    Impl& m = *impl_;
+    ActionOutcome out;
+    double clock = r.startTime;
+    out.trajectory.startTime = clock;
+    std::vector<world::EntityId> none;
+    if (auto f = m.retreat(none, stop, out, clock)) {
+        out.failure = *f;
+        return out;
+    }
+    out.ok = true;
+    out.finalBase = {m.q[tiago::kBaseX], m.q[tiago::kBaseY], m.q[tiago::kBaseYaw]};
+    out.trajectory.endTime = clock;
+    return out;
+}
+
+std::optional<BasePose> GeometricBackend::sampleBasePose(const std::string& furniture,
+                                                         core::Rng& rng) {
+    Impl& m = *impl_;
+    auto id = m.entity(furniture);
+    if (!id) return std::nullopt;
+    geometry::Aabb box = m.scene.worldAabb(*id);
+    Vector3d c = box.centre();
+    Vector3d half = 0.5 * box.size();
+    world::GridMapOptions go;
+    if (m.held) go.ignore = {*m.held};
+    go.include = {Eigen::Vector2d(m.q[tiago::kBaseX], m.q[tiago::kBaseY])};
+    world::GridMap map = world::buildGridMap(m.scene, go);
+    for (int attempt = 0; attempt < 400; ++attempt) {
+        double x = rng.normal(c.x(), half.x() + 0.5);
+        double y = rng.normal(c.y(), half.y() + 0.5);
+        // Distance from the furniture's footprint: close enough to reach over it.
+        double dx = std::max(0.0, std::abs(x - c.x()) - half.x());
+        double dy = std::max(0.0, std::abs(y - c.y()) - half.y());
+        double gap = std::hypot(dx, dy);
+        if (gap < 0.25 || gap > 0.75) continue;
+        if (!world::isFree(map.dilated, x, y)) continue;
+        // Face the nearest point of the furniture.
+        double nx = std::clamp(x, c.x() - half.x(), c.x() + half.x());
+        double ny = std::clamp(y, c.y() - half.y(), c.y() + half.y());
+        return BasePose{x, y, std::atan2(ny - y, nx - x)};
+    }
+    return std::nullopt;
+}
+
+std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::string& item,
+                                                                const std::string& support,
+                                                                const std::vector<Vec3>& reserved,
+                                                                core::Rng& rng) {
+    Impl& m = *impl_;
+    auto sid = m.entity(support);
+    if (!sid) return std::nullopt;
+    const world::Entity* s = m.scene.find(*sid);
+    if (!s || s->surfaces.empty()) return std::nullopt;
+    world::Footprint fp;
+    world::SampleOptions so;
+    so.attempts = 60;
+    if (auto iid = m.entity(item)) {
+        if (const world::Entity* ie = m.scene.find(*iid)) fp = world::footprintOf(*ie);
+        so.ignore = *iid;
+    }
+    double keep = std::max(fp.sizeX, std::max(fp.sizeY, 2 * fp.radius)) + fp.clearance;
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        const world::SupportSurface& surf = s->surfaces[std::size_t(rng.below(s->surfaces.size()))];
+        world::SurfaceRef ref{*sid, surf.name};
+        auto local = world::sampleFreeSpot(rng, m.scene, ref, fp, so);
+        if (!local) continue;
+        auto world_T_surface = m.scene.surfacePose(*sid, surf.name);
+        if (!world_T_surface) continue;
+        geometry::Pose p = *world_T_surface * *local;
+        bool clash = std::any_of(reserved.begin(), reserved.end(), [&](const Vec3& v) {
+            return std::hypot(v.x - p.position.x(), v.y - p.position.y()) < keep &&
+                   std::abs(v.z - p.position.z()) < 0.1;
+        });
+        if (clash) continue;
+        return ArmPosInfo{support, {p.position.x(), p.position.y(), p.position.z()}, p.yaw(), true};
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> GeometricBackend::provablyUnreachable(const std::string& item,
+                                                                 const std::string& support) const {
+    const Impl& m = *impl_;
+    auto iid = m.entity(item);
+    auto sid = m.entity(support);
+    if (!iid || !sid) return std::nullopt;
+    const world::Entity* ie = m.scene.find(*iid);
+    const world::Entity* se = m.scene.find(*sid);
+    if (!ie || !se) return std::nullopt;
+    world::Footprint fp = world::footprintOf(*ie);
+    double w = fp.radius > 0 ? 2 * fp.radius : std::min(fp.sizeX, fp.sizeY);
+    double l = fp.radius > 0 ? 2 * fp.radius : std::max(fp.sizeX, fp.sizeY);
+    bool fits = false;
+    for (const auto& s : se->surfaces) {
+        double a = std::min(s.sizeX, s.sizeY), b = std::max(s.sizeX, s.sizeY);
+        bool tallOk = s.clearance <= 0 || s.clearance > fp.height;
+        if (a >= w && b >= l && tallOk) fits = true;
+    }
+    if (!se->surfaces.empty() && !fits)
+        return "the surfaces of " + support + " are too small for " + item;
+    // Enclosed: every direction out of the item's centre (±x, ±y, +z) runs into another
+    // entity's shape (a closed box or container around it).
+    Vector3d c = m.scene.worldAabb(*iid).centre();
+    std::string encloser;
+    m.scene.forEach([&](const world::Entity& e) {
+        if (!encloser.empty() || e.id == *iid || e.kind == world::EntityKind::Frame) return;
+        if (!m.scene.worldAabb(e.id).contains(c)) return;
+        geometry::Pose world_T_e = m.scene.globalPose(e.id);
+        const Vector3d dirs[5] = {Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(),
+                                  -Vector3d::UnitY(), Vector3d::UnitZ()};
+        for (const auto& d : dirs) {
+            bool hit = false;
+            for (const auto& sh : e.shapes) {
+                geometry::Aabb b = geometry::shapeAabb(sh.shape, world_T_e * sh.entity_T_shape);
+                // Ray c + t d, t in (0, 3] against the box (slab test).
+                double t0 = 1e-6, t1 = 3.0;
+                for (int k = 0; k < 3 && t0 <= t1; ++k) {
+                    if (std::abs(d[k]) < 1e-12) {
+                        if (c[k] < b.min[k] || c[k] > b.max[k]) t0 = 2 * t1 + 1;
+                        continue;
+                    }
+                    double a0 = (b.min[k] - c[k]) / d[k], a1 = (b.max[k] - c[k]) / d[k];
+                    if (a0 > a1) std::swap(a0, a1);
+                    t0 = std::max(t0, a0);
+                    t1 = std::min(t1, a1);
+                }
+                if (t0 <= t1) {
+                    hit = true;
+                    break;
+                }
+            }
+            if (!hit) return;
+        }
+        encloser = m.nameOf(e.id);
+    });
+    if (!encloser.empty()) return item + " is enclosed by " + encloser;
+    return std::nullopt;
+}
+
+GoalCheck GeometricBackend::checkGoal(const std::vector<Atom>& goal) const {
+    const Impl& m = *impl_;
+    for (const auto& g : goal) {
+        if (g.predicate != "attached_to" || g.args.size() != 2) continue;
+        auto iid = m.entity(g.args[0]);
+        if (g.args[1] == "robot") {
+            if (!m.held || !iid || *m.held != *iid)
+                return {false, g.args[0] + " is not in the gripper"};
+            continue;
+        }
+        auto sid = m.entity(g.args[1]);
+        if (!iid || !sid) return {false, "unknown object in " + g.toString()};
+        const world::Entity* se = m.scene.find(*sid);
+        bool on = false;
+        for (const auto& s : se->surfaces)
+            on = on || world::restingOn(m.scene, *iid, {*sid, s.name}, {0.01, -1.0});
+        if (on != g.positive)
+            return {false, g.args[0] + (g.positive ? " does not rest on " : " still rests on ") +
+                               g.args[1]};
+    }
+    collision::QueryFilter f;
+    f.tolerance = 1e-3;
+    auto contacts = m.sc->entityContacts(f);
+    if (!contacts.empty()) {
+        const auto& c = contacts.front();
+        return {false, m.nameOf(c.a) + " collides with " + m.nameOf(c.b)};
+    }
+    return {true, {}};
+}
+
+} // namespace ts::tamp
