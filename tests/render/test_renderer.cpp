@@ -250,3 +250,9 @@ TEST(Renderer, BadMeshesAndEmptyDataDoNotCrash) {
 
 } // namespace
 } // namespace ts::render
+
+// Mesa's llvmpipe keeps compiled shader code and driver state for the life of the process;
+// LeakSanitizer (CI's sanitizer run) would report those as leaks of this test.
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libOSMesa\nleak:libLLVM\nleak:libgallium\nleak:swrast_dri\nleak:libglapi\n";
+}
