@@ -21,6 +21,15 @@ Eigen::Matrix3d frameFrom(const Eigen::Vector3d& approach, const Eigen::Vector3d
     return R;
 }
 
+// Raises a horizontal approach's surface point so the palm clears the support below.
+Eigen::Vector3d raised(Eigen::Vector3d p, const Eigen::Vector3d& approach, double bottom,
+                       double top, const GraspOptions& o) {
+    if (std::abs(approach.z()) > 0.3) return p;
+    const double want = std::min(bottom + o.palmClearance, top - 0.005);
+    if (p.z() < want) p.z() = want;
+    return p;
+}
+
 GraspCandidate makeCandidate(const Eigen::Vector3d& surfacePoint, const Eigen::Matrix3d& R,
                              const GraspOptions& o, std::string label, bool top, double width) {
     GraspCandidate c;
@@ -59,8 +68,11 @@ void boxCandidates(const Eigen::Vector3d& size, const geometry::Pose& world_T_ob
         if (isTop ? !o.allowTop : !o.allowSide) continue;
         const int axis = f / 2;
         const Eigen::Vector3d n = (f % 2 ? -1.0 : 1.0) * R.col(axis);
-        const Eigen::Vector3d surface = c + 0.5 * size[axis] * n;
         const Eigen::Vector3d approach = -n;
+        const double halfZ = 0.5 * (std::abs(R(2, 0)) * size.x() + std::abs(R(2, 1)) * size.y() +
+                                    std::abs(R(2, 2)) * size.z());
+        const Eigen::Vector3d surface =
+            raised(c + 0.5 * size[axis] * n, approach, c.z() - halfZ, c.z() + halfZ, o);
         for (int k = 1; k <= 2; ++k) {
             const int across = (axis + k) % 3;
             const double width = size[across];
@@ -92,9 +104,12 @@ void cylinderCandidates(double radius, double height, const geometry::Pose& worl
                 // phi(alpha, t) = (r cos a, r sin a, h t) in the object frame.
                 const Eigen::Vector3d local(radius * std::cos(alpha), radius * std::sin(alpha),
                                             0.5 * height * t);
-                const Eigen::Vector3d surface = c + R * local;
                 const Eigen::Vector3d approach =
                     -(R * Eigen::Vector3d(std::cos(alpha), std::sin(alpha), 0));
+                const double halfZ = 0.5 * height * std::abs(axis.z()) +
+                                     radius * std::sqrt(std::max(0.0, 1 - axis.z() * axis.z()));
+                const Eigen::Vector3d surface =
+                    raised(c + R * local, approach, c.z() - halfZ, c.z() + halfZ, o);
                 const Eigen::Vector3d fingers = levelFingers(approach, approach.cross(axis));
                 char label[48];
                 std::snprintf(label, sizeof label, "cylinder %.0f deg t %.1f", alpha * 180 / M_PI,

@@ -38,10 +38,14 @@ struct GraspOptions {
     double pregraspDistance = 0.10; ///< m back along the approach axis
     double depth = 0.0;             ///< m the grasp frame sits inside the surface
     double maxWidth = 0.088;        ///< gripper opening (m); wider faces are skipped
-    int cylinderAngles = 8;         ///< alpha samples around the axis (eq. 19)
-    int cylinderHeights = 1;        ///< t samples in (-1, 1); 1 = mid-height only
-    int sphereAzimuths = 8;         ///< phi samples (eq. 20)
-    int spherePolar = 2;            ///< theta samples in the upper hemisphere incl. equator
+    /// Side grasps are raised so the grasp frame is at least this high above the object's
+    /// lowest point (TIAGo's palm reaches 0.039 m below the grasp frame, plus d_safe), so
+    /// the palm clears the surface the object stands on. Never above the object's top.
+    double palmClearance = 0.05;
+    int cylinderAngles = 8;  ///< alpha samples around the axis (eq. 19)
+    int cylinderHeights = 1; ///< t samples in (-1, 1); 1 = mid-height only
+    int sphereAzimuths = 8;  ///< phi samples (eq. 20)
+    int spherePolar = 2;     ///< theta samples in the upper hemisphere incl. equator
 };
 
 /// Candidates for `shape` at world_T_object. Meshes use their bounding box. "Up" is world +z:

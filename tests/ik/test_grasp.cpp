@@ -35,8 +35,13 @@ TEST(Grasp, BoxFacesExceptBottom) {
     for (const auto& c : all) {
         checkCandidate(c, pose.position, o.pregraspDistance);
         top += c.top;
-        // On the surface: 2.5 cm from the centre along the approach.
-        EXPECT_NEAR((pose.position - c.world_T_grasp.translation()).norm(), 0.025, 1e-9);
+        // On the surface (2.5 cm from the centre along the approach), side grasps raised
+        // to the top edge less 5 mm so the palm clears the table.
+        const Eigen::Vector3d d = c.world_T_grasp.translation() - pose.position;
+        EXPECT_NEAR(std::abs(d.dot(c.world_T_grasp.linear().col(0))), 0.025, 1e-9);
+        if (!c.top) {
+            EXPECT_NEAR(d.z(), 0.02, 1e-9);
+        }
     }
     EXPECT_EQ(top, 2);
     o.allowTop = false;
@@ -73,6 +78,7 @@ TEST(Grasp, CylinderAroundTheAxis) {
         EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.03, 1e-9);
         EXPECT_NEAR(g.world_T_grasp.linear().col(0).z(), 0.0, 1e-9);
         EXPECT_LE(std::abs(p.z()), 0.06);
+        EXPECT_GE(p.z(), -0.06 + o.palmClearance - 1e-9);
     }
     o.allowTop = false;
     EXPECT_EQ(graspCandidates(geometry::Cylinder{0.03, 0.12}, pose, o).size(), 36u);
