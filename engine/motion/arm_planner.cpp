@@ -421,6 +421,7 @@ ArmPlan ArmPlanner::plan(const ArmPlanRequest& request) {
         raw.back() = request.goals[result.goalIndex];
     }
     result.planningTime = clock.seconds();
+    result.planningChecks = checker.checks();
     result.rawPath = raw;
 
     core::Stopwatch smoothClock;
@@ -428,6 +429,7 @@ ArmPlan ArmPlanner::plan(const ArmPlanRequest& request) {
     const core::Deadline smoothDeadline(request.smoothingTimeLimit, request.cancel);
     result.smoothing = smoothPath(path, checker, smoothRng, request.smoothing, smoothDeadline);
     result.smoothingTime = smoothClock.seconds();
+    result.smoothingChecks = checker.checks() - result.planningChecks;
     if (request.cancel.cancelled())
         return finish(failed(ArmPlanStatus::Cancelled, "cancelled while smoothing"));
     result.path = path;

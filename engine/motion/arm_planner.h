@@ -78,10 +78,12 @@ struct ArmPlan {
     JointPath path;                         ///< after smoothing: the trajectory's waypoints
     JointTrajectory trajectory;             ///< when timeTrajectory
     SmoothingStats smoothing;
-    double planningTime = 0;  ///< s
-    double smoothingTime = 0; ///< s
-    double timingTime = 0;    ///< s
-    std::uint64_t validityChecks = 0;
+    double planningTime = 0;          ///< s
+    double smoothingTime = 0;         ///< s
+    double timingTime = 0;            ///< s
+    std::uint64_t validityChecks = 0; ///< all phases
+    std::uint64_t planningChecks = 0; ///< up to the raw path
+    std::uint64_t smoothingChecks = 0;
 
     [[nodiscard]] bool solved() const { return status == ArmPlanStatus::Solved; }
     /// The failure as an engine Error (Unsolvable, Limit, Cancelled, BadInput, Internal).

@@ -132,7 +132,26 @@ int minimiseEnergy(JointPath& path, MotionChecker& checker, const SmoothingOptio
     const JointSpace& space = checker.space();
     int accepted = 0;
     JointVector candidate(space.dimension());
+    JointPath next;
     for (int it = 0; it < options.energyIterations && !deadline.stop(); ++it) {
+        // Jacobi step on every waypoint at once; one check of the whole new path is far
+        // cheaper than checking each move, and in free space it is almost always accepted.
+        next = path;
+        double moved = 0;
+        for (std::size_t i = 1; i + 1 < path.size(); ++i)
+            for (std::size_t k = 0; k < candidate.size(); ++k) {
+                const double mean = 0.5 * (path[i - 1][k] + path[i + 1][k]);
+                next[i][k] = std::clamp(path[i][k] + options.energyStep * (mean - path[i][k]),
+                                        space.lower[k], space.upper[k]);
+                moved = std::max(moved, std::abs(next[i][k] - path[i][k]));
+            }
+        if (moved < 1e-9) break;
+        if (checker.pathValid(next)) {
+            path.swap(next);
+            accepted += static_cast<int>(path.size() - 2);
+            continue;
+        }
+        // Near obstacles: Gauss-Seidel, each move checked on its own.
         int acceptedThisSweep = 0;
         for (std::size_t i = 1; i + 1 < path.size() && !deadline.stop(); ++i) {
             double move2 = 0;

@@ -69,7 +69,10 @@ RobotValidity::create(robot::RobotModelPtr model, collision::CollisionWorld& wor
             info.owner = static_cast<std::uint64_t>(link);
             info.name = model->link(link).name;
             const auto id = world.add(*shape, geometry::Pose(), info);
-            v->objects_.push_back({id, link, c.link_T_geometry});
+            bool moving = false;
+            for (int i : v->planned_)
+                moving = moving || model->moves(i, link);
+            v->objects_.push_back({id, link, c.link_T_geometry, moving});
         }
     }
     v->computeAllowedSelfCollisions(options);
@@ -146,7 +149,8 @@ void RobotValidity::computeAllowedSelfCollisions(const RobotValidityOptions& opt
             if (n >= options.alwaysFraction * options.selfCollisionSamples)
                 allow(collision::ObjectId{pair.first}, collision::ObjectId{pair.second});
     }
-    place(plannedPart(q_));
+    robot::forwardKinematics(*model_, kin_, q_);
+    placeObjects(true);
 }
 
 JointSpace RobotValidity::jointSpace() const {
@@ -177,7 +181,22 @@ Eigen::VectorXd RobotValidity::fullConfiguration(std::span<const double> q) cons
 }
 
 void RobotValidity::setFixedConfiguration(const Eigen::VectorXd& fullQ) {
-    if (fullQ.size() == q_.size()) q_ = fullQ;
+    if (fullQ.size() != q_.size()) return;
+    q_ = fullQ;
+    robot::forwardKinematics(*model_, kin_, q_);
+    placeObjects(true);
+}
+
+void RobotValidity::placeObjects(bool all) {
+    // Links the planned joints do not move keep their pose, so the collision world's cached
+    // distances for them stay valid between checks.
+    for (const auto& o : objects_)
+        if (all || o.moving)
+            world_->setPose(
+                o.id, geometry::Pose(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
+    if (attached_)
+        world_->setPose(*attached_, geometry::Pose(kin_.world_T_frame[std::size_t(attachedFrame_)] *
+                                                   frame_T_attached_));
 }
 
 void RobotValidity::attach(const geometry::Shape& shape, robot::FrameId frame,
@@ -212,12 +231,7 @@ void RobotValidity::place(std::span<const double> q) {
     for (std::size_t k = 0; k < planned_.size(); ++k)
         q_[planned_[k]] = q[k];
     robot::forwardKinematics(*model_, kin_, q_);
-    for (const auto& o : objects_)
-        world_->setPose(o.id,
-                        geometry::Pose(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
-    if (attached_)
-        world_->setPose(*attached_, geometry::Pose(kin_.world_T_frame[std::size_t(attachedFrame_)] *
-                                                   frame_T_attached_));
+    placeObjects(false);
 }
 
 collision::QueryFilter RobotValidity::filter() const {

@@ -89,7 +89,10 @@ private:
         collision::ObjectId id;
         robot::FrameId link;
         Eigen::Isometry3d link_T_shape;
+        bool moving = false; ///< moved by a planned joint
     };
+    /// Poses every object (all = false: only those the planned joints move).
+    void placeObjects(bool all);
     robot::RobotModelPtr model_;
     collision::CollisionWorld* world_;
     robot::KinematicsData kin_;
