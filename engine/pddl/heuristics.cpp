@@ -188,6 +188,11 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         for (FactId f : clauses[c])
             pairs.emplace_back(f, facts_ + std::int32_t(c));
     buildCsr(std::size_t(facts_), pairs, factClausesBegin_, factClauses_);
+    pairs.clear();
+    for (std::size_t c = 0; c < clauses.size(); ++c)
+        for (FactId f : clauses[c])
+            pairs.emplace_back(std::int32_t(c), f);
+    buildCsr(clauses.size(), pairs, clauseFactsBegin_, clauseFacts_);
 
     nodeCost_.assign(std::size_t(nodes_), kInfiniteCost);
     nodeSupport_.assign(std::size_t(nodes_), -1);
@@ -359,16 +364,33 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
         std::fill(nodeMark_.begin(), nodeMark_.end(), 0);
         epoch_ = 1;
     }
+    // Subgoals are processed from the most expensive down (FF's layer-by-layer order), and
+    // every fact an already selected action adds counts as achieved, so one pick that also
+    // adds "(not (free arm))" is not joined by a second action just for that fact.
     std::int64_t h = 0;
-    stack_.assign(goalNodes_.begin(), goalNodes_.end());
-    while (!stack_.empty()) {
-        std::int32_t n = stack_.back();
-        stack_.pop_back();
+    heap_.clear();
+    auto pending = [&](std::int32_t n) {
+        if (nodeMark_[std::size_t(n)] != epoch_) heap_.emplace_back(nodeCost_[std::size_t(n)], n);
+    };
+    for (std::int32_t n : goalNodes_)
+        pending(n);
+    std::make_heap(heap_.begin(), heap_.end());
+    while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end());
+        std::int32_t n = heap_.back().second;
+        heap_.pop_back();
         if (nodeMark_[std::size_t(n)] == epoch_) continue;
         nodeMark_[std::size_t(n)] = epoch_;
         std::int32_t support = nodeSupport_[std::size_t(n)];
         if (n >= facts_) {
-            stack_.push_back(support);
+            bool achieved = false;
+            for (std::int32_t k = clauseFactsBegin_[std::size_t(n - facts_)];
+                 k < clauseFactsBegin_[std::size_t(n - facts_) + 1] && !achieved; ++k)
+                achieved = nodeMark_[std::size_t(clauseFacts_[std::size_t(k)])] == epoch_;
+            if (!achieved) {
+                pending(support);
+                std::push_heap(heap_.begin(), heap_.end());
+            }
             continue;
         }
         if (support < 0) continue; // true in the state
@@ -381,8 +403,16 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
             relaxedPlan.push_back(action);
             h += actionCost_[std::size_t(action)];
         }
-        for (std::int32_t i = op.preCount - 1; i >= 0; --i)
-            stack_.push_back(opPre_[std::size_t(op.preBegin + i)]);
+        for (std::int32_t i = 0; i < op.addCount; ++i) {
+            FactId f = opAdd_[std::size_t(op.addBegin + i)];
+            if (nodeCost_[std::size_t(f)] < kInfiniteCost) nodeMark_[std::size_t(f)] = epoch_;
+        }
+        for (std::int32_t i = 0; i < op.preCount; ++i) {
+            std::int32_t p = opPre_[std::size_t(op.preBegin + i)];
+            if (nodeMark_[std::size_t(p)] == epoch_) continue;
+            heap_.emplace_back(nodeCost_[std::size_t(p)], p);
+            std::push_heap(heap_.begin(), heap_.end());
+        }
     }
     return h;
 }

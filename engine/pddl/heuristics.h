@@ -79,6 +79,7 @@ private:
     std::vector<FactId> opAdd_;
     std::vector<std::int32_t> nodeOpsBegin_, nodeOps_;         ///< CSR: node -> ops
     std::vector<std::int32_t> factClausesBegin_, factClauses_; ///< CSR: fact -> clause nodes
+    std::vector<std::int32_t> clauseFactsBegin_, clauseFacts_; ///< CSR: clause -> facts
     std::vector<std::int32_t> zeroPreOps_;
     std::vector<std::vector<FactId>> taskGoalClauses_;
     std::vector<std::int32_t> goalClauseNode_; ///< per task goal clause
