@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <limits>
 #include <set>
@@ -457,7 +458,7 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         }
         return sum;
     };
-    auto linearise = [&](const Eigen::VectorXd& full) {
+    auto linearise = [&]() {
         // d sd / dq = -n . J_link(p_link) + n . J_other(p_other); kin holds full FK.
         gradients.assign(relevant.size(), Eigen::VectorXd::Zero(Eigen::Index(active_.size())));
         for (std::size_t k = 0; k < relevant.size(); ++k) {
@@ -472,7 +473,6 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
                     g[Eigen::Index(a)] += c.normal.dot(s.Jp.col(active_[a]));
             }
         }
-        (void)full;
     };
 
     // Whole-body seeds: the base behind the target along its approach axis, facing it, with
@@ -504,7 +504,6 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
     Eigen::VectorXd q = seed;
     Eigen::VectorXd bestQ = seed;
     double bestEnergy = std::numeric_limits<double>::infinity();
-    bool reached = false; // some configuration reached the pose (ignoring obstacles)
     std::optional<CollisionSummary> bestSummary;
     Eigen::VectorXd bestCollidingQ;
     int collisionAttempts = 0;
@@ -552,7 +551,6 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
             bestQ = q;
         }
         if (!ok) continue;
-        reached = true;
         if (!query) return finish(IkStatus::Success, q);
 
         // Collision-aware rounds (SQP with penalty continuation).
@@ -567,7 +565,7 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         Eigen::VectorXd x = q;
         double alpha = options_.penaltyInitial;
         for (int round = 0; round < options_.penaltyRounds && !deadline.stop(); ++round) {
-            linearise(x);
+            linearise();
             if (!s.slsqp(x, relevant, gradients, alpha, true, 150)) break;
             double Ex = 0;
             Eigen::VectorXd polished = x;
@@ -597,7 +595,6 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
     }
     finish(IkStatus::NoSolution, bestSummary ? bestCollidingQ : bestQ);
     result.selfCollision = bestSummary && bestSummary->self;
-    (void)reached;
     return result;
 }
 
