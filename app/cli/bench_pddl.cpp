@@ -415,6 +415,7 @@ CommandSpec benchPddlCommand() {
         {"thesis-library", "N", "generated library problem with N cubes (repeatable)", true},
         {"thesis-hampered", "", "the generated 25-cube hampered problem"},
         {"speed", "", "h_FF evaluations/s (library-11) and blind A* expansions/s"},
+        {"emit", "DIR", "also write the generated problems into DIR"},
         {"json", "", "print one JSON object with the figures"},
     };
     spec.run = [](const ParsedArgs& args) {
@@ -459,6 +460,13 @@ CommandSpec benchPddlCommand() {
             p.domainPath = thesisDomain;
             p.problemText = hamperedProblem();
             problems.push_back(p);
+        }
+        if (auto dir = args.value("emit")) {
+            for (const auto& p : problems) {
+                auto status =
+                    core::writeFileAtomic(*dir + "/" + p.problem + ".pddl", p.problemText);
+                if (!status) return reportError("bench pddl", status.error());
+            }
         }
         if (!generated && !args.has("speed")) {
             if (!fs::is_directory(suite)) {

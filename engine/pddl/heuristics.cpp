@@ -111,24 +111,56 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         }
     }
 
-    // Merge operators that differ in one precondition fact (see Op). Groups are formed
-    // greedily, largest first; keys are compared as vectors, so the result is deterministic.
-    using Key = std::tuple<std::int64_t, std::vector<FactId>, std::vector<std::int32_t>>;
-    std::map<Key, std::vector<std::pair<FactId, std::int32_t>>> groups; // -> (fact, raw op)
+    // Merge operators that differ in one precondition fact (see Op). Candidates (operator,
+    // dropped position) are hashed and sorted, groups formed greedily, largest first; the
+    // hash is our own, so the result is deterministic.
+    auto mix = [](std::uint64_t h, std::uint64_t v) {
+        h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        return h * 0xff51afd7ed558ccdull;
+    };
+    struct Candidate {
+        std::uint64_t hash;
+        std::int32_t op, pos;
+    };
+    std::vector<Candidate> candidates;
     for (std::size_t o = 0; o < raw.size(); ++o) {
         const RawOp& r = raw[o];
+        std::uint64_t base = mix(mix(0, std::uint64_t(r.cost)), r.add.size());
+        for (FactId f : r.add)
+            base = mix(base, std::uint64_t(f));
         for (std::size_t i = 0; i < r.pre.size(); ++i) {
             if (r.pre[i] >= facts_) continue; // only facts vary
-            std::vector<std::int32_t> rest = r.pre;
-            rest.erase(rest.begin() + std::ptrdiff_t(i));
-            groups[Key{r.cost, r.add, std::move(rest)}].emplace_back(r.pre[i], std::int32_t(o));
+            std::uint64_t h = mix(base, 0x51ed27ull);
+            for (std::size_t j = 0; j < r.pre.size(); ++j)
+                if (j != i) h = mix(h, std::uint64_t(r.pre[j]));
+            candidates.push_back({h, std::int32_t(o), std::int32_t(i)});
         }
     }
-    std::vector<const std::pair<const Key, std::vector<std::pair<FactId, std::int32_t>>>*> order;
-    for (const auto& g : groups)
-        if (g.second.size() >= 2) order.push_back(&g);
-    std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) {
-        return x->second.size() > y->second.size();
+    std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
+        return std::tie(x.hash, x.op, x.pos) < std::tie(y.hash, y.op, y.pos);
+    });
+    auto sameKey = [&](const Candidate& x, const Candidate& y) {
+        const RawOp& a = raw[std::size_t(x.op)];
+        const RawOp& b = raw[std::size_t(y.op)];
+        if (a.cost != b.cost || a.add != b.add || a.pre.size() != b.pre.size()) return false;
+        for (std::size_t i = 0, j = 0;; ++i, ++j) {
+            if (i == std::size_t(x.pos)) ++i;
+            if (j == std::size_t(y.pos)) ++j;
+            if (i >= a.pre.size() || j >= b.pre.size()) break;
+            if (a.pre[i] != b.pre[j]) return false;
+        }
+        return true;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> runs; // [begin, end) of equal hashes
+    for (std::size_t i = 0; i < candidates.size();) {
+        std::size_t j = i;
+        while (j < candidates.size() && candidates[j].hash == candidates[i].hash)
+            ++j;
+        if (j - i >= 2) runs.emplace_back(i, j);
+        i = j;
+    }
+    std::stable_sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) {
+        return x.second - x.first > y.second - y.first;
     });
     std::vector<char> assigned(raw.size(), 0);
     auto emit = [&](ActionId action, const std::vector<std::int32_t>& nodes,
@@ -144,25 +176,37 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         ops_.push_back(op);
         return ops_.back();
     };
-    for (const auto* g : order) {
+    for (const auto& [begin, end] : runs) {
         std::vector<std::pair<FactId, ActionId>> members;
-        for (const auto& [f, o] : g->second)
-            if (!assigned[std::size_t(o)]) members.emplace_back(f, raw[std::size_t(o)].action);
+        std::vector<std::int32_t> memberOps;
+        const Candidate* leader = nullptr;
+        for (std::size_t k = begin; k < end; ++k) {
+            const Candidate& c = candidates[k];
+            if (assigned[std::size_t(c.op)]) continue;
+            if (leader && !sameKey(*leader, c)) continue; // a hash collision
+            if (!leader) leader = &c;
+            members.emplace_back(raw[std::size_t(c.op)].pre[std::size_t(c.pos)],
+                                 raw[std::size_t(c.op)].action);
+            memberOps.push_back(c.op);
+        }
         std::sort(members.begin(), members.end());
         members.erase(std::unique(members.begin(), members.end(),
                                   [](const auto& x, const auto& y) { return x.first == y.first; }),
                       members.end());
         if (members.size() < 2) continue;
-        for (const auto& [f, o] : g->second)
+        for (std::int32_t o : memberOps)
             assigned[std::size_t(o)] = 1;
         std::vector<FactId> alternatives;
         for (const auto& m : members)
             alternatives.push_back(m.first);
         std::int32_t choice = clauseNode(alternatives);
-        std::vector<std::int32_t> nodes = std::get<2>(g->first);
+        const RawOp& model = raw[std::size_t(leader->op)];
+        std::vector<std::int32_t> nodes;
+        for (std::size_t i = 0; i < model.pre.size(); ++i)
+            if (i != std::size_t(leader->pos)) nodes.push_back(model.pre[i]);
         nodes.push_back(choice);
         std::sort(nodes.begin(), nodes.end());
-        Op& op = emit(-1, nodes, std::get<1>(g->first), std::get<0>(g->first));
+        Op& op = emit(-1, nodes, model.add, model.cost);
         op.choiceNode = choice;
         op.choiceBegin = std::int32_t(choices_.size());
         op.choiceCount = std::int32_t(members.size());

@@ -157,6 +157,12 @@ std::vector<std::vector<FactId>> goalAgenda(const SearchSpace& space) {
     const GroundTask& task = space.task();
     std::size_t n = task.goal.size();
     if (n <= 1) return {task.goal};
+    // One relaxed reachability per goal: skip the agenda when that would cost more than
+    // a few hundred milliseconds.
+    std::size_t size = 0;
+    for (const auto& a : task.actions)
+        size += a.pre.size() + a.add.size() + 1;
+    if (double(n) * double(size) > 3e7) return {task.goal};
     std::vector<std::vector<char>> before(n, std::vector<char>(n, 0)); // before[b][a]
     std::vector<char> init(task.facts.size(), 0);
     for (FactId f : task.init)
