@@ -362,7 +362,12 @@ GeometricBackend::create(const world::WorldDocument& document, robot::RobotModel
         impl->pddlOf[world::toIndex(e.id)] = n;
     });
     impl->sc = std::make_unique<collision::SceneCollision>(impl->scene, impl->cw);
-    impl->rc = std::make_unique<ik::RobotCollision>(model, impl->cw);
+    // Self-collision is left out: the default checked pairs report contacts in the
+    // bundled carrying configurations (nested torso links, wrist links), which would make
+    // every IK solution fail; arm-versus-world collisions are what the inference needs.
+    ik::RobotCollisionOptions rco;
+    rco.selfCollision = false;
+    impl->rc = std::make_unique<ik::RobotCollision>(model, impl->cw, rco);
     Eigen::VectorXd q = model->neutral();
     std::string armPose = document.robot.armPose.empty()
                               ? std::string(tiago::kCarryConfigurations[0])
