@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -33,6 +34,13 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// Per-thread CPU time: speed figures stay meaningful on a loaded machine.
+double cpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -54,6 +62,7 @@ struct RunResult {
     std::size_t length = 0;
     std::uint64_t expanded = 0, evaluated = 0;
     double seconds = 0, groundSeconds = 0, searchSeconds = 0;
+    double cpuSeconds = 0; ///< parse + ground + search on this thread's CPU clock
     std::string engine, note;
 };
 
@@ -228,6 +237,7 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
     r.problem = spec.problem;
     r.planner = planner;
     auto start = Clock::now();
+    double cpuStart = cpuSeconds();
     auto loaded = load(spec, timeout);
     r.groundSeconds = since(start);
     if (!loaded) {
@@ -257,6 +267,7 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
     o.cancel = interruptToken();
     pddl::SearchResult s = pddl::search(loaded->task, o);
     r.seconds = since(start);
+    r.cpuSeconds = cpuSeconds() - cpuStart;
     r.searchSeconds = s.stats.seconds;
     r.status = pddl::toString(s.status);
     r.expanded = s.stats.expanded;
@@ -379,14 +390,14 @@ double ffEvalsPerSecond(const pddl::GroundTask& task, const std::vector<pddl::Ac
     std::vector<pddl::ActionId> relaxed;
     std::uint64_t evals = 0;
     std::int64_t sink = 0;
-    auto start = Clock::now();
-    while (since(start) < seconds) {
+    double start = cpuSeconds();
+    while (cpuSeconds() - start < seconds) {
         for (const auto& s : states) {
             sink += rx.hFF(s.data(), relaxed);
             ++evals;
         }
     }
-    double rate = double(evals) / since(start);
+    double rate = double(evals) / (cpuSeconds() - start);
     return sink == -1 ? 0 : rate;
 }
 
@@ -478,18 +489,18 @@ CommandSpec benchPddlCommand() {
 
         std::vector<RunResult> results;
         if (verbose && !problems.empty())
-            std::printf("%-24s %-36s %-8s %-13s %8s %10s %8s\n", "domain", "problem", "planner",
-                        "status", "cost", "expanded", "seconds");
+            std::printf("%-24s %-36s %-8s %-13s %8s %10s %8s %8s\n", "domain", "problem", "planner",
+                        "status", "cost", "expanded", "seconds", "cpu");
         for (const auto& p : problems)
             for (const auto& planner : planners) {
                 if (interruptToken().cancelled()) break;
                 RunResult r = runOne(p, planner, *timeout, std::size_t(*memory));
                 if (verbose) {
-                    std::printf("%-24s %-36s %-8s %-13s %8s %10llu %8.2f%s%s\n", r.domain.c_str(),
-                                r.problem.c_str(), r.planner.c_str(), r.status.c_str(),
-                                r.solved ? std::to_string(r.cost).c_str() : "-",
+                    std::printf("%-24s %-36s %-8s %-13s %8s %10llu %8.2f %8.2f%s%s\n",
+                                r.domain.c_str(), r.problem.c_str(), r.planner.c_str(),
+                                r.status.c_str(), r.solved ? std::to_string(r.cost).c_str() : "-",
                                 static_cast<unsigned long long>(r.expanded), r.seconds,
-                                r.note.empty() ? "" : "  ", r.note.c_str());
+                                r.cpuSeconds, r.note.empty() ? "" : "  ", r.note.c_str());
                     std::fflush(stdout);
                 }
                 results.push_back(r);
@@ -558,9 +569,11 @@ CommandSpec benchPddlCommand() {
                 o.heuristic = pddl::HeuristicKind::Blind;
                 o.timeoutSeconds = 5;
                 o.memoryLimitMB = 3000;
+                double cpu = cpuSeconds();
                 pddl::SearchResult s = pddl::search(midTask->task, o);
+                cpu = cpuSeconds() - cpu;
                 blindExpanded = s.stats.expanded;
-                blindRate = double(s.stats.expanded) / std::max(1e-9, s.stats.seconds);
+                blindRate = double(s.stats.expanded) / std::max(1e-9, cpu);
             }
         }
 
@@ -572,13 +585,13 @@ CommandSpec benchPddlCommand() {
                 std::printf("%s{\"domain\":\"%s\",\"problem\":\"%s\",\"planner\":\"%s\","
                             "\"status\":\"%s\",\"solved\":%s,\"cost\":%lld,\"length\":%zu,"
                             "\"expanded\":%llu,\"evaluated\":%llu,\"seconds\":%.4f,"
-                            "\"ground_seconds\":%.4f,\"engine\":\"%s\"}",
+                            "\"ground_seconds\":%.4f,\"cpu_seconds\":%.4f,\"engine\":\"%s\"}",
                             i ? "," : "", jsonEscape(r.domain).c_str(),
                             jsonEscape(r.problem).c_str(), r.planner.c_str(), r.status.c_str(),
                             r.solved ? "true" : "false", static_cast<long long>(r.cost), r.length,
                             static_cast<unsigned long long>(r.expanded),
                             static_cast<unsigned long long>(r.evaluated), r.seconds,
-                            r.groundSeconds, r.engine.c_str());
+                            r.groundSeconds, r.cpuSeconds, r.engine.c_str());
             }
             std::printf("],\"summary\":[");
             bool first = true;
@@ -628,8 +641,9 @@ CommandSpec benchPddlCommand() {
             }
         }
         if (args.has("speed")) {
-            std::printf("\nh_FF evaluations per second (library-n11-k11): %.0f\n", evalsPerSecond);
-            std::printf("blind A* expansions per second (%s): %.0f (%llu expanded)\n",
+            std::printf("\nh_FF evaluations per CPU second (library-n11-k11): %.0f\n",
+                        evalsPerSecond);
+            std::printf("blind A* expansions per CPU second (%s): %.0f (%llu expanded)\n",
                         blindProblem.c_str(), blindRate,
                         static_cast<unsigned long long>(blindExpanded));
         }
