@@ -331,6 +331,10 @@ void MainWindow::buildDocks() {
     logDock->setMinimumHeight(80);
     tabifyDockWidget(planDock, logDock);
     planDock->raise();
+    // The 3-D view gets most of the window by default.
+    resizeDocks({treeDock, propDock}, {270, 300}, Qt::Horizontal);
+    resizeDocks({planDock}, {250}, Qt::Vertical);
+    resizeDocks({treeDock, paletteDock}, {380, 110}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {

@@ -181,6 +181,7 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     split->addWidget(timeline_);
     chart_ = new SolverChart;
     split->addWidget(chart_);
+    split->setSizes({90, 110, 90});
     v->addWidget(split, 1);
 
     auto* anim = new QHBoxLayout;

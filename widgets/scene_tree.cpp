@@ -47,8 +47,13 @@ SceneTree::SceneTree(Document* doc, QWidget* parent) : QTreeWidget(parent), doc_
         if (syncing_ || column != 0) return;
         const Id id = row->data(0, kIdRole).toUInt();
         const auto* e = doc_->scene().find(toEntityId(id));
-        if (e != nullptr && row->text(0) != QString::fromStdString(e->name))
-            emit renameRequested(id, row->text(0).trimmed());
+        if (e != nullptr && row->text(0) != QString::fromStdString(e->name)) {
+            // Deferred: the rename rebuilds the tree, which must not happen inside the
+            // editor's own commit of this row.
+            const QString name = row->text(0).trimmed();
+            QMetaObject::invokeMethod(
+                this, [this, id, name] { emit renameRequested(id, name); }, Qt::QueuedConnection);
+        }
     });
     rebuild();
 }
@@ -147,7 +152,9 @@ void SceneTree::dropEvent(QDropEvent* event) {
     for (QTreeWidgetItem* row : selectedItems()) {
         const Id id = row->data(0, kIdRole).toUInt();
         if (id == kRobotId || id == newParent) continue;
-        emit reparentRequested(id, newParent);
+        QMetaObject::invokeMethod(
+            this, [this, id, newParent] { emit reparentRequested(id, newParent); },
+            Qt::QueuedConnection);
     }
 }
 

@@ -197,11 +197,13 @@ Eigen::AlignedBox3d Viewport::sceneBox() const {
 }
 
 void Viewport::fitToScene() {
+    cameraTouched_ = false;
     render::fitTo(camera_, sceneBox(), aspect());
     refresh();
 }
 
 void Viewport::setNamedView(render::NamedView view) {
+    cameraTouched_ = true;
     render::setView(camera_, view, sceneBox(), aspect());
     refresh();
 }
@@ -360,6 +362,8 @@ void Viewport::paintEvent(QPaintEvent*) {
 void Viewport::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     softDirty_ = true;
+    // Until the user moves the camera, keep the whole scene in view.
+    if (!cameraTouched_) render::fitTo(camera_, sceneBox(), aspect());
 }
 
 std::optional<render::PickHit> Viewport::pickAt(const QPoint& pos) {
@@ -466,10 +470,12 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
         hoverTimer_.start();
         return;
     case Drag::Orbit:
+        cameraTouched_ = true;
         render::orbit(camera_, -d.x() * 0.008, d.y() * 0.008);
         refresh();
         return;
     case Drag::Pan:
+        cameraTouched_ = true;
         render::pan(camera_, d.x(), d.y(), std::max(1, height()));
         refresh();
         return;
@@ -532,6 +538,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
 
 void Viewport::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
+    cameraTouched_ = true;
     render::zoom(camera_, std::pow(0.88, steps));
     refresh();
 }
@@ -580,9 +587,18 @@ void Viewport::beginDrag(const QPoint& pos, std::uint32_t handle) {
         drag_ = Drag::Move;
         dragOrigin_ = pressHit_ ? pressHit_->point : centre;
     }
-    doc_->undoStack()->beginMacro(
-        grabbed_.size() == 1 ? tr("Move") : tr("Move %n entities", nullptr, int(grabbed_.size())));
-    macroOpen_ = true;
+    macroOpen_ = false;
+}
+
+void Viewport::pushDragCommand(QUndoCommand* cmd) {
+    // The macro opens with the first real change, so a click without motion leaves no step.
+    if (!macroOpen_) {
+        doc_->undoStack()->beginMacro(grabbed_.size() == 1
+                                          ? tr("Move")
+                                          : tr("Move %n entities", nullptr, int(grabbed_.size())));
+        macroOpen_ = true;
+    }
+    doc_->undoStack()->push(cmd);
 }
 
 void Viewport::dragTo(const QPoint& pos) {
@@ -596,7 +612,7 @@ void Viewport::dragTo(const QPoint& pos) {
             start.x = world_T_new.position.x();
             start.y = world_T_new.position.y();
             start.yaw = world_T_new.yaw();
-            doc_->undoStack()->push(new RobotStartCommand(doc_, start, dragSerial_));
+            pushDragCommand(new RobotStartCommand(doc_, start, dragSerial_));
             return;
         }
         const auto* e = scene.find(toEntityId(g.id));
@@ -661,7 +677,7 @@ void Viewport::dragTo(const QPoint& pos) {
                         changes.clear();
                         moveTo(g0, target);
                         if (!changes.empty())
-                            doc_->undoStack()->push(new MoveCommand(doc_, changes, dragSerial_));
+                            pushDragCommand(new MoveCommand(doc_, changes, dragSerial_));
                         snapOwner_ = toId(owner->id);
                         snapSurface_ = s.name;
                         emit hovered(tr("onto %1 (%2)")
@@ -679,8 +695,7 @@ void Viewport::dragTo(const QPoint& pos) {
                 target.position = Eigen::Vector3d(q.x(), q.y(), world::restingOffset(*e0));
                 changes.clear();
                 moveTo(g0, target);
-                if (!changes.empty())
-                    doc_->undoStack()->push(new MoveCommand(doc_, changes, dragSerial_));
+                if (!changes.empty()) pushDragCommand(new MoveCommand(doc_, changes, dragSerial_));
                 snapOwner_ = 0;
                 snapSurface_.clear();
                 snapFloor_ = true;
@@ -699,8 +714,7 @@ void Viewport::dragTo(const QPoint& pos) {
             moveTo(g, moved);
         }
     }
-    if (!changes.empty())
-        doc_->undoStack()->push(new MoveCommand(doc_, std::move(changes), dragSerial_));
+    if (!changes.empty()) pushDragCommand(new MoveCommand(doc_, std::move(changes), dragSerial_));
 }
 
 void Viewport::endDrag() {
@@ -713,8 +727,8 @@ void Viewport::endDrag() {
             const geometry::Pose world_T_item = doc_->scene().globalPose(e->id);
             const geometry::Pose frame =
                 doc_->scene().parentFramePose(toEntityId(snapOwner_), surface);
-            doc_->undoStack()->push(new PlaceOnSurfaceCommand(doc_, g.id, snapOwner_, surface,
-                                                              frame.inverse() * world_T_item));
+            pushDragCommand(new PlaceOnSurfaceCommand(doc_, g.id, snapOwner_, surface,
+                                                      frame.inverse() * world_T_item));
         }
     }
     if (macroOpen_) {

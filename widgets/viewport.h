@@ -28,6 +28,7 @@
 #include "world_draw.h"
 
 class QOpenGLWidget;
+class QUndoCommand;
 
 namespace ts::render {
 class OffscreenContext;
@@ -109,6 +110,7 @@ private:
     void beginDrag(const QPoint& pos, std::uint32_t handle);
     void dragTo(const QPoint& pos);
     void endDrag();
+    void pushDragCommand(QUndoCommand* cmd);
     void nudge(const Eigen::Vector3d& delta, double dYaw);
     [[nodiscard]] render::Ray ray(const QPoint& pos) const;
     [[nodiscard]] std::optional<Eigen::Vector3d> gizmoCentre() const;
@@ -123,6 +125,7 @@ private:
     Mode mode_ = Mode::Edit;
     bool gridSnap_ = false;
     bool showPaths_ = true;
+    bool cameraTouched_ = false;
     Id hovered_ = 0;
 
     // Rendering back ends.

@@ -96,6 +96,7 @@ class TestEditor : public QObject {
 private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
+        qputenv("TS_VIEWPORT", "software"); // deterministic golden images (llvmpipe)
         QCoreApplication::setOrganizationName(QStringLiteral("tamp-studio-tests"));
         QCoreApplication::setApplicationName(QStringLiteral("test_editor"));
         QSettings().clear();
