@@ -169,6 +169,7 @@ struct CollisionWorld::Impl {
 
     struct Cached {
         std::uint64_t va, vb;
+        double tolerance;
         double distance;
     };
     mutable std::unordered_map<std::uint64_t, Cached> cache;
@@ -266,8 +267,26 @@ struct CollisionWorld::Impl {
         return r;
     }
 
-    // Signed distance, reusing the last result while neither object has moved.
-    double cachedDistance(ObjectId ia, ObjectId ib) const {
+    // A value that is below -tol exactly when the signed distance is: exact except when the
+    // rounded cores overlap, where the bound -(rA + rB) already decides and EPA is skipped.
+    double collisionValue(ObjectId ia, ObjectId ib, double tol) const {
+        const Object& a = at(ia);
+        const Object& b = at(ib);
+        if (a.core != Core::Convex && b.core != Core::Convex)
+            return signedDistance(ia, ib).distance;
+        const double rounding = a.rounding + b.rounding;
+        btGjkEpaSolver2::sResults res;
+        const btTransform& ta = a.co->getWorldTransform();
+        const btTransform& tb = b.co->getWorldTransform();
+        if (btGjkEpaSolver2::Distance(a.shape.get(), ta, b.shape.get(), tb,
+                                      tb.getOrigin() - ta.getOrigin(), res))
+            return (res.witnesses[1] - res.witnesses[0]).length() - rounding;
+        if (rounding > tol) return -rounding;
+        return signedDistance(ia, ib).distance;
+    }
+
+    // collisionValue, reused while neither object has moved.
+    double cachedDistance(ObjectId ia, ObjectId ib, double tol) const {
         const Object& a = at(ia);
         const Object& b = at(ib);
         const std::uint64_t key = pairKey(ia, ib);
@@ -275,10 +294,11 @@ struct CollisionWorld::Impl {
         const std::uint64_t va = ordered ? a.version : b.version;
         const std::uint64_t vb = ordered ? b.version : a.version;
         auto it = cache.find(key);
-        if (it != cache.end() && it->second.va == va && it->second.vb == vb)
+        if (it != cache.end() && it->second.va == va && it->second.vb == vb &&
+            it->second.tolerance == tol)
             return it->second.distance;
-        const double d = signedDistance(ia, ib).distance;
-        cache[key] = {va, vb, d};
+        const double d = collisionValue(ia, ib, tol);
+        cache[key] = {va, vb, tol, d};
         return d;
     }
 
@@ -475,7 +495,7 @@ bool CollisionWorld::collisionAllowed(ObjectId a, ObjectId b) const {
 bool CollisionWorld::inCollision(const QueryFilter& filter) const {
     bool hit = false;
     impl_->forEachPair(filter, [&](ObjectId a, ObjectId b) {
-        hit = impl_->cachedDistance(a, b) < -filter.tolerance;
+        hit = impl_->cachedDistance(a, b, filter.tolerance) < -filter.tolerance;
         return !hit;
     });
     return hit;
@@ -484,7 +504,7 @@ bool CollisionWorld::inCollision(const QueryFilter& filter) const {
 bool CollisionWorld::inCollision(ObjectId object, const QueryFilter& filter) const {
     bool hit = false;
     impl_->forEachPairOf(object, 0.0, filter, [&](ObjectId b) {
-        hit = impl_->cachedDistance(object, b) < -filter.tolerance;
+        hit = impl_->cachedDistance(object, b, filter.tolerance) < -filter.tolerance;
         return !hit;
     });
     return hit;
@@ -502,7 +522,8 @@ void sortContacts(std::vector<Contact>& out) {
 std::vector<Contact> CollisionWorld::contacts(const QueryFilter& filter) const {
     std::vector<Contact> out;
     impl_->forEachPair(filter, [&](ObjectId a, ObjectId b) {
-        if (impl_->cachedDistance(a, b) < -filter.tolerance) out.push_back(impl_->toContact(a, b));
+        if (impl_->cachedDistance(a, b, filter.tolerance) < -filter.tolerance)
+            out.push_back(impl_->toContact(a, b));
         return true;
     });
     sortContacts(out);
@@ -512,7 +533,7 @@ std::vector<Contact> CollisionWorld::contacts(const QueryFilter& filter) const {
 std::vector<Contact> CollisionWorld::contacts(ObjectId object, const QueryFilter& filter) const {
     std::vector<Contact> out;
     impl_->forEachPairOf(object, 0.0, filter, [&](ObjectId b) {
-        if (impl_->cachedDistance(object, b) < -filter.tolerance)
+        if (impl_->cachedDistance(object, b, filter.tolerance) < -filter.tolerance)
             out.push_back(impl_->toContact(object, b));
         return true;
     });

@@ -75,6 +75,10 @@ struct QueryFilter {
     double tolerance = 1e-5;
 };
 
+/// Queries are const but keep a cache of pair results (reused while neither object moves), so
+/// one CollisionWorld must not be queried from two threads at once: give each thread its own.
+/// Objects with the same group and the same non-zero owner are parts of one rigid body and are
+/// never tested against each other.
 class CollisionWorld {
 public:
     CollisionWorld();

@@ -53,7 +53,7 @@ void SceneCollision::sync(const world::Scene& scene) {
         const geometry::Pose world_T_e = scene.globalPose(e.id);
         for (std::size_t i = 0; i < e.shapes.size(); ++i) {
             const geometry::Pose p = world_T_e * e.shapes[i].entity_T_shape;
-            if (!world_->pose(it->second[i]).isApprox(p, 0.0)) world_->setPose(it->second[i], p);
+            if (!(world_->pose(it->second[i]) == p)) world_->setPose(it->second[i], p);
         }
     });
 }
