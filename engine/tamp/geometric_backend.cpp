@@ -249,7 +249,11 @@ struct GeometricBackend::Impl {
         for (ik::IkMode mode : {ik::IkMode::ArmTorso, ik::IkMode::WholeBody}) {
             ik::IkOptions io;
             io.mode = mode;
-            io.timeBudget = options.ikTimeBudget * (mode == ik::IkMode::WholeBody ? 2.0 : 1.0);
+            // Bounded by attempts, not time, so a seed gives the same answer on a loaded
+            // machine; the time budget is only a safety cap.
+            io.timeBudget = options.ikTimeBudget;
+            io.maxAttempts =
+                mode == ik::IkMode::WholeBody ? options.ikAttempts * 2 : options.ikAttempts;
             io.positionTolerance = 2e-3;
             io.orientationTolerance = 2e-2;
             ik::IkSolver solver(model, io);
@@ -270,9 +274,16 @@ struct GeometricBackend::Impl {
                     out.times.ik += sw.seconds();
                     return {true, res.q, i, mode == ik::IkMode::WholeBody, {}};
                 }
-                if (res.status == ik::IkStatus::CollidesWithObjects) {
+                // A solution that touches the reference and items: the items are what
+                // inference can act on (move them), so report them.
+                bool itemsToo = false;
+                if (res.status == ik::IkStatus::CollidesWithReference)
+                    for (auto k : res.collidingObstacles)
+                        itemsToo = itemsToo || !ref || k != world::toIndex(*ref);
+                if (res.status == ik::IkStatus::CollidesWithObjects || itemsToo) {
                     std::vector<std::string> names;
                     for (auto k : res.collidingObstacles) {
+                        if (ref && k == world::toIndex(*ref)) continue;
                         std::string n = obstacleName(k);
                         if (!n.empty() && std::find(names.begin(), names.end(), n) == names.end())
                             names.push_back(n);
@@ -315,8 +326,27 @@ struct GeometricBackend::Impl {
                                        double& clock) {
         Eigen::VectorXd goal = ik.q;
         if (ik.wholeBody) {
-            // Carry position while driving, then the arm from the new base.
+            // Drive in a carrying configuration that is still free at the new base (the arm
+            // must not hit the furniture when the base arrives), then the arm from there.
             BasePose target{goal[tiago::kBaseX], goal[tiago::kBaseY], goal[tiago::kBaseYaw]};
+            auto atTarget = [&](Eigen::VectorXd c) {
+                tiago::setBase(c, target.x, target.y, target.theta);
+                return c;
+            };
+            if (robotCollides(atTarget(q), ignored)) {
+                bool switched = false;
+                for (const auto& c : carryConfigs()) {
+                    if (robotCollides(atTarget(c), ignored)) continue;
+                    if (planArm({c}, ignored, stop, out, clock)) continue;
+                    switched = true;
+                    break;
+                }
+                if (!switched)
+                    return ActionFailure{FailureKind::IkCollidesWithReference,
+                                         "no carrying configuration is free at the base pose "
+                                         "the whole-body IK chose",
+                                         {}};
+            }
             if (auto f = driveBase(target, stop, out, clock)) return f;
         }
         if (auto why = planArm({goal}, ignored, stop, out, clock))

@@ -30,7 +30,8 @@ namespace ts::tamp {
 struct GeometricOptions {
     bool topGrasp = true;
     bool sideGrasp = true;
-    double ikTimeBudget = 0.02;   ///< s per IK solve
+    int ikAttempts = 12;          ///< IK restarts per solve (whole body: twice as many)
+    double ikTimeBudget = 0.25;   ///< s per IK solve, a safety cap
     int maxGraspCandidates = 9;   ///< candidates tried per mode
     double armPlanTime = 1.5;     ///< s per RRTConnect query
     double basePlanTime = 1.0;    ///< s per grid query
