@@ -15,7 +15,7 @@ constexpr double kMaxDistance = 500.0;
 
 void updateClipPlanes(Camera& camera, double radius) {
     camera.nearPlane = std::max(0.01, camera.distance * 0.02);
-    camera.farPlane = camera.distance + 4.0 * radius + 30.0;
+    camera.farPlane = camera.distance + 6.0 * radius + 60.0;
 }
 
 } // namespace

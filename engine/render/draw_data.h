@@ -119,7 +119,7 @@ struct Lighting {
 struct Grid {
     bool visible = true;
     double spacing = 0.5;    ///< m between minor lines; every 4th line is a major one
-    double halfExtent = 0.0; ///< half size of the floor (m); 0: fit to the scene
+    double halfExtent = 0.0; ///< grid radius (m); 0: fit to the scene. The floor fades out beyond
     Rgba floorColor{0.86f, 0.87f, 0.88f, 1.0f};
     Rgba lineColor{0.55f, 0.57f, 0.6f, 1.0f};
 };

@@ -649,6 +649,11 @@ void Renderer::render(const DrawData& data, const RenderTarget& target) {
     }
     std::stable_sort(translucent.begin(), translucent.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    // Opaque items near to far, so the depth test rejects what later items would hide.
+    std::stable_sort(opaque.begin(), opaque.end(), [&](const DrawItem* a, const DrawItem* b) {
+        return (a->world_T_shape.translation().cast<float>() - f.eye).squaredNorm() <
+               (b->world_T_shape.translation().cast<float>() - f.eye).squaredNorm();
+    });
 
     // Arrowheads are lit cones, drawn with the opaque items.
     struct Head {
@@ -765,6 +770,11 @@ void Renderer::render(const DrawData& data, const RenderTarget& target) {
     };
 
     gl.CullFace(GL_BACK);
+    for (const DrawItem* item : opaque)
+        drawLit(item->world_T_shape, item->shape, item->color, tintFor(*item), 1.0f);
+    for (const auto& head : heads)
+        drawLit(head.pose, Shape{ShapeKind::Cone, head.scale, nullptr}, head.color, noTint, 1.0f);
+    // The floor after the items: the depth test then skips its hidden fragments.
     if (data.grid.visible) {
         gl.Uniform1i(r.loc(r.lit, "uGrid"), 1);
         gl.Uniform1f(r.loc(r.lit, "uGridSpacing"), float(std::max(data.grid.spacing, 0.01)));
@@ -774,8 +784,10 @@ void Renderer::render(const DrawData& data, const RenderTarget& target) {
         Eigen::Isometry3d floor = Eigen::Isometry3d::Identity();
         floor.translation().z() = kFloorZ;
         const Mat4f model =
-            Impl::modelMatrix(floor, Eigen::Vector3d(2 * f.floorHalf, 2 * f.floorHalf, 1.0));
+            Impl::modelMatrix(floor, Eigen::Vector3d(8 * f.floorHalf, 8 * f.floorHalf, 1.0));
         r.setMat4(r.lit, "uModel", model);
+        const Eigen::Vector4f fog = linear(data.backgroundBottom);
+        r.setVec3(r.lit, "uFogColor", fog.head<3>());
         r.setMat3(r.lit, "uNormalMat", Mat3f::Identity());
         r.setVec4(r.lit, "uColor", linear(data.grid.floorColor));
         r.setVec4(r.lit, "uTint", noTint);
@@ -783,10 +795,6 @@ void Renderer::render(const DrawData& data, const RenderTarget& target) {
         r.draw(r.quad);
         gl.Uniform1i(r.loc(r.lit, "uGrid"), 0);
     }
-    for (const DrawItem* item : opaque)
-        drawLit(item->world_T_shape, item->shape, item->color, tintFor(*item), 1.0f);
-    for (const auto& head : heads)
-        drawLit(head.pose, Shape{ShapeKind::Cone, head.scale, nullptr}, head.color, noTint, 1.0f);
 
     // ---- translucent items ----
     if (!translucent.empty()) {
@@ -1090,7 +1098,7 @@ std::optional<PickHit> Renderer::pick(const DrawData& data, int width, int heigh
         Eigen::Isometry3d floor = Eigen::Isometry3d::Identity();
         floor.translation().z() = kFloorZ;
         r.setMat4(r.id, "uModel",
-                  Impl::modelMatrix(floor, Eigen::Vector3d(2 * f.floorHalf, 2 * f.floorHalf, 1)));
+                  Impl::modelMatrix(floor, Eigen::Vector3d(8 * f.floorHalf, 8 * f.floorHalf, 1)));
         gl.Uniform1ui(r.loc(r.id, "uId"), kFloorPickId);
         r.draw(r.quad);
     }

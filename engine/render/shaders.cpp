@@ -42,6 +42,7 @@ uniform int uGrid;
 uniform float uGridSpacing;
 uniform float uGridFade;
 uniform vec3 uGridLine;
+uniform vec3 uFogColor;
 out vec4 fragColor;
 
 float shadowFactor(vec3 n) {
@@ -50,11 +51,13 @@ float shadowFactor(vec3 n) {
     if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
     float slope = 1.0 - max(dot(n, uTowardsLight), 0.0);
     p.z -= 0.0015 + 0.004 * slope;
-    float sum = 0.0;
-    for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j)
-            sum += texture(uShadowMap, vec3(p.xy + vec2(i, j) * uShadowTexel * 1.5, p.z));
-    return sum / 9.0;
+    // Four bilinear-filtered comparisons (each already a 2x2 PCF): a soft 4x4-texel edge.
+    vec2 d = vec2(uShadowTexel);
+    float sum = texture(uShadowMap, vec3(p.xy + vec2(-d.x, -d.y), p.z));
+    sum += texture(uShadowMap, vec3(p.xy + vec2(d.x, -d.y), p.z));
+    sum += texture(uShadowMap, vec3(p.xy + vec2(-d.x, d.y), p.z));
+    sum += texture(uShadowMap, vec3(p.xy + vec2(d.x, d.y), p.z));
+    return sum * 0.25;
 }
 
 float gridLines(vec2 coord, float width) {
@@ -91,6 +94,11 @@ void main() {
     float rim = 0.12 * max(dot(n, V), 0.0);
     vec3 c = base * (ambient + uDiffuse * ndl * shadow + rim) + vec3(spec);
     c = mix(c, uTint.rgb, uTint.a);
+    if (uGrid != 0) {
+        // The floor fades into the horizon instead of ending at an edge.
+        float fog = smoothstep(uGridFade, 4.0 * uGridFade, length(vWorld.xy));
+        c = mix(c, uFogColor, fog);
+    }
     fragColor = vec4(pow(max(c, vec3(0.0)), vec3(1.0 / 2.2)), uColor.a);
 }
 )";

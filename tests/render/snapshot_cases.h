@@ -5,6 +5,7 @@
 
 #include <expected>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,10 @@ struct SnapshotCase {
 };
 
 [[nodiscard]] std::vector<SnapshotCase> snapshotCases();
+
+/// GoogleTest prints a case by its name.
+inline void PrintTo(const SnapshotCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 } // namespace ts::render::testing
