@@ -10,5 +10,12 @@ target_compile_definitions(test_pddl_front PRIVATE
 # Optional: the shared benchmark suite (parse, ground, plan, validate), when present.
 ts_add_gtest(test_pddl_benchmarks SOURCES test_benchmarks.cpp DEPS ts::pddl LABELS benchmarks)
 
+# `tamp plan` / `tamp validate`: outputs and exit codes of the real executable.
+if(TARGET tamp)
+  ts_add_gtest(test_plan_cli SOURCES test_plan_cli.cpp DEPS ts::core)
+  target_compile_definitions(test_plan_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+  add_dependencies(test_plan_cli tamp)
+endif()
+
 # Searches and heuristics on hand-built ground tasks (the planner contract test).
 ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp DEPS ts::pddl)
