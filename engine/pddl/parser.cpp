@@ -393,8 +393,22 @@ private:
                 continue;
             }
             if (auto it = declared.find(t.name); it != declared.end()) {
-                diag_.error(t.pos, "duplicate type '" + t.name + "' (first declared at " +
-                                       at(it->second) + ")");
+                // A second declaration with other parents is multiple inheritance (as in
+                // IPC storage); the same parents again is a plain duplicate.
+                auto& decl = *std::find_if(dom.types.begin(), dom.types.end(),
+                                           [&](const TypeDecl& d) { return d.name == t.name; });
+                bool added = false;
+                for (const auto& p : t.types)
+                    if (p != "object" && std::find(decl.parents.begin(), decl.parents.end(), p) ==
+                                             decl.parents.end()) {
+                        if (decl.parents.size() == 1 && decl.parents[0] == "object")
+                            decl.parents.clear();
+                        decl.parents.push_back(p);
+                        added = true;
+                    }
+                if (!added)
+                    diag_.error(t.pos, "duplicate type '" + t.name + "' (first declared at " +
+                                           at(it->second) + ")");
                 continue;
             }
             declared[t.name] = t.pos;
