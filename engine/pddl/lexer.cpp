@@ -81,7 +81,9 @@ core::Result<std::vector<Token>> tokenize(std::string_view text, const std::stri
             return core::fail(errorAt(fileName, pos, "unexpected character " + shown));
         }
         Token token{Token::Kind::Name, {}, pos};
-        while (i < text.size() && isNameChar(static_cast<unsigned char>(text[i]))) {
+        // '?' starts a variable even without a space before it: "(aircraft?a)".
+        while (i < text.size() && isNameChar(static_cast<unsigned char>(text[i])) &&
+               !(text[i] == '?' && !token.text.empty())) {
             token.text += char(std::tolower(static_cast<unsigned char>(text[i])));
             ++i;
             ++column;
