@@ -13,6 +13,8 @@ bool positiveFinite(double v) {
 }
 
 template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
+// Explicit guide: clang before 17 has no aggregate deduction for this.
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 } // namespace
 
