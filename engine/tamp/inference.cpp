@@ -2,6 +2,7 @@
 #include "tamp/inference.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace ts::tamp {
 
@@ -134,6 +135,20 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             if (state.holds(block)) continue;
             inf.learned.push_back(block);
             addUnique(inf.samples, {SampleRequest::Kind::PlacePosition, ref, x});
+            // Crowded supports (thesis 7.3) often have no room left near the blockers:
+            // also offer a spot on the least occupied other support.
+            std::string roomiest;
+            std::size_t fewest = std::numeric_limits<std::size_t>::max();
+            for (const auto& sup : state.supports()) {
+                if (sup == ref) continue;
+                std::size_t n = state.itemsOn(sup).size();
+                if (n < fewest) {
+                    fewest = n;
+                    roomiest = sup;
+                }
+            }
+            if (!roomiest.empty())
+                addUnique(inf.samples, {SampleRequest::Kind::PlacePosition, roomiest, x});
         }
         if (!pick && !inf.learned.empty())
             addUnique(inf.samples, {SampleRequest::Kind::PlacePosition, ref, obj});

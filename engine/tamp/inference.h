@@ -7,8 +7,9 @@
 //
 // Rules:
 // - pick/place, IK hits items on the same support: (block X Y posX posY) for each, and a
-//   new place position on that support per blocking item (place: also one for the held
-//   item, since its place position is now ruled out).
+//   new place position on that support per blocking item, and one on the least occupied
+//   other support (room to clear a crowded table); place: also one for the held item,
+//   since its place position is now ruled out.
 // - pick/place, IK hits the reference furniture, or pick finds no IK, or place finds no
 //   IK kMaxPlaceRetries times: (not (base_close_to ref base)) and a new base pose near ref.
 //   An item that found no IK from kMaxNoIkBases different base poses is unreachable.

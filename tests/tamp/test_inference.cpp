@@ -30,10 +30,10 @@ TEST(Inference, PickCollidingWithItemsLearnsBlocksAndSamplesPlacePositions) {
     ASSERT_EQ(inf.learned.size(), 2u);
     EXPECT_EQ(inf.learned[0].toString(), "(block b1 c b1_pos c_pos)");
     EXPECT_EQ(inf.learned[1].toString(), "(block b2 c b2_pos c_pos)");
-    ASSERT_EQ(inf.samples.size(), 2u);
-    for (const auto& r : inf.samples) {
-        EXPECT_EQ(r.kind, SampleRequest::Kind::PlacePosition);
-        EXPECT_EQ(r.support, "table-1");
+    ASSERT_EQ(inf.samples.size(), 4u);
+    for (std::size_t i = 0; i < inf.samples.size(); ++i) {
+        EXPECT_EQ(inf.samples[i].kind, SampleRequest::Kind::PlacePosition);
+        EXPECT_EQ(inf.samples[i].support, i % 2 == 0 ? "table-1" : "table-2");
     }
     EXPECT_EQ(inf.samples[0].item, "b1");
     EXPECT_FALSE(inf.doubleBlocking);
@@ -89,8 +89,9 @@ TEST(Inference, PlaceCollidingWithItemsBlocksBothWays) {
     auto inf = inferFromFailure(place, {FailureKind::IkCollidesWithItems, "", {"far"}}, s, {});
     ASSERT_EQ(inf.learned.size(), 1u);
     EXPECT_EQ(inf.learned[0].toString(), "(block far c far_pos p0)");
-    // One new position for the blocker, one for the held item.
-    EXPECT_EQ(inf.samples.size(), 2u);
+    // A new position for the blocker (on its support and the least occupied other one),
+    // one for the held item.
+    EXPECT_EQ(inf.samples.size(), 3u);
 }
 
 TEST(Inference, MoveBaseWithoutPathFalsifiesBasePath) {

@@ -91,7 +91,7 @@ TEST(Loop, PickBlockedByItemsLearnsBlocksAndClearsTheWay) {
     EXPECT_EQ(failed.executedActions, 0);
     EXPECT_EQ(failed.failedAction, "(pick c table-1 robot c_pos up_pos initial_base_pos)");
     EXPECT_EQ(failed.learned.size(), 2u);
-    EXPECT_EQ(failed.sampled.size(), 2u); // one new place position per blocker
+    EXPECT_EQ(failed.sampled.size(), 4u); // per blocker: one on table-1, one on table-2
     // The replanned problem carries the learned facts.
     EXPECT_NE(p.problems[2].find("(block b1 c b1_pos c_pos)"), std::string::npos);
     // Both blockers are moved before c is picked.
