@@ -26,6 +26,7 @@
 #include <QPlainTextEdit>
 #include <QPointer>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -85,7 +86,7 @@ MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
 
     viewport_ = new Viewport(doc_, this);
     viewport_->setObjectName(QStringLiteral("viewport"));
-    viewport_->setMinimumSize(320, 240);
+    viewport_->setMinimumSize(160, 120);
     setCentralWidget(viewport_);
 
     buildActions();
@@ -125,6 +126,7 @@ MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
 
     resize(1280, 800);
     if (restore) restoreSettings();
+    layoutRestored_ = restore && QSettings().contains(QStringLiteral("window/state"));
     updateTitle();
     updateActions();
     log(tr("tamp-studio %1 started; viewport: %2")
@@ -213,7 +215,12 @@ QDockWidget* MainWindow::addDock(const QString& title, const QString& objectName
                                  Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(objectName);
-    dock->setWidget(content);
+    // Scrollable, so small windows (and --screenshot --size 640x480) still fit every dock.
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(content);
+    dock->setWidget(scroll);
     addDockWidget(area, dock);
     return dock;
 }
@@ -331,10 +338,12 @@ void MainWindow::buildDocks() {
     logDock->setMinimumHeight(80);
     tabifyDockWidget(planDock, logDock);
     planDock->raise();
-    // The 3-D view gets most of the window by default.
-    resizeDocks({treeDock, propDock}, {270, 300}, Qt::Horizontal);
-    resizeDocks({planDock}, {250}, Qt::Vertical);
-    resizeDocks({treeDock, paletteDock}, {380, 110}, Qt::Vertical);
+    // The 3-D view gets most of the window by default (applied once the layout exists).
+    defaultLayout_ = [this, treeDock, propDock, planDock, paletteDock] {
+        resizeDocks({treeDock, propDock}, {270, 300}, Qt::Horizontal);
+        resizeDocks({planDock}, {height() / 3}, Qt::Vertical);
+        resizeDocks({treeDock, paletteDock}, {height() / 2, 110}, Qt::Vertical);
+    };
 }
 
 void MainWindow::buildMenus() {
@@ -682,6 +691,14 @@ bool MainWindow::offerRecovery() {
     for (const auto& cand : candidates)
         Autosave::discard(cand);
     return recovered;
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (!shownOnce_) {
+        shownOnce_ = true;
+        if (!layoutRestored_ && defaultLayout_) defaultLayout_();
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

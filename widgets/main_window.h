@@ -91,6 +91,7 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -137,6 +138,9 @@ private:
     QMenu* exportMenu_ = nullptr;
     std::vector<world::Entity> clipboard_;
     int pasteCount_ = 0;
+    std::function<void()> defaultLayout_;
+    bool shownOnce_ = false;
+    bool layoutRestored_ = false;
     QuestionFn ask_;
     MessageFn showError_;
 
