@@ -1,22 +1,426 @@
 // SPDX-License-Identifier: Apache-2.0
+// `tamp plan` and `tamp validate`: the PDDL planners and the lifted plan validator on
+// domain/problem files, with IPC plan output, statistics, JSON and the exit-code contract.
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "cli.h"
+#include "core/cancel.h"
+#include "core/text_file.h"
+#include "pddl/diagnostics.h"
+#include "pddl/grounder.h"
+#include "pddl/parser.h"
+#include "pddl/plan_io.h"
+#include "pddl/search.h"
+#include "pddl/validator.h"
 
 namespace ts::cli {
+namespace {
+
+/// The parser's documented file size limit.
+constexpr std::size_t kMaxPddlBytes = 64u << 20;
+
+std::string jsonString(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        switch (c) {
+        case '"': o += "\\\""; break;
+        case '\\': o += "\\\\"; break;
+        case '\n': o += "\\n"; break;
+        case '\r': o += "\\r"; break;
+        case '\t': o += "\\t"; break;
+        case '\b': o += "\\b"; break;
+        case '\f': o += "\\f"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) {
+                char buf[8];
+                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+                o += buf;
+            } else {
+                o += c;
+            }
+        }
+    }
+    return o + "\"";
+}
+
+const char* jsonBool(bool b) {
+    return b ? "true" : "false";
+}
+
+struct Inputs {
+    pddl::Domain domain;
+    pddl::Problem problem;
+};
+
+/// Reads and parses both files. On failure prints every diagnostic (or the read error)
+/// and returns the exit code in `exitCode`.
+std::optional<Inputs> loadInputs(const std::string& command, const std::string& domainPath,
+                                 const std::string& problemPath, int& exitCode) {
+    auto domainText = core::readTextFile(domainPath, kMaxPddlBytes);
+    if (!domainText) {
+        exitCode = reportError(command, domainText.error());
+        return std::nullopt;
+    }
+    auto problemText = core::readTextFile(problemPath, kMaxPddlBytes);
+    if (!problemText) {
+        exitCode = reportError(command, problemText.error());
+        return std::nullopt;
+    }
+    auto domain = pddl::parseDomainAll(*domainText, domainPath);
+    if (!domain.ok()) {
+        if (domain.diagnostics.empty())
+            exitCode = reportError(command, core::internalError("the domain parser gave no "
+                                                                "result and no diagnostic"));
+        else {
+            std::fputs(pddl::formatAll(domain.diagnostics).c_str(), stderr);
+            exitCode = kExitBadInput;
+        }
+        return std::nullopt;
+    }
+    auto problem = pddl::parseProblemAll(*problemText, problemPath, *domain.value);
+    if (!problem.ok()) {
+        if (problem.diagnostics.empty())
+            exitCode = reportError(command, core::internalError("the problem parser gave no "
+                                                                "result and no diagnostic"));
+        else {
+            std::fputs(pddl::formatAll(problem.diagnostics).c_str(), stderr);
+            exitCode = kExitBadInput;
+        }
+        return std::nullopt;
+    }
+    return Inputs{std::move(*domain.value), std::move(*problem.value)};
+}
+
+std::optional<pddl::PlannerKind> plannerFromName(const std::string& name) {
+    if (name == "ff") return pddl::PlannerKind::FF;
+    if (name == "astar") return pddl::PlannerKind::AStar;
+    if (name == "auto") return pddl::PlannerKind::Auto;
+    return std::nullopt;
+}
+
+std::optional<pddl::HeuristicKind> heuristicFromName(const std::string& name) {
+    if (name == "lmcut") return pddl::HeuristicKind::LmCut;
+    if (name == "hmax") return pddl::HeuristicKind::HMax;
+    if (name == "blind") return pddl::HeuristicKind::Blind;
+    return std::nullopt;
+}
+
+int exitFor(pddl::SearchStatus status) {
+    switch (status) {
+    case pddl::SearchStatus::Solved: return kExitOk;
+    case pddl::SearchStatus::Unsolvable: return kExitUnsolvable;
+    case pddl::SearchStatus::Timeout:
+    case pddl::SearchStatus::MemoryLimit: return kExitLimit;
+    case pddl::SearchStatus::Cancelled: return kExitCancelled;
+    }
+    return kExitInternal;
+}
+
+std::string statusSentence(const pddl::SearchResult& r, const pddl::SearchOptions& o) {
+    switch (r.status) {
+    case pddl::SearchStatus::Solved: return "solved";
+    case pddl::SearchStatus::Unsolvable: return "no plan exists: the search space was exhausted";
+    case pddl::SearchStatus::Timeout: {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "time limit of %g s reached after %.3f s of search",
+                      o.timeoutSeconds, r.stats.seconds);
+        return buf;
+    }
+    case pddl::SearchStatus::MemoryLimit:
+        return "memory limit of " + std::to_string(o.memoryLimitMB) + " MB reached";
+    case pddl::SearchStatus::Cancelled: return "cancelled";
+    }
+    return "unknown search status";
+}
+
+struct PlanSettings {
+    pddl::SearchOptions search;
+    std::optional<std::string> out;
+    bool json = false;
+};
+
+/// Reads the options; on a bad value prints one line and returns nullopt.
+std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
+    PlanSettings s;
+    s.json = args.has("json");
+    s.out = args.value("out");
+    s.search.optimal = args.has("optimal");
+    const std::string plannerName = args.valueOr("planner", s.search.optimal ? "auto" : "ff");
+    auto planner = plannerFromName(plannerName);
+    if (!planner) {
+        reportError("plan", core::badInput("--planner expects ff, astar or auto, got '" +
+                                           plannerName + "'"));
+        return std::nullopt;
+    }
+    s.search.planner = *planner;
+    const std::string heuristicName = args.valueOr("heuristic", "lmcut");
+    auto heuristic = heuristicFromName(heuristicName);
+    if (!heuristic) {
+        reportError("plan", core::badInput("--heuristic expects lmcut, hmax or blind, got '" +
+                                           heuristicName + "'"));
+        return std::nullopt;
+    }
+    s.search.heuristic = *heuristic;
+    auto timeout = args.number("timeout", 0.0);
+    if (!timeout) return std::nullopt;
+    if (!(*timeout >= 0.0)) {
+        reportError("plan", core::badInput("--timeout must be a non-negative number of seconds "
+                                           "(0: no limit)"));
+        return std::nullopt;
+    }
+    s.search.timeoutSeconds = *timeout;
+    auto memory = args.integer("memory", 0);
+    if (!memory) return std::nullopt;
+    if (*memory < 0) {
+        reportError("plan", core::badInput("--memory must be a non-negative number of MB "
+                                           "(0: no limit)"));
+        return std::nullopt;
+    }
+    s.search.memoryLimitMB = static_cast<std::size_t>(*memory);
+    if (s.out && s.out->empty()) {
+        reportError("plan", core::badInput("--out expects a file name"));
+        return std::nullopt;
+    }
+    s.search.cancel = interruptToken();
+    return s;
+}
+
+std::string statsComments(const PlanSettings& s, const pddl::GroundTask& task,
+                          const pddl::SearchResult& r) {
+    std::string o;
+    char buf[256];
+    auto line = [&](const char* fmt, auto... v) {
+        std::snprintf(buf, sizeof buf, fmt, v...);
+        o += buf;
+        o += '\n';
+    };
+    const bool astar = s.search.planner != pddl::PlannerKind::FF;
+    line("; planner: %s%s%s%s, engine: %s", pddl::toString(s.search.planner), astar ? " (" : "",
+         astar ? pddl::toString(s.search.heuristic) : "", astar ? ")" : "",
+         r.stats.engine.empty() ? "-" : r.stats.engine.c_str());
+    line("; ground actions: %zu", task.stats.actions);
+    line("; facts: %zu", task.stats.facts);
+    line("; grounding: %.3f s", task.stats.seconds);
+    line("; search: %.3f s", r.stats.seconds);
+    line("; expanded: %llu", static_cast<unsigned long long>(r.stats.expanded));
+    line("; evaluated: %llu", static_cast<unsigned long long>(r.stats.evaluated));
+    line("; generated: %llu", static_cast<unsigned long long>(r.stats.generated));
+    line("; search memory: %.1f MB", static_cast<double>(r.stats.memoryBytes) / (1024.0 * 1024.0));
+    if (r.status == pddl::SearchStatus::Solved) {
+        line("; plan length: %zu", r.plan.size());
+        line("; cost: %lld", static_cast<long long>(r.cost));
+        line("; proved optimal: %s", r.provedOptimal ? "yes" : "no");
+    }
+    return o;
+}
+
+std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
+                     const pddl::SearchResult& r, const std::vector<pddl::PlanStep>& steps,
+                     const std::optional<pddl::ValidationReport>& report) {
+    std::string o = "{\"status\": " + jsonString(pddl::toString(r.status));
+    o += ", \"plan\": [";
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        o += (i ? ", " : "") + jsonString(steps[i].toString());
+    o += "]";
+    const bool solved = r.status == pddl::SearchStatus::Solved;
+    o += ", \"cost\": " + (solved ? std::to_string(r.cost) : std::string("null"));
+    o += std::string(", \"unit_cost\": ") + jsonBool(task.unitCost);
+    o += std::string(", \"proved_optimal\": ") + jsonBool(solved && r.provedOptimal);
+    o += ", \"plan_length\": " + std::to_string(steps.size());
+    if (report) {
+        o += std::string(", \"validated\": ") + jsonBool(report->valid);
+        o += ", \"validation\": " + jsonString(report->summary());
+    }
+    o += ", \"planner\": " + jsonString(pddl::toString(s.search.planner));
+    o += ", \"heuristic\": " + jsonString(pddl::toString(s.search.heuristic));
+    o += ", \"optimal_requested\": " + std::string(jsonBool(s.search.optimal));
+    o += ", \"engine\": " + jsonString(r.stats.engine);
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  ", \"grounding\": {\"actions\": %zu, \"facts\": %zu, \"seconds\": %.6f}"
+                  ", \"search\": {\"seconds\": %.6f, \"expanded\": %llu, \"evaluated\": %llu, "
+                  "\"generated\": %llu, \"memory_bytes\": %zu}",
+                  task.stats.actions, task.stats.facts, task.stats.seconds, r.stats.seconds,
+                  static_cast<unsigned long long>(r.stats.expanded),
+                  static_cast<unsigned long long>(r.stats.evaluated),
+                  static_cast<unsigned long long>(r.stats.generated), r.stats.memoryBytes);
+    o += buf;
+    if (s.out) o += ", \"out\": " + jsonString(*s.out);
+    o += "}\n";
+    return o;
+}
+
+int runPlan(const ParsedArgs& args) {
+    auto settings = readSettings(args);
+    if (!settings) return kExitBadInput;
+    const PlanSettings& s = *settings;
+    int code = kExitOk;
+    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
+    if (!inputs) return code;
+
+    auto task = pddl::ground(inputs->domain, inputs->problem,
+                             core::Deadline(s.search.timeoutSeconds, interruptToken()));
+    if (!task) {
+        const core::Error& e = task.error();
+        if (e.code == core::ErrorCode::Unsolvable) {
+            std::fprintf(stderr,
+                         "tamp plan: unsolvable: the goal is unreachable even ignoring delete "
+                         "effects (relaxed reachability): %s\n",
+                         e.format().c_str());
+            if (s.json)
+                std::printf("{\"status\": \"unsolvable\", \"plan\": [], \"cost\": null, "
+                            "\"reason\": %s}\n",
+                            jsonString(e.message).c_str());
+            return kExitUnsolvable;
+        }
+        return reportError("plan", e);
+    }
+
+    pddl::SearchOptions options = s.search;
+    if (options.timeoutSeconds > 0) {
+        // The grounding time counts against the same budget.
+        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - task->stats.seconds);
+    }
+    const pddl::SearchResult r = pddl::search(*task, options);
+
+    std::vector<pddl::PlanStep> steps;
+    std::optional<pddl::ValidationReport> report;
+    if (r.status == pddl::SearchStatus::Solved) {
+        steps.reserve(r.plan.size());
+        for (pddl::ActionId id : r.plan) {
+            if (id < 0 || static_cast<std::size_t>(id) >= task->actions.size())
+                return reportError("plan", core::internalError("the search returned action index " +
+                                                               std::to_string(id) +
+                                                               ", outside the ground task"));
+            auto step = pddl::parseStep(task->actions[static_cast<std::size_t>(id)].name);
+            if (!step) {
+                core::Error e = step.error();
+                e.code = core::ErrorCode::Internal;
+                e.within("reading ground action " +
+                         task->actions[static_cast<std::size_t>(id)].name);
+                return reportError("plan", e);
+            }
+            steps.push_back(std::move(*step));
+        }
+        report = pddl::validatePlan(inputs->domain, inputs->problem, steps);
+        if (!report->valid) {
+            if (s.json) std::fputs(planJson(s, *task, r, steps, report).c_str(), stdout);
+            std::fprintf(stderr,
+                         "tamp plan: internal error: the planner's plan fails validation on the "
+                         "lifted domain: %s\n",
+                         report->summary().c_str());
+            return kExitInternal;
+        }
+    }
+
+    std::string planText;
+    if (r.status == pddl::SearchStatus::Solved) {
+        planText = pddl::writePlan(steps, r.cost, task->unitCost);
+        if (s.out)
+            if (auto w = core::writeFileAtomic(*s.out, planText); !w)
+                return reportError("plan", w.error());
+    }
+
+    if (s.json) {
+        std::fputs(planJson(s, *task, r, steps, report).c_str(), stdout);
+    } else {
+        if (r.status == pddl::SearchStatus::Solved) {
+            if (s.out)
+                std::printf("; plan written to %s\n", s.out->c_str());
+            else
+                std::fputs(planText.c_str(), stdout);
+            std::printf("; validated: %s\n", report->summary().c_str());
+        }
+        std::fputs(statsComments(s, *task, r).c_str(), stdout);
+    }
+    std::fflush(stdout);
+    if (r.status != pddl::SearchStatus::Solved)
+        std::fprintf(stderr, "tamp plan: %s: %s\n", pddl::toString(r.status),
+                     statusSentence(r, options).c_str());
+    return exitFor(r.status);
+}
+
+int runValidate(const ParsedArgs& args) {
+    const bool json = args.has("json");
+    int code = kExitOk;
+    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code);
+    if (!inputs) return code;
+    const std::string& planPath = args.positional[2];
+    auto plan = pddl::readPlanFile(planPath);
+    if (!plan) return reportError("validate", plan.error());
+
+    const pddl::ValidationReport report =
+        pddl::validatePlan(inputs->domain, inputs->problem, *plan);
+    int line = 0;
+    if (report.failedStep >= 0 && static_cast<std::size_t>(report.failedStep) < plan->size())
+        line = (*plan)[static_cast<std::size_t>(report.failedStep)].line;
+
+    if (json) {
+        std::string o = std::string("{\"valid\": ") + jsonBool(report.valid);
+        o += ", \"steps\": " + std::to_string(plan->size());
+        o += ", \"steps_applied\": " + std::to_string(report.stepsApplied);
+        o += ", \"cost\": " + std::to_string(report.cost);
+        o += std::string(", \"unit_cost\": ") + jsonBool(report.unitCost);
+        o += std::string(", \"goal_satisfied\": ") + jsonBool(report.goalSatisfied);
+        if (!report.valid) {
+            o += ", \"failed_step\": " + (report.failedStep >= 0
+                                              ? std::to_string(report.failedStep + 1)
+                                              : std::string("null"));
+            o += ", \"failed_action\": " + jsonString(report.failedAction);
+            o += ", \"line\": " + (line > 0 ? std::to_string(line) : std::string("null"));
+            o += ", \"reason\": " + jsonString(report.reason);
+        }
+        o += ", \"summary\": " + jsonString(report.summary()) + "}\n";
+        std::fputs(o.c_str(), stdout);
+    }
+    if (report.valid) {
+        if (!json)
+            std::printf("plan valid: %zu steps, cost %lld\n", plan->size(),
+                        static_cast<long long>(report.cost));
+        return kExitOk;
+    }
+    if (report.failedStep >= 0) {
+        const std::string where = line > 0 ? planPath + ":" + std::to_string(line) : planPath;
+        std::fprintf(stderr, "%s: error: step %d %s: %s\n", where.c_str(), report.failedStep + 1,
+                     report.failedAction.c_str(), report.reason.c_str());
+    } else {
+        std::fprintf(stderr, "%s: error: plan invalid after all %zu steps: %s\n", planPath.c_str(),
+                     report.stepsApplied, report.reason.c_str());
+    }
+    return kExitBadInput;
+}
+
+} // namespace
 
 CommandSpec planCommand() {
     CommandSpec spec;
     spec.name = "plan";
     spec.summary = "solve a PDDL problem with the FF-style or optimal planner";
     spec.usage = "tamp plan DOMAIN PROBLEM [options]";
+    spec.description =
+        "Parses and grounds the domain and problem, searches for a plan, checks it with the "
+        "independent validator on the lifted domain, and prints it in IPC format followed by "
+        "'; cost = N' and statistics as ';' comment lines. Planners: ff (enforced "
+        "hill-climbing, then greedy best-first search with h_FF), astar (optimal with the "
+        "chosen heuristic), auto (ff, and with --optimal A* bounded by the ff plan's cost). "
+        "Exit status 2 when the goal is unreachable, 3 at the time or memory limit.";
     spec.minPositional = 2;
     spec.maxPositional = 2;
-    spec.options = {};
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp: 'plan' is not available in this build yet\n");
-        return int(kExitInternal);
+    spec.options = {
+        {"planner", "ff|astar|auto", "search (default ff; auto with --optimal)"},
+        {"heuristic", "lmcut|hmax|blind", "A* heuristic (default lmcut)"},
+        {"optimal", "", "prove the plan cost-optimal (A* after FF with --planner auto)"},
+        {"timeout", "S", "time limit in seconds for grounding and search (default: none)"},
+        {"memory", "MB", "memory limit of the search's state storage (default: none)"},
+        {"out", "FILE", "write the plan to FILE (atomically) instead of standard output"},
+        {"json", "", "print one JSON object: status, plan, cost and statistics"},
     };
+    spec.run = runPlan;
     return spec;
 }
 
@@ -24,15 +428,18 @@ CommandSpec validateCommand() {
     CommandSpec spec;
     spec.name = "validate";
     spec.summary = "check a plan against a PDDL domain and problem";
-    spec.usage = "tamp validate DOMAIN PROBLEM PLAN";
+    spec.usage = "tamp validate DOMAIN PROBLEM PLAN [--json]";
+    spec.description =
+        "Simulates the plan (IPC format: one '(action arg ...)' per line, ';' comments) on the "
+        "lifted domain and problem and checks the goal at the end. Prints 'plan valid: N "
+        "steps, cost C', or 'PLAN:line: error: step k (action ...): reason' and exits with 1.";
     spec.minPositional = 3;
     spec.maxPositional = 3;
-    spec.options = {};
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp: 'validate' is not available in this build yet\n");
-        return int(kExitInternal);
+    spec.options = {
+        {"json", "", "print one JSON object with the validation result"},
     };
+    spec.run = runValidate;
     return spec;
 }
 
-}  // namespace ts::cli
+} // namespace ts::cli
