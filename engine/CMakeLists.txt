@@ -3,7 +3,5 @@
 # ts_add_module() with its sources and dependencies.
 set(TS_ENGINE_MODULES core pddl geometry world collision robot ik motion nav tamp render)
 foreach(module IN LISTS TS_ENGINE_MODULES)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

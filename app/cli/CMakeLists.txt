@@ -9,11 +9,8 @@ target_link_libraries(ts_cli PUBLIC ts::options ts::core)
 target_compile_definitions(ts_cli PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           TS_SHARED_DIR="${TS_SHARED_DIR}")
 # Engine modules the subcommands use; linked when present.
-foreach(module pddl geometry world collision robot ik motion nav tamp render)
-  if(TARGET ts_${module})
-    target_link_libraries(ts_cli PUBLIC ts::${module})
-  endif()
-endforeach()
+target_link_libraries(ts_cli PUBLIC ts::pddl ts::geometry ts::world ts::collision ts::robot
+                                     ts::ik ts::motion ts::nav ts::tamp ts::render)
 
 add_executable(tamp main.cpp)
 target_link_libraries(tamp PRIVATE ts_cli)

@@ -49,10 +49,15 @@ int run(const ParsedArgs& args) {
     for (const auto& w : report.warnings)
         std::fprintf(stderr, "%s\n", w.format().c_str());
     if (!report.document) {
-        for (const auto& e : report.errors)
-            std::fprintf(stderr, "%s\n", e.format().c_str());
-        std::fprintf(stderr, "tamp check: %zu error%s in %s\n", report.errors.size(),
-                     report.errors.size() == 1 ? "" : "s", path.c_str());
+        // One error (e.g. a missing file) is one line; several get a summary line too.
+        if (report.errors.size() == 1) {
+            std::fprintf(stderr, "tamp check: %s\n", report.errors.front().format().c_str());
+        } else {
+            for (const auto& e : report.errors)
+                std::fprintf(stderr, "%s\n", e.format().c_str());
+            std::fprintf(stderr, "tamp check: %zu errors in %s\n", report.errors.size(),
+                         path.c_str());
+        }
         return report.errors.empty() ? int(kExitInternal) : exitCodeFor(report.errors.front().code);
     }
     const world::WorldDocument& doc = *report.document;

@@ -10,10 +10,9 @@ set(TS_PDDL_SOURCES
   normalise.cpp
   grounder.cpp
   validator.cpp
-  plan_io.cpp)
-foreach(src search.cpp search_space.cpp heuristics.cpp split_disjunctions.cpp)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
-    list(APPEND TS_PDDL_SOURCES ${src})
-  endif()
-endforeach()
+  plan_io.cpp
+  search.cpp
+  search_space.cpp
+  heuristics.cpp
+  split_disjunctions.cpp)
 ts_add_module(pddl SOURCES ${TS_PDDL_SOURCES} DEPS ts::core)

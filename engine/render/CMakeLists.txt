@@ -5,15 +5,10 @@
 set(TS_RENDER_SOURCES
   bitmap_font.cpp camera.cpp demo_scene.cpp draw_data.cpp gl_functions.cpp image.cpp
   offscreen_context.cpp renderer.cpp shaders.cpp tessellate.cpp)
-set(TS_RENDER_DEPS ts::core Eigen3::Eigen)
-if(TARGET ts_world AND TARGET ts_robot)
-  list(APPEND TS_RENDER_SOURCES scene_draw.cpp)
-  list(APPEND TS_RENDER_DEPS ts::world ts::robot ts::geometry)
-endif()
+list(APPEND TS_RENDER_SOURCES scene_draw.cpp)
+set(TS_RENDER_DEPS ts::core Eigen3::Eigen ts::world ts::robot ts::geometry)
 ts_add_module(render
   SOURCES ${TS_RENDER_SOURCES}
   DEPS ${TS_RENDER_DEPS}
   PRIVATE_DEPS ts::osmesa PNG::PNG)
-if(TARGET ts_world AND TARGET ts_robot)
-  target_compile_definitions(ts_render PUBLIC TS_RENDER_HAS_SCENE=1)
-endif()
+target_compile_definitions(ts_render PUBLIC TS_RENDER_HAS_SCENE=1)
