@@ -81,7 +81,9 @@ SceneCollision::entityContacts(const QueryFilter& filter) const {
     for (const Contact& c : world_->contacts(filter)) {
         world::EntityId a = entityOf(c.a), b = entityOf(c.b);
         if (a == world::kWorld || b == world::kWorld || a == b) continue;
-        auto key = std::minmax(world::toIndex(a), world::toIndex(b));
+        // Copy out of std::minmax: it returns references to its (temporary) arguments.
+        const std::pair<std::uint32_t, std::uint32_t> key =
+            std::minmax(world::toIndex(a), world::toIndex(b));
         double& d = deepest[key];
         d = std::max(d, c.depth);
     }

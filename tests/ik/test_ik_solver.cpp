@@ -80,7 +80,11 @@ TEST(IkSolver, ArmTorsoReachesRandomTargets) {
     const std::uint64_t seed = 11;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
     core::Rng rng(seed), targets(seed + 1);
-    IkSolver solver(model);
+    // A generous budget: this test checks correctness, not speed (the bench measures that),
+    // and sanitizer builds run several times slower.
+    IkOptions options;
+    options.timeBudget = 0.1;
+    IkSolver solver(model, options);
     ASSERT_EQ(solver.activeJoints().size(), 8u);
     EXPECT_EQ(solver.activeJoints().front(), robot::tiago::kTorso);
     const Eigen::VectorXd home = test::named("home");
