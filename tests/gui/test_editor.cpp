@@ -378,7 +378,8 @@ private slots:
         if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
         // The full geometric run on tabletop.xml ended this process in the first trial of this
         // suite; it runs only when asked for until that is understood.
-        if (!qEnvironmentVariableIsSet("TS_GUI_PLAN_TEST")) QSKIP("set TS_GUI_PLAN_TEST=1 to plan tabletop.xml");
+        if (!qEnvironmentVariableIsSet("TS_GUI_PLAN_TEST"))
+            QSKIP("set TS_GUI_PLAN_TEST=1 to plan tabletop.xml");
         MainWindow window;
         QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
         Document* doc = window.document();

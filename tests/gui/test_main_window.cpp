@@ -16,7 +16,8 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QStringList titles;
-        for (QAction* a : window.menuBar()->actions()) titles << a->text().remove(QLatin1Char('&'));
+        for (QAction* a : window.menuBar()->actions())
+            titles << a->text().remove(QLatin1Char('&'));
         QCOMPARE(titles, (QStringList{"File", "Edit", "View", "Plan", "Help"}));
         QVERIFY(window.findChild<QWidget*>(QStringLiteral("viewport")) != nullptr);
         QVERIFY(window.close());
