@@ -44,7 +44,7 @@ private:
     std::map<const geometry::TriangleMesh*, std::shared_ptr<const render::MeshData>> meshes_;
 };
 
-/// The robot's simplified body at a base pose: base, torso column, head, arm stub.
+/// The robot's simplified body at a base pose: base, torso column, head, upper-arm segment.
 void appendRobotSilhouette(double x, double y, double yaw, std::uint32_t flags,
                            render::DrawData& out, float alpha = 1.0f);
 
