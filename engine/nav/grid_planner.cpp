@@ -181,6 +181,41 @@ std::vector<float> navigationFunction(const Grid2D& grid, Cell goal) {
     return pot;
 }
 
+std::expected<Endpoints, EndpointError> resolveEndpoints(const Grid2D& grid, const Pose2& start,
+                                                         const Pose2& goal, double recoveryRadius) {
+    const auto fail = [](NavStatus s, std::string msg) {
+        return std::unexpected(EndpointError{s, std::move(msg)});
+    };
+    if (auto ok = validateGrid(grid); !ok) return fail(NavStatus::BadRequest, ok.error().message);
+    for (double v : {start.x, start.y, start.theta, goal.x, goal.y, goal.theta})
+        if (!std::isfinite(v)) return fail(NavStatus::BadRequest, "pose is not finite");
+    Endpoints out;
+    out.start = grid.cellAt(start.x, start.y);
+    out.goal = grid.cellAt(goal.x, goal.y);
+    out.startPose = start;
+    if (grid.blocked(out.goal))
+        return fail(NavStatus::GoalOccupied,
+                    grid.inBounds(out.goal) ? "goal cell is occupied" : "goal is off the map");
+    if (grid.blocked(out.start)) {
+        const double radius = std::max(0.0, recoveryRadius);
+        const auto free =
+            nearestFreeCell(grid, out.start, static_cast<int>(std::ceil(radius / grid.resolution)));
+        if (!free)
+            return fail(NavStatus::StartOccupied,
+                        "start cell is occupied (too close to an obstacle) and no free cell lies "
+                        "within " +
+                            std::to_string(radius) + " m");
+        out.startMoved = true;
+        out.startPose = {grid.centreX(*free), grid.centreY(*free), start.theta};
+        out.note =
+            "start was too close to an obstacle; moved " +
+            std::to_string(std::hypot(out.startPose.x - start.x, out.startPose.y - start.y)) +
+            " m to the nearest free cell";
+        out.start = *free;
+    }
+    return out;
+}
+
 GridPath planGridPath(const Grid2D& grid, const GridPathRequest& request) {
     core::Stopwatch clock;
     GridPath out;
@@ -191,33 +226,14 @@ GridPath planGridPath(const Grid2D& grid, const GridPathRequest& request) {
         out.time = clock.seconds();
         return out;
     };
-    if (auto ok = validateGrid(grid); !ok) return done(NavStatus::BadRequest, ok.error().message);
-    for (double v : {request.start.x, request.start.y, request.start.theta, request.goal.x,
-                     request.goal.y, request.goal.theta})
-        if (!std::isfinite(v)) return done(NavStatus::BadRequest, "pose is not finite");
-
-    Cell start = grid.cellAt(request.start.x, request.start.y);
-    const Cell goal = grid.cellAt(request.goal.x, request.goal.y);
-    if (grid.blocked(goal))
-        return done(NavStatus::GoalOccupied,
-                    grid.inBounds(goal) ? "goal cell is occupied" : "goal is off the map");
-    if (grid.blocked(start)) {
-        const int radius = static_cast<int>(
-            std::ceil(std::max(0.0, request.startRecoveryRadius) / grid.resolution));
-        const auto free = nearestFreeCell(grid, start, radius);
-        if (!free)
-            return done(NavStatus::StartOccupied,
-                        "start cell is occupied (too close to an obstacle) and no free cell lies "
-                        "within " +
-                            std::to_string(request.startRecoveryRadius) + " m");
-        out.startMoved = true;
-        out.start = {grid.centreX(*free), grid.centreY(*free), request.start.theta};
-        out.message = "start was too close to an obstacle; moved " +
-                      std::to_string(std::hypot(out.start.x - request.start.x,
-                                                out.start.y - request.start.y)) +
-                      " m to the nearest free cell";
-        start = *free;
-    }
+    const auto ends =
+        resolveEndpoints(grid, request.start, request.goal, request.startRecoveryRadius);
+    if (!ends) return done(ends.error().status, ends.error().message);
+    const Cell start = ends->start;
+    const Cell goal = ends->goal;
+    out.start = ends->startPose;
+    out.startMoved = ends->startMoved;
+    out.message = ends->note;
 
     const core::Deadline deadline(request.timeLimit, request.cancel);
     const std::size_t n =

@@ -7,7 +7,9 @@
 // cut a blocked corner. The grid is expected to be dilated by the robot radius already
 // (world/grid_map.h), so a free cell is a collision-free position for the base centre.
 
+#include <expected>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/cancel.h"
@@ -64,5 +66,26 @@ struct GridPath {
 
 /// Checks a grid is consistent (positive resolution and sizes, occupied.size()).
 [[nodiscard]] core::Status validateGrid(const geometry::Grid2D& grid);
+
+/// The start and goal cells of a base query, after the checks every base planner makes.
+struct Endpoints {
+    geometry::Cell start;
+    geometry::Cell goal;
+    Pose2 startPose;         ///< the start actually used
+    bool startMoved = false; ///< the start was moved to the nearest free cell
+    std::string note;        ///< says how far, when it was moved
+};
+
+struct EndpointError {
+    NavStatus status = NavStatus::BadRequest;
+    std::string message;
+};
+
+/// Validates the grid and the poses, refuses an occupied goal, and moves an occupied start
+/// (too close to an obstacle, thesis 6.1.4) to the nearest free cell within recoveryRadius m.
+[[nodiscard]] std::expected<Endpoints, EndpointError> resolveEndpoints(const geometry::Grid2D& grid,
+                                                                       const Pose2& start,
+                                                                       const Pose2& goal,
+                                                                       double recoveryRadius);
 
 } // namespace ts::nav

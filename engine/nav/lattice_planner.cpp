@@ -184,37 +184,18 @@ LatticePath LatticePlanner::plan(const LatticeRequest& request) {
         out.time = clock.seconds();
         return out;
     };
-    if (auto ok = validateGrid(grid_); !ok) return done(NavStatus::BadRequest, ok.error().message);
-    for (double v : {request.start.x, request.start.y, request.start.theta, request.goal.x,
-                     request.goal.y, request.goal.theta})
-        if (!std::isfinite(v)) return done(NavStatus::BadRequest, "pose is not finite");
     if (!(options_.initialEpsilon >= 1) || !(options_.epsilonStep > 0))
         return done(NavStatus::BadRequest, "ARA* needs initialEpsilon >= 1 and epsilonStep > 0");
 
     const geometry::Grid2D& grid = grid_;
-    Cell start = grid.cellAt(request.start.x, request.start.y);
-    const Cell goal = grid.cellAt(request.goal.x, request.goal.y);
-    if (grid.blocked(goal))
-        return done(NavStatus::GoalOccupied,
-                    grid.inBounds(goal) ? "goal cell is occupied" : "goal is off the map");
-    std::string note;
-    if (grid.blocked(start)) {
-        const int radius = static_cast<int>(
-            std::ceil(std::max(0.0, options_.startRecoveryRadius) / grid.resolution));
-        const auto free = nearestFreeCell(grid, start, radius);
-        if (!free)
-            return done(NavStatus::StartOccupied,
-                        "start cell is occupied (too close to an obstacle) and no free cell lies "
-                        "within " +
-                            std::to_string(options_.startRecoveryRadius) + " m");
-        out.startMoved = true;
-        out.start = {grid.centreX(*free), grid.centreY(*free), request.start.theta};
-        note = "start was too close to an obstacle; moved " +
-               std::to_string(
-                   std::hypot(out.start.x - request.start.x, out.start.y - request.start.y)) +
-               " m to the nearest free cell";
-        start = *free;
-    }
+    const auto ends =
+        resolveEndpoints(grid, request.start, request.goal, options_.startRecoveryRadius);
+    if (!ends) return done(ends.error().status, ends.error().message);
+    const Cell start = ends->start;
+    const Cell goal = ends->goal;
+    out.start = ends->startPose;
+    out.startMoved = ends->startMoved;
+    std::string note = ends->note;
 
     const core::Deadline deadline(request.timeLimit, request.cancel);
     // Heuristic: cost-to-go of the 2-D navigation function at top speed and lowest weight.
