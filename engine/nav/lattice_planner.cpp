@@ -128,6 +128,33 @@ MotionPrimitive arc(int k, int dir, const LatticeOptions& o, double res) {
     return p;
 }
 
+// A backward arc: a forward arc ending at heading k, driven in reverse from its end. The base
+// keeps facing along the curve's tangent, so its heading turns from k back by one step.
+MotionPrimitive backArc(int k, int dir, const LatticeOptions& o, double res) {
+    const MotionPrimitive f = arc(wrapHeading(k - dir), dir, o, res);
+    MotionPrimitive p;
+    p.startHeading = k;
+    p.endHeading = f.startHeading;
+    p.dx = -f.dx;
+    p.dy = -f.dy;
+    p.drive = Drive::Backward;
+    for (const Cell& c : f.swept)
+        p.swept.push_back({c.x - f.dx, c.y - f.dy});
+    std::vector<Pose2> along{{0, 0, LatticePlanner::headingAngle(f.startHeading)}};
+    along.insert(along.end(), f.poses.begin(), f.poses.end());
+    double length = 0;
+    for (std::size_t i = along.size() - 1; i-- > 0;) {
+        const Pose2& q = along[i];
+        const Pose2& prev = along[i + 1];
+        length += std::hypot(q.x - prev.x, q.y - prev.y);
+        p.poses.push_back({q.x - f.dx * res, q.y - f.dy * res, q.theta});
+    }
+    const double delta = std::abs(
+        wrapAngle(LatticePlanner::headingAngle(p.endHeading) - LatticePlanner::headingAngle(k)));
+    p.cost = std::max(length / o.limits.maxReverse, delta / o.limits.maxYawRate) * o.backwardWeight;
+    return p;
+}
+
 struct HeapItem {
     double f;
     double g;
@@ -171,6 +198,8 @@ LatticePlanner::LatticePlanner(const geometry::Grid2D& grid, LatticeOptions opti
         list.push_back(turn(k, -1, options_));
         list.push_back(arc(k, 1, options_, res));
         list.push_back(arc(k, -1, options_, res));
+        list.push_back(backArc(k, 1, options_, res));
+        list.push_back(backArc(k, -1, options_, res));
     }
 }
 

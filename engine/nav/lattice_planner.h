@@ -3,8 +3,8 @@
 
 // State-lattice planning for the differential-drive base over (x, y, theta), as SBPL does
 // (thesis 6.1.4; Pivtoraiko & Kelly 2005; Likhachev & Ferguson 2009): 16 headings, motion
-// primitives forward (short and long), backward, turn in place and forward arcs to the
-// neighbouring headings, each costed by its duration at the base's speed limits times a
+// primitives forward (short and long), backward, turn in place, and forward and backward arcs
+// to the neighbouring headings, each costed by its duration at the base's speed limits times a
 // weight (straight motion preferred). Searched with ARA* (Likhachev, Gordon & Thrun 2003):
 // weighted A* with a decreasing epsilon that re-uses g-values and the INCONS list between
 // iterations, so each solution is at most epsilon times the optimal cost. The heuristic is

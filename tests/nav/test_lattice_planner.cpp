@@ -14,7 +14,7 @@ TEST(LatticePlanner, PrimitivesEndOnTheirCellAndHeading) {
     const LatticePlanner planner(g);
     for (int h = 0; h < kLatticeHeadings; ++h) {
         const auto& prims = planner.primitives(h);
-        ASSERT_EQ(prims.size(), 7u);
+        ASSERT_EQ(prims.size(), 9u);
         for (const auto& p : prims) {
             EXPECT_EQ(p.startHeading, h);
             ASSERT_FALSE(p.poses.empty());
@@ -38,6 +38,15 @@ TEST(LatticePlanner, PrimitivesEndOnTheirCellAndHeading) {
         const double arcPerM = prims[5].cost / std::hypot(prims[5].dx, prims[5].dy);
         EXPECT_LT(fwdPerM, arcPerM);
         EXPECT_LT(fwdPerM, backPerM);
+        // The two backward arcs: reversing turns the heading one step, and the base moves
+        // against the way it faces.
+        for (std::size_t i : {7u, 8u}) {
+            const MotionPrimitive& b = prims[i];
+            EXPECT_EQ(b.drive, Drive::Backward);
+            EXPECT_NE(b.endHeading, h);
+            const double th = LatticePlanner::headingAngle(h);
+            EXPECT_LT(b.dx * std::cos(th) + b.dy * std::sin(th), 0.0);
+        }
     }
     EXPECT_EQ(LatticePlanner::nearestHeading(0.05), 0);
     EXPECT_EQ(LatticePlanner::nearestHeading(3.1), 8);
@@ -143,6 +152,33 @@ TEST(LatticePlanner, NarrowPassageNeedsTheRightHeading) {
     const auto result = planner.plan(req);
     ASSERT_TRUE(result.solved()) << result.message;
     EXPECT_TRUE(test::trajectoryFree(g, followPath(result.path)));
+}
+
+TEST(LatticePlanner, BacksOutOfADeadEndOnAnArcWhenTurningInPlaceIsCostly) {
+    // The base faces the end of a pocket; with turning in place made very expensive the
+    // cheapest way out reverses along an arc.
+    geometry::Grid2D g = test::emptyGrid(60, 60);
+    test::block(g, 30, 0, 59, 25);
+    test::block(g, 30, 35, 59, 59);
+    test::block(g, 58, 25, 59, 35);
+    LatticeOptions options;
+    options.turnWeight = 1000.0;
+    LatticePlanner planner(g, options);
+    LatticeRequest req;
+    req.start = {g.centreX({50, 30}), g.centreY({50, 30}), 0.0};
+    req.goal = {g.centreX({10, 50}), g.centreY({10, 50}), 0.0};
+    req.timeLimit = 30.0;
+    const auto result = planner.plan(req);
+    ASSERT_TRUE(result.solved()) << result.message;
+    bool reversedOnArc = false;
+    for (std::size_t i = 1; i < result.path.size(); ++i)
+        if (result.path[i].drive == Drive::Backward &&
+            std::abs(wrapAngle(result.path[i].pose.theta - result.path[i - 1].pose.theta)) > 1e-6)
+            reversedOnArc = true;
+    EXPECT_TRUE(reversedOnArc);
+    const BaseTrajectory tr = followPath(result.path);
+    EXPECT_TRUE(test::trajectoryFree(g, tr));
+    EXPECT_TRUE(test::limitsRespected(tr, BaseLimits{}));
 }
 
 } // namespace
