@@ -2,6 +2,8 @@
 #include "world/furniture.h"
 
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 namespace ts::world {
 
@@ -95,40 +97,47 @@ core::Status validate(const ShelfParams& p) {
     return {};
 }
 
-core::Result<Entity> makeTable(std::string name, const TableParams& params,
-                               const geometry::Pose& parent_T_table) {
+namespace {
+
+// Shared by makeTable and makeShelf: validates the parameters (errors name the piece) and
+// builds the boards and legs.
+template <class Params>
+core::Result<Entity> makeFurniture(std::string name, const Params& params,
+                                   const geometry::Pose& parent_T_piece) {
+    constexpr bool kTable = std::is_same_v<Params, TableParams>;
     if (auto s = validate(params); !s) {
         core::Error e = s.error();
-        e.within("table '" + name + "'");
+        e.within(std::string(kTable ? "table '" : "shelf '") + name + "'");
         return core::fail(std::move(e));
     }
     Entity e;
     e.name = std::move(name);
     e.kind = EntityKind::Furniture;
-    e.local = parent_T_table;
-    e.furniture = FurnitureType::Table;
-    e.table = params;
-    e.colour = Colour{0.55, 0.38, 0.22, 1.0};
-    buildTable(e);
+    e.local = parent_T_piece;
+    if constexpr (kTable) {
+        e.furniture = FurnitureType::Table;
+        e.table = params;
+        e.colour = Colour{0.55, 0.38, 0.22, 1.0};
+        buildTable(e);
+    } else {
+        e.furniture = FurnitureType::Shelf;
+        e.shelf = params;
+        e.colour = Colour{0.62, 0.47, 0.30, 1.0};
+        buildShelf(e);
+    }
     return e;
+}
+
+} // namespace
+
+core::Result<Entity> makeTable(std::string name, const TableParams& params,
+                               const geometry::Pose& parent_T_table) {
+    return makeFurniture(std::move(name), params, parent_T_table);
 }
 
 core::Result<Entity> makeShelf(std::string name, const ShelfParams& params,
                                const geometry::Pose& parent_T_shelf) {
-    if (auto s = validate(params); !s) {
-        core::Error e = s.error();
-        e.within("shelf '" + name + "'");
-        return core::fail(std::move(e));
-    }
-    Entity e;
-    e.name = std::move(name);
-    e.kind = EntityKind::Furniture;
-    e.local = parent_T_shelf;
-    e.furniture = FurnitureType::Shelf;
-    e.shelf = params;
-    e.colour = Colour{0.62, 0.47, 0.30, 1.0};
-    buildShelf(e);
-    return e;
+    return makeFurniture(std::move(name), params, parent_T_shelf);
 }
 
 core::Status rebuildFurniture(Entity& entity) {
