@@ -2,6 +2,7 @@
 #include "tamp/geometric_backend.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -29,6 +30,14 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
 constexpr double kPi = std::numbers::pi;
+/// Gap kept between a sampled place position and every other item (m): the fingers and the
+/// wrist of a side grasp need it.
+constexpr double kPlaceClearance = 0.11;
+constexpr double kPlaceEdgeMargin = 0.04; ///< sampled spots stay this far inside the edges
+constexpr int kPlaceCandidates = 8;       ///< free spots compared per place-position sample
+constexpr double kStandOff = 0.45;
+constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
+                                   ///< ///< edge to base centre when reaching over it (m)
 
 } // namespace
 
@@ -48,7 +57,18 @@ struct GeometricBackend::Impl {
     std::optional<world::EntityId> held;
     Isometry3d gripper_T_held = Isometry3d::Identity();
     robot::FrameId grasp = -1;
-    std::vector<world::EntityId> blacklist; // ignored by the arm planner (grasped item)
+    std::vector<world::EntityId> blacklist;  // ignored by the arm planner (grasped item)
+    std::optional<world::GridMap> furniture; // furniture only (never moves), built on demand
+
+    const world::GridMap& furnitureMap() {
+        if (!furniture) {
+            world::GridMapOptions go;
+            go.ignoreItems = true;
+            go.include = {Eigen::Vector2d(q[tiago::kBaseX], q[tiago::kBaseY])};
+            furniture = world::buildGridMap(scene, go);
+        }
+        return *furniture;
+    }
 
     Impl(const world::WorldDocument& doc, robot::RobotModelPtr m, std::uint64_t seed,
          const GeometricOptions& opt)
@@ -229,6 +249,14 @@ struct GeometricBackend::Impl {
         return out;
     }
 
+    /// Whether a target can be reached without moving the base (a generous bound on the
+    /// TIAGo's arm reach from the base centre); arm-only IK is not tried beyond it.
+    bool withinArmReach(const Isometry3d& target) const {
+        const double d = std::hypot(target.translation().x() - q[tiago::kBaseX],
+                                    target.translation().y() - q[tiago::kBaseY]);
+        return d < kArmReach;
+    }
+
     struct IkOutcome {
         bool ok = false;
         Eigen::VectorXd q;
@@ -258,6 +286,7 @@ struct GeometricBackend::Impl {
             io.orientationTolerance = 2e-2;
             ik::IkSolver solver(model, io);
             for (std::size_t i = 0; i < targets.size(); ++i) {
+                if (mode == ik::IkMode::ArmTorso && !withinArmReach(targets[i])) continue;
                 if (stop.stop()) {
                     best.failure = {FailureKind::Cancelled, "stopped", {}};
                     out.times.ik += sw.seconds();
@@ -634,13 +663,25 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
     if (!s || s->surfaces.empty()) return std::nullopt;
     world::Footprint fp;
     world::SampleOptions so;
-    so.attempts = 60;
+    so.attempts = 40;
+    so.edgeMargin = kPlaceEdgeMargin;
     if (auto iid = m.entity(item)) {
         if (const world::Entity* ie = m.scene.find(*iid)) fp = world::footprintOf(*ie);
         so.ignore = *iid;
     }
-    double keep = std::max(fp.sizeX, std::max(fp.sizeY, 2 * fp.radius)) + fp.clearance;
-    for (int attempt = 0; attempt < 20; ++attempt) {
+    // Room for the fingers and the wrist around the placed item, so placing it and picking
+    // it (or its neighbours) again does not sweep through other items.
+    fp.clearance = std::max(fp.clearance, kPlaceClearance);
+    const double extent = std::max(fp.sizeX, std::max(fp.sizeY, 2 * fp.radius));
+    const double keep = extent + kPlaceClearance;
+    const world::GridMap& floor = m.furnitureMap();
+    // Candidates on the surfaces; the one nearest to an edge the robot can stand at wins
+    // (a comfortable reach: the whole-body IK then finds a base pose that clears the
+    // furniture), with a little noise so repeated requests spread along the edge.
+    std::optional<ArmPosInfo> best;
+    double bestScore = std::numeric_limits<double>::infinity();
+    int found = 0;
+    for (int attempt = 0; attempt < 30 && found < kPlaceCandidates; ++attempt) {
         const world::SupportSurface& surf = s->surfaces[std::size_t(rng.below(s->surfaces.size()))];
         world::SurfaceRef ref{*sid, surf.name};
         auto local = world::sampleFreeSpot(rng, m.scene, ref, fp, so);
@@ -649,13 +690,34 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
         if (!world_T_surface) continue;
         geometry::Pose p = *world_T_surface * *local;
         bool clash = std::any_of(reserved.begin(), reserved.end(), [&](const Vec3& v) {
-            return std::hypot(v.x - p.position.x(), v.y - p.position.y()) < keep &&
+            return std::abs(v.x - p.position.x()) < keep && std::abs(v.y - p.position.y()) < keep &&
                    std::abs(v.z - p.position.z()) < 0.1;
         });
         if (clash) continue;
-        return ArmPosInfo{support, {p.position.x(), p.position.y(), p.position.z()}, p.yaw(), true};
+        ++found;
+        // Distance to the nearest edge with free floor in front of it.
+        double reach = std::numeric_limits<double>::infinity();
+        const double lx = local->position.x(), ly = local->position.y();
+        const double hx = 0.5 * surf.sizeX, hy = 0.5 * surf.sizeY;
+        const std::array<std::array<double, 3>, 4> edges = {
+            {{hx - lx, 1, 0}, {hx + lx, -1, 0}, {hy - ly, 0, 1}, {hy + ly, 0, -1}}};
+        for (const auto& [gap, ex, ey] : edges) {
+            // Local point outside that edge, level with the spot, where the base would stand.
+            const double ox = ex != 0 ? ex * (hx + kStandOff) : lx;
+            const double oy = ey != 0 ? ey * (hy + kStandOff) : ly;
+            Vector3d w = world_T_surface->isometry() * Vector3d(ox, oy, 0.0);
+            if (!world::isFree(floor.dilated, w.x(), w.y())) continue;
+            reach = std::min(reach, gap);
+        }
+        if (!std::isfinite(reach)) reach = 1.0 + std::hypot(lx, ly);
+        const double score = reach + rng.uniform(0.0, 0.04);
+        if (score < bestScore) {
+            bestScore = score;
+            best = ArmPosInfo{
+                support, {p.position.x(), p.position.y(), p.position.z()}, p.yaw(), true};
+        }
     }
-    return std::nullopt;
+    return best;
 }
 
 std::optional<std::string> GeometricBackend::provablyUnreachable(const std::string& item,

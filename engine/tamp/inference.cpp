@@ -85,6 +85,19 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         // Whole-body IK asked the base to move and the base planner refused: treat it as
         // the base pose being unsuitable for this support.
     case FailureKind::IkCollidesWithReference: {
+        if (!pick && failure.kind == FailureKind::IkCollidesWithReference &&
+            memory.placeRetries < kMaxPlaceRetries) {
+            // IK with base: the whole-body IK chooses the base itself, so a spot it can only
+            // reach through the furniture is a bad spot, whatever the start pose; try
+            // another one on the same surface first, as Table 2 does for "no IK".
+            Inference inf;
+            inf.verdict = Verdict::RetryPlace;
+            inf.samples.push_back({SampleRequest::Kind::PlacePosition, ref, obj});
+            inf.reason = "placing " + obj + " at " + pos + " collides with " + ref +
+                         "; trying another position (" + std::to_string(memory.placeRetries + 1) +
+                         "/" + std::to_string(kMaxPlaceRetries) + ")";
+            return inf;
+        }
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string(toString(failure.kind)) + " for " + obj + " at " + ref +

@@ -65,6 +65,8 @@ std::string planText(const std::vector<std::string>& plan) {
 
 namespace {
 
+constexpr std::size_t kSpareFreePositions = 3;
+
 class Loop {
 public:
     Loop(Backend& backend, TaskPlanner& planner, const std::string& domain,
@@ -172,13 +174,31 @@ private:
         return out;
     }
 
-    /// Samples the requested poses, adds them as objects; returns the new names.
-    std::vector<std::string> sample(const std::vector<SampleRequest>& requests) {
+    /// Goal items still to be placed on `support`.
+    std::size_t goalDemand(const std::string& support) const {
+        std::size_t n = 0;
+        for (const auto& g : options_.goal)
+            if (g.positive && g.predicate == "attached_to" && g.args.size() == 2 &&
+                g.args[1] == support && !state_.holds(g))
+                ++n;
+        return n;
+    }
+
+    /// Samples the requested poses, adds them as objects; returns the new names. Unless
+    /// `always`, a place position is only added while its support has fewer than the goal's
+    /// demand plus kSpareFreePositions free positions: unused promises crowd the surface
+    /// (every later sample keeps clear of them) and multiply the planner's ground actions.
+    std::vector<std::string> sample(const std::vector<SampleRequest>& requests,
+                                    bool always = false) {
         core::Stopwatch sw;
         std::vector<std::string> names;
         std::vector<std::string> failed;
         for (const auto& r : requests) {
             if (deadline_.stop()) break;
+            if (!always && r.kind == SampleRequest::Kind::PlacePosition &&
+                state_.freePositions(r.support).size() >=
+                    goalDemand(r.support) + kSpareFreePositions)
+                continue;
             if (r.kind == SampleRequest::Kind::BasePose) {
                 auto pose = backend_.sampleBasePose(r.support, sampler_);
                 if (!pose) {
@@ -311,7 +331,10 @@ private:
             if (inf.clearBlocks) memory_.doubleBlocks = 0;
             if (inf.verdict == Verdict::RetryPlace) {
                 ++memory_.placeRetries;
-                auto names = sample(inf.samples);
+                // The refused spot is retired: with the base free to move (IK with base) it
+                // is the spot, not the start pose, that cannot be reached.
+                state_.set({"free_pos", {call.arg(1), call.arg(3)}}, false);
+                auto names = sample(inf.samples, true);
                 if (names.empty() || deadline_.stop()) {
                     // No new position fits here: fall through to the base-pose rule.
                     memory_.placeRetries = kMaxPlaceRetries;
@@ -428,8 +451,19 @@ private:
                     return finish(SolveStatus::Unsolvable, "the task planner found no plan after " +
                                                                std::to_string(noPlanRounds) +
                                                                " rounds of sampling new poses");
+                if (noPlanRounds >= 2 && !state_.blockFacts().empty()) {
+                    // Block facts can chain into a cycle (A blocks B blocks C blocks A, each
+                    // at other positions), which no new pose breaks: restart from the
+                    // current state, as the thesis does for a double blocking.
+                    Inference restart;
+                    restart.clearBlocks = true;
+                    restart.reason = "no plan while block facts hold: they may form a cycle";
+                    learn(restart);
+                    memory_.doubleBlocks = 0;
+                    continue;
+                }
                 auto requests = inferFromNoPlan(state_, options_.goal);
-                auto names = sample(requests);
+                auto names = sample(requests, true);
                 if (names.empty()) {
                     if (auto s = stopped()) return *s;
                     return finish(SolveStatus::Unsolvable,
