@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -90,9 +91,16 @@ struct Object {
     double halfLength = 0.0; // capsule core half length along local z
     bool enabled = true;
     std::uint64_t version = 0;
+    // Oriented bounding box in the object frame (exact for boxes): the boolean and margin
+    // queries reject most pairs with a separating-axis test on these before any GJK.
+    Eigen::Vector3d boxCentre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d boxHalf = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    bool isBox = false;
+    bool orientationStale = false; // pose.orientation lags `rotation` (set from a matrix)
 
     void segment(Eigen::Vector3d& a, Eigen::Vector3d& b) const {
-        const Eigen::Vector3d axis = pose.rotate(Eigen::Vector3d(0.0, 0.0, halfLength));
+        const Eigen::Vector3d axis = rotation.col(2) * halfLength;
         a = pose.position - axis;
         b = pose.position + axis;
     }
@@ -119,6 +127,7 @@ std::unique_ptr<btConvexShape> makeShape(const geometry::Shape& shape, Core& cor
         return std::make_unique<btCapsuleShapeZ>(cap->radius, cap->length);
     } else if (const auto* m = std::get_if<geometry::Mesh>(&shape)) {
         auto hull = std::make_unique<btConvexHullShape>();
+        hull->setMargin(0.0); // before recalcLocalAabb, which caches the AABB with the margin
         if (m->data && !m->data->vertices.empty()) {
             // The exact hull's vertices, so GJK's support loop runs over few points.
             std::vector<double> coords;
@@ -145,6 +154,84 @@ std::unique_ptr<btConvexShape> makeShape(const geometry::Shape& shape, Core& cor
     return out;
 }
 
+// Separating-axis test between two oriented boxes (centre c, rotation R, half extents h).
+// Returns the smallest overlap of their projections over the 15 candidate axes (normalised):
+// <= 0 means separated, and for two boxes it is exactly the penetration depth. Stops as
+// soon as an axis gives an overlap below `stopBelow`.
+double boxOverlap(const Eigen::Vector3d& ca, const Eigen::Matrix3d& ra, const Eigen::Vector3d& ha,
+                  const Eigen::Vector3d& cb, const Eigen::Matrix3d& rb, const Eigen::Vector3d& hb,
+                  double stopBelow) {
+    // B's axes in A's frame and the centre offset in A's frame.
+    const Eigen::Matrix3d r = ra.transpose() * rb;
+    const Eigen::Vector3d t = ra.transpose() * (cb - ca);
+    Eigen::Matrix3d absR;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            absR(i, j) = std::abs(r(i, j)) + 1e-12;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+        const double o = ha[i] + hb.dot(absR.row(i)) - std::abs(t[i]);
+        best = std::min(best, o);
+        if (best < stopBelow) return best;
+    }
+    for (int j = 0; j < 3; ++j) {
+        const double o = ha.dot(absR.col(j)) + hb[j] - std::abs(t.dot(r.col(j)));
+        best = std::min(best, o);
+        if (best < stopBelow) return best;
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; ++j) {
+            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            // Axis e_i x (R e_j) in A's frame: its components are (0, -r(i2,j), r(i1,j))
+            // rotated into place; its length is sqrt(1 - r(i,j)^2).
+            const double len2 = 1.0 - r(i, j) * r(i, j);
+            if (len2 < 1e-10) continue; // parallel edges: covered by the face axes
+            const double len = std::sqrt(len2);
+            const double ra_ = ha[i1] * absR(i2, j) + ha[i2] * absR(i1, j);
+            const double rb_ = hb[j1] * absR(i, j2) + hb[j2] * absR(i, j1);
+            const double d = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
+            const double o = (ra_ + rb_ - d) / len;
+            best = std::min(best, o);
+            if (best < stopBelow) return best;
+        }
+    }
+    return best;
+}
+
+// Signed distance between a point and a box (centre c, rotation R, half extents h), with
+// the closest point on the box surface.
+double pointBoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& c,
+                        const Eigen::Matrix3d& rot, const Eigen::Vector3d& h,
+                        Eigen::Vector3d& onBox, Eigen::Vector3d& normal) {
+    const Eigen::Vector3d local = rot.transpose() * (p - c);
+    const Eigen::Vector3d clamped = local.cwiseMax(-h).cwiseMin(h);
+    const Eigen::Vector3d d = local - clamped;
+    const double outside = d.norm();
+    if (outside > 0) {
+        onBox = c + rot * clamped;
+        normal = rot * (d / outside); // from the box towards the point
+        return outside;
+    }
+    // Inside: the nearest face.
+    int axis = 0;
+    double depth = std::numeric_limits<double>::infinity();
+    double sign = 1;
+    for (int i = 0; i < 3; ++i) {
+        const double di = h[i] - std::abs(local[i]);
+        if (di < depth) {
+            depth = di;
+            axis = i;
+            sign = local[i] >= 0 ? 1.0 : -1.0;
+        }
+    }
+    Eigen::Vector3d face = local;
+    face[axis] = sign * h[axis];
+    onBox = c + rot * face;
+    normal = rot.col(axis) * sign;
+    return -depth;
+}
+
 struct AabbCollector : btBroadphaseAabbCallback {
     std::vector<const btCollisionObject*>* out;
     explicit AabbCollector(std::vector<const btCollisionObject*>* o) : out(o) {}
@@ -161,6 +248,9 @@ struct CollisionWorld::Impl {
     btCollisionDispatcher dispatcher{&config};
     btDbvtBroadphase broadphase;
     btCollisionWorld world{&dispatcher, &broadphase, &config};
+    // Moving an object only updates its tree leaf: the queries below look up candidates
+    // themselves, so Bullet's pair cache is filled only when a world-wide query asks for it.
+    Impl() { broadphase.m_deferedcollide = true; }
     std::vector<std::unique_ptr<Object>> objects; // index = ObjectId; removed = null
     std::size_t live = 0;
     std::unordered_set<std::uint64_t> allowedPairs;
@@ -174,6 +264,19 @@ struct CollisionWorld::Impl {
     };
     mutable std::unordered_map<std::uint64_t, Cached> cache;
     mutable std::vector<const btCollisionObject*> scratch;
+    mutable std::vector<const btCollisionObject*> scratchOuter;
+    mutable std::vector<const btCollisionObject*> scratchOthers;
+    // The pair that made the last inCollision() true: consecutive queries (a motion
+    // checked state by state) usually fail on it again, so it is tried first.
+    mutable std::pair<ObjectId, ObjectId> lastHit{kNoObject, kNoObject};
+
+    // The exact AABB (btCollisionWorld::updateSingleAabb would add Bullet's 2 cm contact
+    // threshold).
+    void updateAabb(btCollisionObject& co) {
+        btVector3 lo, hi;
+        co.getCollisionShape()->getAabb(co.getWorldTransform(), lo, hi);
+        broadphase.setAabb(co.getBroadphaseHandle(), lo, hi, &dispatcher);
+    }
 
     Object* get(ObjectId id) const {
         const auto i = static_cast<std::size_t>(id);
@@ -285,8 +388,39 @@ struct CollisionWorld::Impl {
         return signedDistance(ia, ib).distance;
     }
 
-    // collisionValue, reused while neither object has moved.
-    double cachedDistance(ObjectId ia, ObjectId ib, double tol) const {
+    // Overlap of the two objects' bounding boxes along their best separating axis: an upper
+    // bound on the penetration depth and, negated, a lower bound on the distance.
+    static double boundsOverlap(const Object& a, const Object& b, double stopBelow) {
+        return boxOverlap(a.pose.position + a.rotation * a.boxCentre, a.rotation, a.boxHalf,
+                          b.pose.position + b.rotation * b.boxCentre, b.rotation, b.boxHalf,
+                          stopBelow);
+    }
+
+    // Boolean narrowphase: true exactly when the signed distance is below -tol. Bounding-box
+    // rejection first, closed forms for box-box, sphere-box and sphere/capsule pairs, GJK on
+    // the cores (EPA skipped) for the rest.
+    bool penetrates(ObjectId ia, ObjectId ib, double tol) const {
+        const Object& a = at(ia);
+        const Object& b = at(ib);
+        const double overlap = boundsOverlap(a, b, tol);
+        if (overlap <= tol) return false;
+        if (a.isBox && b.isBox) return true; // the overlap is the exact depth
+        if (a.core != Core::Convex && b.core != Core::Convex)
+            return signedDistance(ia, ib).distance < -tol;
+        const Object* box = a.isBox ? &a : b.isBox ? &b : nullptr;
+        const Object* ball = a.core == Core::Point ? &a : b.core == Core::Point ? &b : nullptr;
+        if (box && ball) {
+            Eigen::Vector3d on, n;
+            return pointBoxDistance(ball->pose.position, box->pose.position, box->rotation,
+                                    box->boxHalf, on, n) -
+                       ball->rounding <
+                   -tol;
+        }
+        return collisionValue(ia, ib, tol) < -tol;
+    }
+
+    // penetrates(), reused while neither object has moved.
+    bool cachedPenetrates(ObjectId ia, ObjectId ib, double tol) const {
         const Object& a = at(ia);
         const Object& b = at(ib);
         const std::uint64_t key = pairKey(ia, ib);
@@ -296,18 +430,56 @@ struct CollisionWorld::Impl {
         auto it = cache.find(key);
         if (it != cache.end() && it->second.va == va && it->second.vb == vb &&
             it->second.tolerance == tol)
-            return it->second.distance;
-        const double d = collisionValue(ia, ib, tol);
-        cache[key] = {va, vb, tol, d};
-        return d;
+            return it->second.distance < 0;
+        const bool hit = penetrates(ia, ib, tol);
+        if (it != cache.end())
+            it->second = {va, vb, tol, hit ? -1.0 : 1.0};
+        else
+            cache.emplace(key, Cached{va, vb, tol, hit ? -1.0 : 1.0});
+        return hit;
     }
 
-    static bool aabbOverlap(const btCollisionObject* x, const btCollisionObject* y) {
+    // Signed distance when it is below `margin` (nullopt otherwise, often without GJK).
+    std::optional<DistanceResult> distanceBelow(ObjectId ia, ObjectId ib, double margin) const {
+        const Object& a = at(ia);
+        const Object& b = at(ib);
+        if (-boundsOverlap(a, b, -margin) >= margin) return std::nullopt;
+        DistanceResult d;
+        const bool aBox = a.isBox && b.core == Core::Point;
+        const bool bBox = b.isBox && a.core == Core::Point;
+        if (aBox || bBox) {
+            const Object& box = aBox ? a : b;
+            const Object& ball = aBox ? b : a;
+            Eigen::Vector3d on, n;
+            const double sd = pointBoxDistance(ball.pose.position, box.pose.position, box.rotation,
+                                               box.boxHalf, on, n) -
+                              ball.rounding;
+            d.a = ia;
+            d.b = ib;
+            d.distance = sd;
+            const Eigen::Vector3d onBall = ball.pose.position - ball.rounding * n;
+            // n points from the box towards the ball.
+            d.normal = aBox ? n : Eigen::Vector3d(-n);
+            d.pointOnA = aBox ? on : onBall;
+            d.pointOnB = aBox ? onBall : on;
+        } else {
+            d = signedDistance(ia, ib);
+        }
+        if (d.distance < margin) return d;
+        return std::nullopt;
+    }
+
+    // The proxies hold the tight AABBs (the tree's leaves are enlarged).
+    static bool aabbOverlap(const btCollisionObject* x, const btCollisionObject* y,
+                            double margin = 0.0) {
         const btBroadphaseProxy* p = x->getBroadphaseHandle();
         const btBroadphaseProxy* q = y->getBroadphaseHandle();
-        return p->m_aabbMin.x() <= q->m_aabbMax.x() && q->m_aabbMin.x() <= p->m_aabbMax.x() &&
-               p->m_aabbMin.y() <= q->m_aabbMax.y() && q->m_aabbMin.y() <= p->m_aabbMax.y() &&
-               p->m_aabbMin.z() <= q->m_aabbMax.z() && q->m_aabbMin.z() <= p->m_aabbMax.z();
+        return p->m_aabbMin.x() <= q->m_aabbMax.x() + margin &&
+               q->m_aabbMin.x() <= p->m_aabbMax.x() + margin &&
+               p->m_aabbMin.y() <= q->m_aabbMax.y() + margin &&
+               q->m_aabbMin.y() <= p->m_aabbMax.y() + margin &&
+               p->m_aabbMin.z() <= q->m_aabbMax.z() + margin &&
+               q->m_aabbMin.z() <= p->m_aabbMax.z() + margin;
     }
 
     void candidates(const Object& o, double margin) const {
@@ -322,21 +494,41 @@ struct CollisionWorld::Impl {
     // Visits candidate pairs (AABB overlap, filters passed); fn returns false to stop early.
     template <typename Fn> void forEachPair(const QueryFilter& f, Fn&& fn) const {
         if (f.group) {
-            std::vector<const btCollisionObject*> found;
-            for (std::size_t i = 0; i < objects.size(); ++i) {
-                const Object* o = objects[i].get();
+            // One tree query with the AABB around the whole group (the robot), then the
+            // members against each other and against what that query found.
+            std::vector<const btCollisionObject*>& members = scratchOuter;
+            members.clear();
+            btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+            btVector3 hi = -lo;
+            for (const auto& o : objects) {
                 if (!o || !o->enabled || o->info.group != *f.group) continue;
-                const ObjectId ia{static_cast<std::uint32_t>(i)};
-                candidates(*o, 0.0);
-                found.swap(scratch);
-                for (const btCollisionObject* co : found) {
-                    const ObjectId ib = idOf(co);
-                    const Object& b = at(ib);
-                    // Pairs inside the group are visited once, from the lower id.
-                    if (b.info.group == *f.group &&
-                        static_cast<std::uint32_t>(ib) < static_cast<std::uint32_t>(ia))
-                        continue;
-                    if (!pairAllowed(*o, b, ia, ib, f)) continue;
+                const btBroadphaseProxy* p = o->co->getBroadphaseHandle();
+                lo.setMin(p->m_aabbMin);
+                hi.setMax(p->m_aabbMax);
+                members.push_back(o->co.get());
+            }
+            if (members.empty()) return;
+            scratch.clear();
+            AabbCollector cb(&scratch);
+            const_cast<btDbvtBroadphase&>(broadphase).aabbTest(lo, hi, cb);
+            std::vector<const btCollisionObject*>& others = scratchOthers;
+            others.clear();
+            for (const btCollisionObject* co : scratch)
+                if (at(idOf(co)).info.group != *f.group) others.push_back(co);
+            for (std::size_t i = 0; i < members.size(); ++i) {
+                const btCollisionObject* x = members[i];
+                const ObjectId ia = idOf(x);
+                const Object& a = at(ia);
+                for (std::size_t j = i + 1; j < members.size(); ++j) {
+                    if (!aabbOverlap(x, members[j])) continue;
+                    const ObjectId ib = idOf(members[j]);
+                    if (!pairAllowed(a, at(ib), ia, ib, f)) continue;
+                    if (!fn(ia, ib)) return;
+                }
+                for (const btCollisionObject* y : others) {
+                    if (!aabbOverlap(x, y)) continue;
+                    const ObjectId ib = idOf(y);
+                    if (!pairAllowed(a, at(ib), ia, ib, f)) continue;
                     if (!fn(ia, ib)) return;
                 }
             }
@@ -362,10 +554,11 @@ struct CollisionWorld::Impl {
     void forEachPairOf(ObjectId id, double margin, const QueryFilter& f, Fn&& fn) const {
         const Object& o = at(id);
         if (!o.enabled) return;
-        std::vector<const btCollisionObject*> found;
+        std::vector<const btCollisionObject*>& found = scratchOuter;
         candidates(o, margin);
         found.swap(scratch);
         for (const btCollisionObject* co : found) {
+            if (!aabbOverlap(o.co.get(), co, margin)) continue;
             const ObjectId ib = idOf(co);
             if (!pairAllowed(o, at(ib), id, ib, f)) continue;
             if (!fn(ib)) return;
@@ -393,6 +586,16 @@ ObjectId CollisionWorld::add(const geometry::Shape& shape, const geometry::Pose&
     o->info = std::move(info);
     o->pose = world_T_object;
     o->shape = makeShape(shape, o->core, o->rounding, o->halfLength);
+    o->isBox = std::holds_alternative<geometry::Box>(shape);
+    {
+        btVector3 lo, hi;
+        btTransform identity;
+        identity.setIdentity();
+        o->shape->getAabb(identity, lo, hi);
+        o->boxCentre = 0.5 * (toEigen(lo) + toEigen(hi));
+        o->boxHalf = 0.5 * (toEigen(hi) - toEigen(lo));
+    }
+    o->rotation = world_T_object.orientation.toRotationMatrix();
     o->co = std::make_unique<btCollisionObject>();
     o->co->setCollisionShape(o->shape.get());
     o->co->setWorldTransform(toBt(world_T_object));
@@ -401,7 +604,7 @@ ObjectId CollisionWorld::add(const geometry::Shape& shape, const geometry::Pose&
     o->version = ++impl_->clock;
     impl_->world.addCollisionObject(o->co.get(), btBroadphaseProxy::DefaultFilter,
                                     btBroadphaseProxy::AllFilter);
-    impl_->world.updateSingleAabb(o->co.get());
+    impl_->updateAabb(*o->co);
     impl_->objects.push_back(std::move(o));
     ++impl_->live;
     return id;
@@ -424,13 +627,34 @@ void CollisionWorld::clear() {
 void CollisionWorld::setPose(ObjectId id, const geometry::Pose& world_T_object) {
     Object& o = impl_->at(id);
     o.pose = world_T_object;
+    o.orientationStale = false;
+    o.rotation = world_T_object.orientation.toRotationMatrix();
     o.co->setWorldTransform(toBt(world_T_object));
     o.version = ++impl_->clock;
-    impl_->world.updateSingleAabb(o.co.get());
+    impl_->updateAabb(*o.co);
+}
+
+void CollisionWorld::setPose(ObjectId id, const Eigen::Isometry3d& world_T_object) {
+    Object& o = impl_->at(id);
+    o.pose.position = world_T_object.translation();
+    o.rotation = world_T_object.linear();
+    o.orientationStale = true;
+    const Eigen::Matrix3d& r = o.rotation;
+    btTransform& t = o.co->getWorldTransform();
+    t.setBasis(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1),
+                           r(2, 2)));
+    t.setOrigin(toBt(o.pose.position));
+    o.version = ++impl_->clock;
+    impl_->updateAabb(*o.co);
 }
 
 geometry::Pose CollisionWorld::pose(ObjectId id) const {
-    return impl_->at(id).pose;
+    Object& o = impl_->at(id);
+    if (o.orientationStale) {
+        o.pose.orientation = Eigen::Quaterniond(o.rotation).normalized();
+        o.orientationStale = false;
+    }
+    return o.pose;
 }
 void CollisionWorld::setEnabled(ObjectId id, bool enabled) {
     impl_->at(id).enabled = enabled;
@@ -493,9 +717,20 @@ bool CollisionWorld::collisionAllowed(ObjectId a, ObjectId b) const {
 }
 
 bool CollisionWorld::inCollision(const QueryFilter& filter) const {
+    Impl& m = *impl_;
+    if (const auto [a, b] = m.lastHit; m.get(a) && m.get(b)) {
+        const Object& x = m.at(a);
+        const Object& y = m.at(b);
+        const bool inGroup =
+            !filter.group || x.info.group == *filter.group || y.info.group == *filter.group;
+        if (inGroup && Impl::aabbOverlap(x.co.get(), y.co.get()) &&
+            m.pairAllowed(x, y, a, b, filter) && m.cachedPenetrates(a, b, filter.tolerance))
+            return true;
+    }
     bool hit = false;
-    impl_->forEachPair(filter, [&](ObjectId a, ObjectId b) {
-        hit = impl_->cachedDistance(a, b, filter.tolerance) < -filter.tolerance;
+    m.forEachPair(filter, [&](ObjectId a, ObjectId b) {
+        hit = m.cachedPenetrates(a, b, filter.tolerance);
+        if (hit) m.lastHit = {a, b};
         return !hit;
     });
     return hit;
@@ -504,7 +739,7 @@ bool CollisionWorld::inCollision(const QueryFilter& filter) const {
 bool CollisionWorld::inCollision(ObjectId object, const QueryFilter& filter) const {
     bool hit = false;
     impl_->forEachPairOf(object, 0.0, filter, [&](ObjectId b) {
-        hit = impl_->cachedDistance(object, b, filter.tolerance) < -filter.tolerance;
+        hit = impl_->cachedPenetrates(object, b, filter.tolerance);
         return !hit;
     });
     return hit;
@@ -522,8 +757,7 @@ void sortContacts(std::vector<Contact>& out) {
 std::vector<Contact> CollisionWorld::contacts(const QueryFilter& filter) const {
     std::vector<Contact> out;
     impl_->forEachPair(filter, [&](ObjectId a, ObjectId b) {
-        if (impl_->cachedDistance(a, b, filter.tolerance) < -filter.tolerance)
-            out.push_back(impl_->toContact(a, b));
+        if (impl_->cachedPenetrates(a, b, filter.tolerance)) out.push_back(impl_->toContact(a, b));
         return true;
     });
     sortContacts(out);
@@ -533,7 +767,7 @@ std::vector<Contact> CollisionWorld::contacts(const QueryFilter& filter) const {
 std::vector<Contact> CollisionWorld::contacts(ObjectId object, const QueryFilter& filter) const {
     std::vector<Contact> out;
     impl_->forEachPairOf(object, 0.0, filter, [&](ObjectId b) {
-        if (impl_->cachedDistance(object, b, filter.tolerance) < -filter.tolerance)
+        if (impl_->cachedPenetrates(object, b, filter.tolerance))
             out.push_back(impl_->toContact(object, b));
         return true;
     });
@@ -549,8 +783,7 @@ std::vector<DistanceResult> CollisionWorld::distanceToAll(ObjectId object, doubl
                                                           const QueryFilter& filter) const {
     std::vector<DistanceResult> out;
     impl_->forEachPairOf(object, std::max(0.0, margin), filter, [&](ObjectId b) {
-        DistanceResult d = impl_->signedDistance(object, b);
-        if (d.distance < margin) out.push_back(d);
+        if (auto d = impl_->distanceBelow(object, b, margin)) out.push_back(*d);
         return true;
     });
     std::ranges::sort(out, [](const DistanceResult& x, const DistanceResult& y) {
@@ -565,8 +798,8 @@ std::optional<DistanceResult> CollisionWorld::nearest(ObjectId object, double ma
                                                       const QueryFilter& filter) const {
     std::optional<DistanceResult> best;
     impl_->forEachPairOf(object, std::max(0.0, margin), filter, [&](ObjectId b) {
-        DistanceResult d = impl_->signedDistance(object, b);
-        if (d.distance < margin && (!best || d.distance < best->distance)) best = d;
+        const auto d = impl_->distanceBelow(object, b, margin);
+        if (d && (!best || d->distance < best->distance)) best = d;
         return true;
     });
     return best;

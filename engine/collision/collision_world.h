@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "geometry/aabb.h"
 #include "geometry/pose.h"
@@ -96,6 +97,8 @@ public:
     void clear();
 
     void setPose(ObjectId id, const geometry::Pose& world_T_object);
+    /// The same from a rigid transform (no quaternion round trip: the hot path of robot FK).
+    void setPose(ObjectId id, const Eigen::Isometry3d& world_T_object);
     [[nodiscard]] geometry::Pose pose(ObjectId id) const;
     /// Disabled objects take part in no query.
     void setEnabled(ObjectId id, bool enabled);

@@ -95,6 +95,13 @@ struct IkSolver::Impl {
     std::vector<char> isActive;
     std::vector<char> movingLinks; // [link]: moved by an active joint
     std::vector<FrameId> fingers;
+    // Whole-body seeds: arm postures (the model's named configurations that hold the frame
+    // away from the body) with the frame's pose in the base frame at each.
+    struct Posture {
+        Eigen::VectorXd q;
+        Eigen::Isometry3d base_T_frame;
+    };
+    std::vector<Posture> postures;
     IkOptions opt;
     int iterations = 0;
 
@@ -349,6 +356,21 @@ void IkSolver::configure() {
         for (int i : active_)
             if (m.moves(i, f)) impl_->movingLinks[std::size_t(f)] = 1;
     impl_->opt = options_;
+    impl_->postures.clear();
+    if (options_.mode == IkMode::WholeBody && m.nq() >= 3 && m.joint(0).isVirtual) {
+        robot::KinematicsData kin(m);
+        for (const auto& named : m.namedConfigurations()) {
+            Eigen::VectorXd q = named.q;
+            q[0] = q[1] = q[2] = 0;
+            robot::forwardKinematics(m, kin, q);
+            const Eigen::Isometry3d& T = kin.world_T_frame[std::size_t(frame)];
+            if (T.translation().head<2>().norm() < 0.35) continue; // folded in
+            bool duplicate = false;
+            for (const auto& p : impl_->postures)
+                duplicate = duplicate || (p.q - q).cwiseAbs().maxCoeff() < 1e-6;
+            if (!duplicate) impl_->postures.push_back({q, T});
+        }
+    }
     impl_->fingers = options_.fingerLinks;
     if (impl_->fingers.empty() && m.graspFrame() >= 0) {
         // Links hanging on a prismatic joint below the grasp frame's parent: the fingers.
@@ -477,6 +499,58 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
 
     // Whole-body seeds: the base behind the target along its approach axis, facing it, with
     // the target on the arm's (right) side.
+    // Whole-body seeds from an arm posture: the base placed so that the posture's frame
+    // lands on the target with its approach axis turned onto the target's (thesis 6.1.1:
+    // the base seeded near the target); the torso takes up the height difference. Later
+    // rounds perturb the posture and the placement.
+    auto postureSeed = [&](Eigen::VectorXd& full, int k) -> bool {
+        if (s.postures.empty()) return false;
+        const auto& posture = s.postures[std::size_t(k) % s.postures.size()];
+        const int round = k / int(s.postures.size());
+        const double noise = round == 0 ? 0.0 : std::min(0.6, 0.15 * round);
+        for (int i : active_) {
+            if (i < 3) continue;
+            const double lo = m.lowerLimits()[i], hi = m.upperLimits()[i];
+            double v = posture.q[i];
+            if (noise > 0)
+                v +=
+                    rng.normal(0, m.jointOfQ(i).type == JointType::Prismatic ? 0.3 * noise : noise);
+            full[i] = std::clamp(v, lo, hi);
+        }
+        const Eigen::Isometry3d& B = posture.base_T_frame;
+        const Eigen::Vector3d p = s.target.translation();
+        const Eigen::Vector3d a = s.targetR.col(0), an = B.linear().col(0);
+        double yaw = 0;
+        if (std::hypot(a.x(), a.y()) > 0.3 && std::hypot(an.x(), an.y()) > 0.3) {
+            yaw = std::atan2(a.y(), a.x()) - std::atan2(an.y(), an.x());
+        } else {
+            // A top grasp (or a posture pointing down): face the target from where the
+            // robot stands, with the posture's frame direction towards it.
+            const double heading = std::atan2(p.y() - seed[1], p.x() - seed[0]);
+            yaw = heading - std::atan2(B.translation().y(), B.translation().x());
+        }
+        if (round > 0) yaw += rng.uniform(-0.3, 0.3);
+        const double c = std::cos(yaw), sn = std::sin(yaw);
+        double bx = p.x() - (c * B.translation().x() - sn * B.translation().y());
+        double by = p.y() - (sn * B.translation().x() + c * B.translation().y());
+        if (round > 0) {
+            bx += rng.uniform(-0.08, 0.08);
+            by += rng.uniform(-0.08, 0.08);
+        }
+        full[0] = bx;
+        full[1] = by;
+        full[2] = yaw;
+        // Height: move the prismatic joints (the torso) by the difference.
+        for (int i : active_)
+            if (i >= 3 && m.jointOfQ(i).type == JointType::Prismatic &&
+                std::abs(m.jointOfQ(i).axis.z()) > 0.9) {
+                full[i] = std::clamp(full[i] + (p.z() - B.translation().z()), m.lowerLimits()[i],
+                                     m.upperLimits()[i]);
+                break;
+            }
+        return true;
+    };
+
     auto sampleSeed = [&](Eigen::VectorXd& full, int attempt) {
         for (int i : active_) {
             const double lo = m.lowerLimits()[i], hi = m.upperLimits()[i];
@@ -532,12 +606,24 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
     for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
         if (attempt > 0 && deadline.stop()) break;
         result.attempts = attempt + 1;
-        if (attempt > 0) sampleSeed(q, attempt);
-        if (attempt == 0 && options_.mode == IkMode::WholeBody) {
-            // Keep the caller's base unless it is far from the target.
-            const Eigen::Vector2d d(s.target.translation().x() - q[0],
-                                    s.target.translation().y() - q[1]);
-            if (d.norm() > 1.2) sampleSeed(q, attempt);
+        if (options_.mode == IkMode::WholeBody && !s.postures.empty()) {
+            // The caller's seed first when its base is near the target, then the postures
+            // placed at the target, with a uniform sample every fourth attempt.
+            const Eigen::Vector2d d(s.target.translation().x() - seed[0],
+                                    s.target.translation().y() - seed[1]);
+            const bool callerFirst = d.norm() <= 1.2;
+            const int k = attempt - (callerFirst ? 1 : 0);
+            if (k >= 0) {
+                if (k % 4 == 3 || !postureSeed(q, k - k / 4)) sampleSeed(q, attempt);
+            }
+        } else {
+            if (attempt > 0) sampleSeed(q, attempt);
+            if (attempt == 0 && options_.mode == IkMode::WholeBody) {
+                // Keep the caller's base unless it is far from the target.
+                const Eigen::Vector2d d(s.target.translation().x() - q[0],
+                                        s.target.translation().y() - q[1]);
+                if (d.norm() > 1.2) sampleSeed(q, attempt);
+            }
         }
         double E = 0;
         bool ok = s.levenbergMarquardt(q, kLmIterations, E);

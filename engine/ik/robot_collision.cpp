@@ -101,6 +101,11 @@ void RobotCollision::configurePairs() {
             checked_[std::size_t(*fa)][std::size_t(*fb)] = 1;
             checked_[std::size_t(*fb)][std::size_t(*fa)] = 1;
         }
+    } else if (!m.selfCollisionPairs().empty()) {
+        for (const auto& [a, b] : m.selfCollisionPairs()) {
+            checked_[std::size_t(a)][std::size_t(b)] = 1;
+            checked_[std::size_t(b)][std::size_t(a)] = 1;
+        }
     } else {
         // Rigid body of each link: the top link reached through fixed joints.
         std::vector<FrameId> body(n), geoParent(n, -1);
@@ -156,10 +161,11 @@ void RobotCollision::setConfiguration(const Eigen::VectorXd& q) {
 void RobotCollision::update(const robot::KinematicsData& kin) {
     for (const Part& p : parts_)
         world_->setPose(p.id,
-                        geometry::Pose(kin.world_T_frame[std::size_t(p.link)] * p.link_T_shape));
+                        Eigen::Isometry3d(kin.world_T_frame[std::size_t(p.link)] * p.link_T_shape));
     if (attached_)
-        world_->setPose(*attached_, geometry::Pose(kin.world_T_frame[std::size_t(attachedFrame_)] *
-                                                   frame_T_attached_));
+        world_->setPose(
+            *attached_,
+            Eigen::Isometry3d(kin.world_T_frame[std::size_t(attachedFrame_)] * frame_T_attached_));
     if (&kin != &kin_) kin_.world_T_frame = kin.world_T_frame;
 }
 

@@ -24,8 +24,10 @@
 namespace ts::ik {
 
 struct RobotCollisionOptions {
-    /// Link-name pairs the self-collision check tests; empty: every pair of links with
-    /// geometry except those rigidly connected or adjacent (through geometry-less links).
+    /// Link-name pairs the self-collision check tests; empty: the model's
+    /// RobotModel::selfCollisionPairs() (TIAGo: tiago::selfCollisionPairs()), or, when the
+    /// model has none, every pair of links with geometry except those rigidly connected or
+    /// adjacent (through geometry-less links).
     std::vector<std::pair<std::string, std::string>> checkedPairs;
     bool selfCollision = true;
     double padding = 0.0; ///< m added to every primitive (sphere/capsule/cylinder radius, box)

@@ -85,9 +85,10 @@ bool MotionChecker::motionValid(std::span<const double> a, std::span<const doubl
     if (steps == 1) return true;
     // Breadth-first bisection of the interior samples 1..steps-1: coarse samples first, so
     // a collision is usually found after few checks.
-    std::vector<int> order;
-    order.reserve(static_cast<std::size_t>(steps - 1));
-    std::vector<std::pair<int, int>> queue{{0, steps}};
+    std::vector<int>& order = order_;
+    std::vector<std::pair<int, int>>& queue = queue_;
+    order.clear();
+    queue.assign(1, {0, steps});
     for (std::size_t head = 0; head < queue.size(); ++head) {
         const auto [lo, hi] = queue[head];
         if (hi - lo < 2) continue;

@@ -134,6 +134,10 @@ int minimiseEnergy(JointPath& path, MotionChecker& checker, const SmoothingOptio
     JointVector candidate(space.dimension());
     JointPath next;
     for (int it = 0; it < options.energyIterations && !deadline.stop(); ++it) {
+        // A sweep that gained less than 1 % of the energy is the last one: further sweeps
+        // would re-check the whole path for almost nothing.
+        const double energyBefore = pathEnergy(path);
+        const auto converged = [&] { return pathEnergy(path) > 0.99 * energyBefore; };
         // Jacobi step on every waypoint at once; one check of the whole new path is far
         // cheaper than checking each move, and in free space it is almost always accepted.
         next = path;
@@ -149,6 +153,7 @@ int minimiseEnergy(JointPath& path, MotionChecker& checker, const SmoothingOptio
         if (checker.pathValid(next)) {
             path.swap(next);
             accepted += static_cast<int>(path.size() - 2);
+            if (converged()) break;
             continue;
         }
         // Near obstacles: Gauss-Seidel, each move checked on its own.
@@ -168,7 +173,7 @@ int minimiseEnergy(JointPath& path, MotionChecker& checker, const SmoothingOptio
             ++accepted;
             ++acceptedThisSweep;
         }
-        if (acceptedThisSweep == 0) break;
+        if (acceptedThisSweep == 0 || converged()) break;
     }
     removeCollinear(path, 1e-9);
     return accepted;

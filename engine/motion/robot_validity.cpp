@@ -106,7 +106,7 @@ void RobotValidity::computeAllowedSelfCollisions(const RobotValidityOptions& opt
         robot::forwardKinematics(m, kin_, q);
         for (const auto& o : objects_)
             world_->setPose(
-                o.id, geometry::Pose(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
+                o.id, Eigen::Isometry3d(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
         return world_->contacts(robotOnly);
     };
     const auto allow = [&](collision::ObjectId a, collision::ObjectId b) {
@@ -193,10 +193,11 @@ void RobotValidity::placeObjects(bool all) {
     for (const auto& o : objects_)
         if (all || o.moving)
             world_->setPose(
-                o.id, geometry::Pose(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
+                o.id, Eigen::Isometry3d(kin_.world_T_frame[std::size_t(o.link)] * o.link_T_shape));
     if (attached_)
-        world_->setPose(*attached_, geometry::Pose(kin_.world_T_frame[std::size_t(attachedFrame_)] *
-                                                   frame_T_attached_));
+        world_->setPose(
+            *attached_,
+            Eigen::Isometry3d(kin_.world_T_frame[std::size_t(attachedFrame_)] * frame_T_attached_));
 }
 
 void RobotValidity::attach(const geometry::Shape& shape, robot::FrameId frame,

@@ -9,6 +9,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "motion/joint_space.h"
 
@@ -76,6 +78,8 @@ private:
     double resolution_;
     std::uint64_t checks_ = 0;
     JointVector scratch_;
+    std::vector<int> order_; // motionValid's sample order (reused)
+    std::vector<std::pair<int, int>> queue_;
 };
 
 } // namespace ts::motion

@@ -228,6 +228,16 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
                 core::badInput("named pose '" + pose.name + "' is outside the joint limits"));
         m->named_.push_back(std::move(c));
     }
+    for (const auto& [a, b] : options.selfCollisionPairs) {
+        auto fa = m->frame(a);
+        if (!fa) return core::fail(std::move(fa.error().within("in a self-collision pair")));
+        auto fb = m->frame(b);
+        if (!fb) return core::fail(std::move(fb.error().within("in a self-collision pair")));
+        if (*fa != *fb) m->selfPairs_.emplace_back(std::min(*fa, *fb), std::max(*fa, *fb));
+    }
+    std::sort(m->selfPairs_.begin(), m->selfPairs_.end());
+    m->selfPairs_.erase(std::unique(m->selfPairs_.begin(), m->selfPairs_.end()),
+                        m->selfPairs_.end());
     return std::shared_ptr<const RobotModel>(std::move(m));
 }
 

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,6 +71,9 @@ struct ModelOptions {
     bool planarBase = false; ///< prepend base_x/base_y/base_yaw virtual joints
     std::string graspFrame;  ///< optional tool frame name (must exist)
     std::vector<NamedPose> namedPoses;
+    /// Link pairs a self-collision check tests (as an SRDF's disabled-collision list leaves
+    /// them); every other pair of links is disabled. Empty: the checker's own rule.
+    std::vector<std::pair<std::string, std::string>> selfCollisionPairs;
 };
 
 class RobotModel {
@@ -110,6 +114,10 @@ public:
         return named_;
     }
     [[nodiscard]] core::Result<Eigen::VectorXd> namedConfiguration(std::string_view name) const;
+    /// ModelOptions::selfCollisionPairs as sorted (lower, higher) frame pairs; empty if none.
+    [[nodiscard]] const std::vector<std::pair<FrameId, FrameId>>& selfCollisionPairs() const {
+        return selfPairs_;
+    }
 
     /// Link indices from the root to `f` inclusive (topological order).
     [[nodiscard]] std::span<const int> chain(FrameId f) const { return chains_[std::size_t(f)]; }
@@ -148,6 +156,7 @@ private:
     FrameId graspFrame_ = -1;
     Eigen::VectorXd lower_, upper_, velocity_;
     std::vector<NamedConfiguration> named_;
+    std::vector<std::pair<FrameId, FrameId>> selfPairs_;
 };
 
 using RobotModelPtr = std::shared_ptr<const RobotModel>;

@@ -56,6 +56,7 @@ ModelOptions modelOptions() {
     o.planarBase = true;
     o.graspFrame = std::string(kGraspFrame);
     o.namedPoses = namedPoses();
+    o.selfCollisionPairs = selfCollisionPairs();
     return o;
 }
 

@@ -204,7 +204,9 @@ private:
             if (m.path.empty()) warn(s, "mesh file '" + m.filename + "' not found");
             return m;
         }
-        error(s, "unknown geometry <" + std::string(tag) + ">");
+        // Other robots' descriptions use extensions (SDF-style <cone/>, <ellipsoid/> ...):
+        // the element is left out, the robot still loads.
+        warn(s, "ignoring unsupported geometry <" + std::string(tag) + ">");
         return std::nullopt;
     }
 

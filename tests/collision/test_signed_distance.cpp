@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "collision/collision_world.h"
+#include "core/rng.h"
 
 namespace ts::collision {
 namespace {
@@ -149,6 +150,69 @@ TEST(SignedDistance, GradientMatchesFiniteDifference) {
         EXPECT_TRUE(grad.isApprox(r.normal, 1e-3))
             << grad.transpose() << " vs " << r.normal.transpose();
     }
+}
+
+} // namespace
+} // namespace ts::collision
+
+namespace ts::collision {
+namespace {
+
+// The fast paths (bounding-box rejection, closed forms, GJK without EPA) against the full
+// signed distance on random pairs of every shape kind: the boolean query says "collision"
+// exactly when the distance is below -tolerance, and distanceToAll returns a pair exactly
+// when its distance is below the margin, with the same value.
+TEST(SignedDistance, BooleanAndMarginQueriesAgreeWithSignedDistance) {
+    const std::uint64_t seed = 20261212;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    core::Rng rng(seed);
+    const auto randomShape = [&](int kind) -> geometry::Shape {
+        switch (kind) {
+        case 0:
+            return Box{
+                Vector3d(rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4), rng.uniform(0.02, 0.4))};
+        case 1: return geometry::Sphere{rng.uniform(0.02, 0.2)};
+        case 2: return geometry::Capsule{rng.uniform(0.02, 0.15), rng.uniform(0.01, 0.4)};
+        default: return geometry::Cylinder{rng.uniform(0.02, 0.15), rng.uniform(0.02, 0.4)};
+        }
+    };
+    const auto randomPose = [&](double spread) {
+        Eigen::Quaterniond q(rng.normal(0, 1), rng.normal(0, 1), rng.normal(0, 1),
+                             rng.normal(0, 1));
+        q.normalize();
+        Pose p;
+        p.position = Vector3d(rng.uniform(-spread, spread), rng.uniform(-spread, spread),
+                              rng.uniform(-spread, spread));
+        p.orientation = q;
+        return p;
+    };
+    const double tol = 1e-5, margin = 0.05;
+    int hits = 0, near = 0, compared = 0;
+    for (int k = 0; k < 3000; ++k) {
+        CollisionWorld w;
+        const auto a = w.add(randomShape(k % 4), randomPose(0.0));
+        const auto b = w.add(randomShape((k / 4) % 4), randomPose(0.35));
+        const double sd = w.distance(a, b).distance;
+        if (std::abs(sd + tol) < 1e-6 || std::abs(sd - margin) < 1e-6) continue; // at the edge
+        ++compared;
+        QueryFilter f;
+        f.tolerance = tol;
+        const bool hit = w.inCollision(a, f);
+        EXPECT_EQ(hit, sd < -tol) << "pair " << k << " sd " << sd;
+        EXPECT_EQ(w.inCollision(f), hit) << "pair " << k;
+        hits += hit;
+        const auto within = w.distanceToAll(a, margin);
+        ASSERT_EQ(within.size(), sd < margin ? 1u : 0u) << "pair " << k << " sd " << sd;
+        if (!within.empty()) {
+            ++near;
+            EXPECT_NEAR(within[0].distance, sd, 1e-6) << "pair " << k;
+            expectConsistent(within[0]);
+        }
+    }
+    // The sample covers both outcomes plenty.
+    EXPECT_GT(hits, 300);
+    EXPECT_GT(compared - hits, 300);
+    EXPECT_GT(near - hits, 100);
 }
 
 } // namespace

@@ -185,3 +185,18 @@ TEST(Urdf, FuzzRegressions) {
     }
     std::printf("replayed %d inputs\n", count);
 }
+
+TEST(Urdf, UnsupportedGeometryIsAWarningNotAnError) {
+    auto r = parseUrdf(robotWith("<link name=\"a\">\n"
+                                 "<collision><geometry><cone radius=\"1\" length=\"2\"/></geometry>"
+                                 "</collision>\n"
+                                 "<collision><geometry><sphere radius=\"0.1\"/></geometry>"
+                                 "</collision></link>"),
+                       "other.urdf");
+    ASSERT_TRUE(r) << r.error().format();
+    ASSERT_EQ(r->links.size(), 1u);
+    EXPECT_EQ(r->links[0].collisions.size(), 1u);
+    ASSERT_EQ(r->warnings.size(), 1u);
+    EXPECT_EQ(r->warnings[0].find("other.urdf:3"), 0u) << r->warnings[0];
+    EXPECT_NE(r->warnings[0].find("<cone>"), std::string::npos) << r->warnings[0];
+}
