@@ -260,13 +260,32 @@ bool RobotStartCommand::mergeWith(const QUndoCommand* other) {
 
 // ---- GoalsCommand / PlannerSettingsCommand -------------------------------------------
 
+namespace {
+/// The pins whose item still has an (attached_to ITEM OWNER) goal naming the pin's owner.
+Pins pinsForGoals(const Document& doc, const std::vector<std::string>& goals, Pins pins) {
+    std::erase_if(pins, [&](const auto& entry) {
+        const auto* item = doc.scene().find(toEntityId(entry.first));
+        const auto* owner = doc.scene().find(toEntityId(entry.second.owner));
+        if (item == nullptr || owner == nullptr) return true;
+        const std::string atom = "(attached_to " + item->name + " " + owner->name + ")";
+        return std::find(goals.begin(), goals.end(), atom) == goals.end();
+    });
+    return pins;
+}
+} // namespace
+
 GoalsCommand::GoalsCommand(Document* doc, std::vector<std::string> after, const QString& text)
-    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)) {}
+    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)),
+      pinsBefore_(doc->pins()), pinsAfter_(pinsForGoals(*doc, after_, doc->pins())) {}
+GoalsCommand::GoalsCommand(Document* doc, std::vector<std::string> after, Pins pins,
+                           const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)),
+      pinsBefore_(doc->pins()), pinsAfter_(pinsForGoals(*doc, after_, std::move(pins))) {}
 void GoalsCommand::undo() {
-    doc_->setGoals(before_);
+    doc_->setGoals(before_, pinsBefore_);
 }
 void GoalsCommand::redo() {
-    doc_->setGoals(after_);
+    doc_->setGoals(after_, pinsAfter_);
 }
 
 PlannerSettingsCommand::PlannerSettingsCommand(Document* doc, world::PlannerSettings after)

@@ -138,15 +138,19 @@ private:
     int serial_;
 };
 
+/// Replaces the goal atoms and the pinned placements (pins of items whose goal is gone are
+/// dropped; without `pins` the current pins are kept for the goals that remain).
 class GoalsCommand : public QUndoCommand {
 public:
     GoalsCommand(Document* doc, std::vector<std::string> after, const QString& text);
+    GoalsCommand(Document* doc, std::vector<std::string> after, Pins pins, const QString& text);
     void undo() override;
     void redo() override;
 
 private:
     Document* doc_;
     std::vector<std::string> before_, after_;
+    Pins pinsBefore_, pinsAfter_;
 };
 
 class PlannerSettingsCommand : public QUndoCommand {

@@ -12,6 +12,18 @@ Document::Document(QObject* parent) : QObject(parent) {
             [this](bool) { emit modifiedChanged(isModified()); });
 }
 
+Document::~Document() {
+    // ~QUndoStack clears the stack and emits indexChanged/cleanChanged; by then the members
+    // declared after undo_ (path, selection) are gone, so nobody may hear those signals.
+    // (destroyed() stays connected: an undo view still showing the stack needs it.)
+    disconnect(&undo_, &QUndoStack::indexChanged, nullptr, nullptr);
+    disconnect(&undo_, &QUndoStack::cleanChanged, nullptr, nullptr);
+    disconnect(&undo_, &QUndoStack::canUndoChanged, nullptr, nullptr);
+    disconnect(&undo_, &QUndoStack::canRedoChanged, nullptr, nullptr);
+    disconnect(&undo_, &QUndoStack::undoTextChanged, nullptr, nullptr);
+    disconnect(&undo_, &QUndoStack::redoTextChanged, nullptr, nullptr);
+}
+
 QString Document::displayName() const {
     return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).fileName();
 }
@@ -32,6 +44,7 @@ void Document::reset(world::WorldDocument world, const QString& path, bool modif
     undo_.clear();
     undo_.setClean();
     selection_.clear();
+    pins_.clear();
     forcedModified_ = modified;
     if (path_ != path) {
         path_ = path;
@@ -140,6 +153,20 @@ core::Status Document::setProperties(Id id, const world::Entity& p) {
 void Document::setGoals(const std::vector<std::string>& goals) {
     world_.goals = goals;
     emit goalsChanged();
+}
+
+void Document::setGoals(const std::vector<std::string>& goals, const Pins& pins) {
+    world_.goals = goals;
+    pins_ = pins;
+    emit goalsChanged();
+}
+
+std::optional<geometry::Pose> Document::pinnedWorldPose(Id item) const {
+    const auto it = pins_.find(item);
+    if (it == pins_.end() || !world_.scene.contains(toEntityId(item))) return std::nullopt;
+    const auto surface = world_.scene.surfacePose(toEntityId(it->second.owner), it->second.surface);
+    if (!surface) return std::nullopt;
+    return *surface * it->second.surface_T_item;
 }
 
 void Document::setPlannerSettings(const world::PlannerSettings& settings) {

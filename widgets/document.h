@@ -10,6 +10,8 @@
 #include <QString>
 #include <QUndoStack>
 #include <QVector>
+#include <map>
+#include <optional>
 
 #include "core/result.h"
 #include "world/scene.h"
@@ -29,10 +31,23 @@ inline constexpr Id kRobotId = 0xFFFFFFF0u;
     return world::toIndex(id);
 }
 
+/// A goal's exact placement, pinned by clicking a point of the destination's surface: the
+/// item's pose in the surface frame (origin at the centre of the top face, z up). The goal
+/// atom stays (attached_to ITEM OWNER); the pin says where on OWNER.
+struct PinnedPlacement {
+    Id owner = 0;
+    std::string surface;
+    geometry::Pose surface_T_item;
+    friend bool operator==(const PinnedPlacement&, const PinnedPlacement&) = default;
+};
+/// Pins by item id.
+using Pins = std::map<Id, PinnedPlacement>;
+
 class Document : public QObject {
     Q_OBJECT
 public:
     explicit Document(QObject* parent = nullptr);
+    ~Document() override;
 
     [[nodiscard]] const world::WorldDocument& world() const { return world_; }
     [[nodiscard]] const world::Scene& scene() const { return world_.scene; }
@@ -65,6 +80,13 @@ public:
     /// parameters, surfaces, local pose); id, name and parent stay.
     [[nodiscard]] core::Status setProperties(Id id, const world::Entity& properties);
     void setGoals(const std::vector<std::string>& goals);
+    /// Goals and pinned placements together (one undo step sets both).
+    void setGoals(const std::vector<std::string>& goals, const Pins& pins);
+    /// Pinned placements of goal items. Kept with the document in this session only: world
+    /// files (format version 1) have no element for them.
+    [[nodiscard]] const Pins& pins() const { return pins_; }
+    /// World pose of a pinned item's placement, when the pin's owner and surface exist.
+    [[nodiscard]] std::optional<geometry::Pose> pinnedWorldPose(Id item) const;
     void setPlannerSettings(const world::PlannerSettings& settings);
     /// Direct access for structural commands that restore snapshots.
     [[nodiscard]] world::WorldDocument snapshot() const;
@@ -94,6 +116,7 @@ private:
     QUndoStack undo_;
     QString path_;
     QVector<Id> selection_;
+    Pins pins_;
     bool forcedModified_ = false;
 };
 

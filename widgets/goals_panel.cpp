@@ -83,6 +83,59 @@ QString goalRefusal(const world::Scene& scene, Id item, Id owner) {
         .arg(fp.height, 0, 'f', 3);
 }
 
+std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owner,
+                                     const Eigen::Vector3d& world_point, QString* why) {
+    const auto* e = scene.find(toEntityId(item));
+    const auto* o = scene.find(toEntityId(owner));
+    if (e == nullptr || o == nullptr) {
+        if (why) *why = QObject::tr("That entity no longer exists.");
+        return std::nullopt;
+    }
+    const world::Footprint fp = world::footprintOf(*e);
+    const geometry::Pose world_T_item = scene.globalPose(e->id);
+    bool onSurface = false;
+    for (const auto& s : o->surfaces) {
+        const auto sp = scene.surfacePose(o->id, s.name);
+        if (!sp) continue;
+        const Eigen::Vector3d local = sp->inverse() * world_point;
+        if (std::abs(local.z()) > 0.03 || std::abs(local.x()) > s.sizeX / 2 + 1e-6 ||
+            std::abs(local.y()) > s.sizeY / 2 + 1e-6)
+            continue;
+        onSurface = true;
+        PinnedPlacement pin;
+        pin.owner = owner;
+        pin.surface = s.name;
+        // Same heading as now, expressed in the surface frame; resting on the top face.
+        pin.surface_T_item.orientation =
+            (sp->orientation.conjugate() * world_T_item.orientation).normalized();
+        pin.surface_T_item.position = Eigen::Vector3d(local.x(), local.y(), 0.0);
+        pin.surface_T_item.position.z() = world::restingOffset(*e);
+        // The footprint's corners (or circle) must stay on the surface.
+        const double yaw = pin.surface_T_item.yaw();
+        const double c = std::abs(std::cos(yaw)), sn = std::abs(std::sin(yaw));
+        const double halfX = fp.radius > 0 ? fp.radius : 0.5 * (c * fp.sizeX + sn * fp.sizeY);
+        const double halfY = fp.radius > 0 ? fp.radius : 0.5 * (sn * fp.sizeX + c * fp.sizeY);
+        if (std::abs(local.x()) + halfX > s.sizeX / 2 + 1e-6 ||
+            std::abs(local.y()) + halfY > s.sizeY / 2 + 1e-6) {
+            if (why)
+                *why = QObject::tr("%1 would overhang the edge of %2 (%3) there.")
+                           .arg(qs(e->name), qs(o->name), qs(s.name));
+            continue;
+        }
+        if (s.clearance > 0 && fp.height > s.clearance) {
+            if (why)
+                *why = QObject::tr("%1 is taller than the space above %2 (%3).")
+                           .arg(qs(e->name), qs(o->name), qs(s.name));
+            continue;
+        }
+        if (why) why->clear();
+        return pin;
+    }
+    if (!onSurface && why)
+        *why = QObject::tr("Click a point on the top of %1 to pin the placement.").arg(qs(o->name));
+    return std::nullopt;
+}
+
 GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
     setObjectName(QStringLiteral("goalsPanel"));
     auto* v = new QVBoxLayout(this);
@@ -95,6 +148,13 @@ GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
         emit setGoalModeRequested(on);
     });
     v->addWidget(mode_);
+    pin_ = new QPushButton(tr("Pin exact placement"));
+    pin_->setObjectName(QStringLiteral("pinPlacementButton"));
+    pin_->setCheckable(true);
+    pin_->setToolTip(tr("In set-goal mode, the destination click pins the item at the point "
+                        "clicked (shown as a ghost) instead of anywhere on the surface"));
+    connect(pin_, &QPushButton::toggled, this, [this] { rebuild(); });
+    v->addWidget(pin_);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
     v->addWidget(hint_);
@@ -131,7 +191,17 @@ void GoalsPanel::rebuild() {
     list_->clear();
     for (const auto& g : doc_->world().goals) {
         auto* item = new QTreeWidgetItem(list_);
-        item->setText(0, goalSentence(qs(g)));
+        QString sentence = goalSentence(qs(g));
+        for (const auto& [id, pin] : doc_->pins()) {
+            const auto* e = doc_->scene().find(toEntityId(id));
+            const auto* o = doc_->scene().find(toEntityId(pin.owner));
+            if (e && o && g == "(attached_to " + e->name + " " + o->name + ")")
+                sentence += tr(", pinned at (%1, %2) on %3")
+                                .arg(pin.surface_T_item.position.x(), 0, 'f', 3)
+                                .arg(pin.surface_T_item.position.y(), 0, 'f', 3)
+                                .arg(qs(pin.surface));
+        }
+        item->setText(0, sentence);
         item->setText(1, qs(g));
     }
     if (current >= 0 && current < list_->topLevelItemCount())
@@ -142,7 +212,9 @@ void GoalsPanel::rebuild() {
             pending += (pending.isEmpty() ? "" : ", ") + qs(e->name);
     hint_->setText(!mode_->isChecked() ? tr("%n goal(s).", nullptr, int(doc_->world().goals.size()))
                    : pending.isEmpty() ? tr("Click the item(s) to move.")
-                                       : tr("Now click where %1 should go.").arg(pending));
+                   : pin_->isChecked()
+                       ? tr("Now click the exact point where %1 should stand.").arg(pending)
+                       : tr("Now click where %1 should go.").arg(pending));
 }
 
 void GoalsPanel::refuse(const QString& reason) {
@@ -155,7 +227,16 @@ void GoalsPanel::cancelPending() {
     rebuild();
 }
 
-void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods) {
+bool GoalsPanel::pinMode() const {
+    return pin_->isChecked();
+}
+
+void GoalsPanel::setPinMode(bool on) {
+    pin_->setChecked(on);
+}
+
+void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
+                             const std::optional<Eigen::Vector3d>& point) {
     lastRefusal_.clear();
     if (!mode_->isChecked()) {
         const QSignalBlocker block(mode_);
@@ -182,6 +263,26 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods) {
                 return;
             }
         }
+        Pins pins = doc_->pins();
+        for (Id item : pending_)
+            pins.erase(item); // a new goal replaces the old pin
+        if (pin_->isChecked()) {
+            if (pending_.size() != 1) {
+                refuse(tr("Pin one item at a time: one point is one placement."));
+                return;
+            }
+            if (!point) {
+                refuse(tr("Click a point on the surface to pin the placement."));
+                return;
+            }
+            QString why;
+            const auto pin = pinAt(scene, pending_.front(), id, *point, &why);
+            if (!pin) {
+                refuse(why);
+                return;
+            }
+            pins[pending_.front()] = *pin;
+        }
         for (Id item : pending_) {
             const auto* it = scene.find(toEntityId(item));
             // A new goal for an item replaces its old placement goal.
@@ -191,7 +292,7 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods) {
             goals.push_back(atom);
             added << qs(atom);
         }
-        doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals),
+        doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), std::move(pins),
                                                  tr("Goal: %1").arg(added.join(QLatin1Char(' ')))));
         pending_.clear();
         emit status(tr("Added %1").arg(added.join(QStringLiteral(", "))));

@@ -133,7 +133,19 @@ MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
             .arg(QString::fromUtf8(core::kVersion), viewport_->backendDescription()));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // Tear down in dependency order rather than QObject's child order (the document and the
+    // viewport were created before the docks that use them): no more change signals, then
+    // the docks (the planning panel stops its worker and unhooks itself from the viewport),
+    // then the viewport, and the document last.
+    disconnect(doc_, nullptr, nullptr, nullptr);
+    disconnect(doc_->undoStack(), &QUndoStack::indexChanged, nullptr, nullptr);
+    disconnect(viewport_, nullptr, nullptr, nullptr);
+    for (QDockWidget* d : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly))
+        delete d;
+    delete viewport_;
+    viewport_ = nullptr;
+}
 
 // ---- construction ----------------------------------------------------------------------
 
@@ -308,8 +320,8 @@ void MainWindow::buildDocks() {
         log(m);
     });
     connect(viewport_, &Viewport::goalClicked, this,
-            [this](quint32 id, const Eigen::Vector3d&, Qt::KeyboardModifiers mods) {
-                goals_->handleClick(id, mods);
+            [this](quint32 id, const Eigen::Vector3d& point, Qt::KeyboardModifiers mods) {
+                goals_->handleClick(id, mods, point);
             });
     QDockWidget* goalsDock =
         addDock(tr("Goals"), QStringLiteral("dockGoals"), goals_, Qt::RightDockWidgetArea);
@@ -597,6 +609,11 @@ bool MainWindow::saveWorld(const QString& path) {
         error(tr("Save world"), tr("Cannot save “%1”:\n%2").arg(path, qs(st.error().format())));
         return false;
     }
+    if (!doc_->pins().empty())
+        log(tr("%n pinned placement(s) not written: world files (format version 1) have no "
+               "element for them; the goals are saved as (attached_to ITEM FURNITURE).",
+               nullptr, int(doc_->pins().size())),
+            true);
     autosave_->removeFile();
     recent_->add(doc_->filePath());
     rememberFolder(doc_->filePath());

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "planning.h"
 
+#include <algorithm>
+#include <chrono>
 #include <exception>
 
 #if __has_include("tamp/geometric_backend.h")
@@ -10,6 +12,14 @@
 #endif
 
 namespace ts::widgets {
+
+namespace {
+std::int64_t steadyNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
 
 bool geometricBackendAvailable() {
 #ifdef TS_HAVE_GEOMETRIC_BACKEND
@@ -56,8 +66,10 @@ PlanningController::~PlanningController() {
 }
 
 void PlanningController::cancel() {
-    if (!running_) return;
-    cancelClock_.start();
+    if (!running_ || !cancelStamp_) return;
+    std::int64_t none = 0;
+    // The first cancel of a run counts; pressing Cancel again does not restart the clock.
+    cancelStamp_->compare_exchange_strong(none, steadyNs());
     cancel_.cancel();
 }
 
@@ -82,7 +94,9 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
         return false;
     }
     cancel_ = core::CancelSource();
+    cancelStamp_ = std::make_shared<std::atomic<std::int64_t>>(0);
     cancelLatencyMs_ = -1;
+    cancelToFinishedMs_ = -1;
     running_ = true;
     clock_.start();
     const int serial = ++runSerial_;
@@ -97,7 +111,7 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
     emit started();
 
     // Everything the worker needs is copied into the job; it shares nothing with the GUI.
-    auto job = [this, serial, copy = world, options = std::move(options),
+    auto job = [this, serial, stamp = cancelStamp_, copy = world, options = std::move(options),
                 domainText = std::move(*domain), backendFactory = backendFactory_,
                 plannerFactory = plannerFactory_]() {
         std::shared_ptr<tamp::SolveResult> result;
@@ -122,14 +136,15 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
         } catch (...) {
             failure = tr("internal error while planning");
         }
+        const std::int64_t endNs = steadyNs();
         QMetaObject::invokeMethod(
             this,
-            [this, serial, result, failure] {
+            [this, serial, result, failure, stamp, endNs] {
                 if (serial != runSerial_) return;
                 running_ = false;
-                if (cancelClock_.isValid()) {
-                    cancelLatencyMs_ = cancelClock_.elapsed();
-                    cancelClock_.invalidate();
+                if (const std::int64_t c = stamp->load(); c != 0) {
+                    cancelLatencyMs_ = std::max<std::int64_t>(0, endNs - c) / 1e6;
+                    cancelToFinishedMs_ = (steadyNs() - c) / 1e6;
                 }
                 last_ = result;
                 emit finished(result, failure);

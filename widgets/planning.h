@@ -6,6 +6,7 @@
 // events, and cancels by setting the run's CancelToken directly (the worker's event loop is
 // busy inside solve(), so a queued "stop" would arrive too late).
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -49,8 +50,12 @@ public:
     void cancel();
     [[nodiscard]] bool running() const { return running_; }
     [[nodiscard]] std::shared_ptr<const tamp::SolveResult> lastResult() const { return last_; }
-    /// Milliseconds from the last cancel() to the run's end (-1 before any cancel).
-    [[nodiscard]] qint64 lastCancelLatencyMs() const { return cancelLatencyMs_; }
+    /// Milliseconds from the last cancel() to the moment the worker's loop returned
+    /// (steady-clock stamps taken on each thread; -1 when the last run was not cancelled).
+    [[nodiscard]] double lastCancelLatencyMs() const { return cancelLatencyMs_; }
+    /// Milliseconds from the last cancel() to finished() on the GUI thread (adds the
+    /// event-queue delay to the above; -1 when the last run was not cancelled).
+    [[nodiscard]] double lastCancelToFinishedMs() const { return cancelToFinishedMs_; }
     /// Seconds since the current run started.
     [[nodiscard]] double elapsed() const { return running_ ? clock_.elapsed() / 1000.0 : 0.0; }
 
@@ -69,8 +74,11 @@ private:
     bool running_ = false;
     std::shared_ptr<const tamp::SolveResult> last_;
     QElapsedTimer clock_;
-    QElapsedTimer cancelClock_;
-    qint64 cancelLatencyMs_ = -1;
+    /// steady_clock nanoseconds of the last cancel() of the current run, 0: none. Written on
+    /// the GUI thread, read on the worker.
+    std::shared_ptr<std::atomic<std::int64_t>> cancelStamp_;
+    double cancelLatencyMs_ = -1;
+    double cancelToFinishedMs_ = -1;
     int runSerial_ = 0;
 };
 

@@ -243,7 +243,7 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
             chart_->setData({}, {});
             applyButton_->setEnabled(false);
             emit resultAvailable(false);
-            viewport_->refresh();
+            if (viewport_) viewport_->refresh();
         }
     });
     viewport_->setHooks([this](WorldDrawOptions& o) { options(o); },
@@ -251,7 +251,8 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
 }
 
 PlanningPanel::~PlanningPanel() {
-    viewport_->setHooks({}, {});
+    // The hooks capture this panel; a viewport that outlives it must not call them.
+    if (viewport_) viewport_->setHooks({}, {});
 }
 
 bool PlanningPanel::plan() {
@@ -339,7 +340,8 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     }
     result_ = result;
     record_ = std::shared_ptr<const tamp::ExecutionRecord>(result_, &result_->record);
-    animation_.setRecord(record_, before_.scene, before_.robot, viewport_->robotDrawer());
+    animation_.setRecord(record_, before_.scene, before_.robot,
+                         viewport_ ? viewport_->robotDrawer() : nullptr);
     const bool solved = result_->status == tamp::SolveStatus::Solved;
     QString text;
     switch (result_->status) {
@@ -350,13 +352,28 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
                    .arg(result_->record.totals.iterations);
         break;
     case tamp::SolveStatus::Cancelled:
-        text = tr("Cancelled after %1 ms.").arg(controller_.lastCancelLatencyMs());
+        text = tr("Cancelled: the loop stopped %1 ms after Cancel.")
+                   .arg(controller_.lastCancelLatencyMs(), 0, 'f', 0);
         break;
     case tamp::SolveStatus::Timeout: text = tr("Timeout: %1").arg(qs(result_->message)); break;
     case tamp::SolveStatus::Unsolvable:
         text = tr("Unreachable goal: %1").arg(qs(result_->message));
         break;
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
+    }
+    // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
+    if (solved && animation_.valid()) {
+        const auto end = animation_.at(animation_.duration());
+        for (const auto& [id, pin] : doc_->pins()) {
+            const auto target = doc_->pinnedWorldPose(id);
+            const auto* e = doc_->scene().find(toEntityId(id));
+            const auto it = end.items.find(id);
+            if (!target || !e || it == end.items.end()) continue;
+            const double d = (it->second.position - target->position).head<2>().norm();
+            text +=
+                QLatin1Char('\n') +
+                tr("%1 ended %2 m from its pinned placement.").arg(qs(e->name)).arg(d, 0, 'f', 3);
+        }
     }
     status_->setText(text);
     emit message(text, !solved);
@@ -415,7 +432,7 @@ void PlanningPanel::showTimelineRow(int row) {
                              .arg(it.index)
                              .arg(it.failure.empty() ? tr("plan ran through") : qs(it.failure)));
     }
-    viewport_->refresh();
+    if (viewport_) viewport_->refresh();
 }
 
 void PlanningPanel::play() {
@@ -460,7 +477,7 @@ void PlanningPanel::setTime(double t) {
     slider_->setValue(animation_.duration() > 0 ? int(kSliderSteps * time_ / animation_.duration())
                                                 : 0);
     updateTimeLabel();
-    viewport_->refresh();
+    if (viewport_) viewport_->refresh();
 }
 
 void PlanningPanel::updateTimeLabel() {
@@ -555,7 +572,7 @@ bool PlanningPanel::applyResult() {
                                                 std::move(after), doc_->selection()));
     // The animation now starts from the applied state; keep showing the world itself.
     animation_.clear();
-    viewport_->refresh();
+    if (viewport_) viewport_->refresh();
     emit message(tr("Applied the plan's final poses (Undo restores the world before planning)."),
                  false);
     return true;

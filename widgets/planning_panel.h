@@ -9,6 +9,7 @@
 #include <memory>
 
 #include <QElapsedTimer>
+#include <QPointer>
 #include <QTimer>
 #include <QWidget>
 
@@ -86,7 +87,7 @@ private:
     void overlay(render::DrawData& out);
 
     Document* doc_;
-    Viewport* viewport_;
+    QPointer<Viewport> viewport_; ///< owned by the main window, which may delete it first
     PlanningController controller_;
     Animation animation_;
     std::shared_ptr<const tamp::SolveResult> result_;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "viewport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -134,6 +135,7 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
          {&Document::worldReset, &Document::structureChanged, &Document::selectionChanged})
         connect(doc_, sig, this, &Viewport::refresh);
     connect(doc_, &Document::entityChanged, this, &Viewport::refresh);
+    connect(doc_, &Document::goalsChanged, this, &Viewport::refresh);
     lastNudge_.start();
 }
 
@@ -287,6 +289,17 @@ void Viewport::buildFrame(render::DrawData& out) {
     if (drag_ == Drag::Move)
         for (const auto& g : grabbed_)
             options.unpickable.insert(g.id);
+    // Pinned goal placements whose goal still stands, as ghosts.
+    for (const auto& [id, pin] : doc_->pins()) {
+        const auto* e = doc_->scene().find(toEntityId(id));
+        const auto* o = doc_->scene().find(toEntityId(pin.owner));
+        const auto pose = doc_->pinnedWorldPose(id);
+        if (!e || !o || !pose) continue;
+        const std::string atom = "(attached_to " + e->name + " " + o->name + ")";
+        const auto& goals = doc_->world().goals;
+        if (std::find(goals.begin(), goals.end(), atom) != goals.end())
+            options.ghosts.emplace_back(id, *pose);
+    }
     if (optionsHook_) optionsHook_(options);
     builder_.build(doc_->world(), options, out);
     if (overlay_) overlay_(out);

@@ -94,6 +94,9 @@ void WorldDrawBuilder::build(const world::WorldDocument& world, const WorldDrawO
             }
         }
     });
+    for (const auto& [id, pose] : options.ghosts)
+        if (const auto* e = scene.find(toEntityId(id)))
+            appendEntity(scene, *e, render::kGhost | render::kNoPick, out, &pose);
     if (options.drawRobot && !options.hidden.contains(kRobotId)) {
         std::uint32_t flags = 0;
         if (options.selected.contains(kRobotId)) flags |= render::kSelected;

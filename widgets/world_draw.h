@@ -8,6 +8,8 @@
 #include <QSet>
 #include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "document.h"
 #include "render/draw_data.h"
@@ -23,6 +25,8 @@ struct WorldDrawOptions {
     QSet<Id> unpickable; ///< drawn but invisible to picking (the dragged entity)
     bool drawRobot = true;
     bool highlightSurfaces = false; ///< tint every support surface (set-goal mode)
+    /// Semi-transparent previews of entities at other poses (pinned goal placements).
+    std::vector<std::pair<Id, geometry::Pose>> ghosts;
 };
 
 /// Caches converted meshes by their TriangleMesh identity so the renderer's own cache hits.

@@ -13,7 +13,4 @@ endfunction()
 ts_add_qttest(test_main_window SOURCES test_main_window.cpp)
 add_dependencies(test_main_window tamp-studio)
 ts_add_qttest(test_editor SOURCES test_editor.cpp)
-# test_editor hangs intermittently in this state (seen once in four runs, cause not yet found:
-# see the issue note). It is excluded from the default suite by the `gui-unstable` label so
-# a hang cannot block CI; run it with `scripts/test -L gui-unstable`.
-set_tests_properties(test_editor PROPERTIES LABELS "gui;gui-unstable" TIMEOUT 120)
+set_tests_properties(test_editor PROPERTIES TIMEOUT 180)

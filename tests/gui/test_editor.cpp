@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -355,6 +356,80 @@ private slots:
         QVERIFY(goalRefusal(doc->scene(), cube, idOf(*doc, "sphere1")).size() > 0);
     }
 
+    void scriptedViewportClicksSetGoalAndPin() {
+        MainWindow window(nullptr, false);
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        window.resize(1100, 760);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        Document* doc = window.document();
+        doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
+        Viewport* view = window.viewport();
+        view->fitToScene();
+        GoalsPanel* goals = window.goalsPanel();
+        auto* setGoal = goals->findChild<QPushButton*>(QStringLiteral("setGoalButton"));
+        QVERIFY(setGoal != nullptr);
+        setGoal->setChecked(true);
+        QCOMPARE(view->mode(), Viewport::Mode::SetGoal);
+        auto pixelOf = [&](const Eigen::Vector3d& p) {
+            return project(view->camera(), p, view->width(), view->height());
+        };
+        const Id cube = idOf(*doc, "cube1"), table2 = idOf(*doc, "table-2");
+        const Eigen::Vector3d cubeCentre = doc->scene().worldAabb(toEntityId(cube)).centre();
+        const auto top = doc->scene().surfacePose(toEntityId(table2), "top");
+        QVERIFY(top.has_value());
+        const Eigen::Vector3d spot = *top * Eigen::Vector3d(0.12, -0.08, 0.0);
+
+        // Click the cube, then table-2: the goal atom, no pin.
+        QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(cubeCentre));
+        QCOMPARE(goals->pendingItems(), QVector<Id>{cube});
+        QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(spot));
+        QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
+        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
+        QVERIFY(doc->pins().empty());
+        const QImage unpinned = view->renderImage(view->size());
+
+        // With "pin exact placement": the same clicks pin the cube at the point clicked.
+        goals->setPinMode(true);
+        QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(cubeCentre));
+        QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(spot));
+        QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
+        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
+        QCOMPARE(doc->pins().size(), std::size_t(1));
+        const PinnedPlacement pin = doc->pins().at(cube);
+        QCOMPARE(pin.owner, table2);
+        QCOMPARE(pin.surface, std::string("top"));
+        const auto pinned = doc->pinnedWorldPose(cube);
+        QVERIFY(pinned.has_value());
+        // A pixel of a 1100-pixel view is about 5 mm at this distance.
+        const double err = (pinned->position - spot).head<2>().norm();
+        QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
+        QVERIFY(std::abs(pin.surface_T_item.position.z() - 0.025) < 1e-9); // resting on the top
+        // The ghost: the view differs around the pinned spot, and only there.
+        const QImage ghosted = view->renderImage(view->size());
+        const QPoint px = pixelOf(*pinned * Eigen::Vector3d(0, 0, 0.0));
+        QVERIFY(ghosted.pixel(px) != unpinned.pixel(px));
+        QCOMPARE(ghosted.pixel(5, 5), unpinned.pixel(5, 5));
+        // Undo drops the pin (the goal stays), redo brings it back.
+        doc->undoStack()->undo();
+        QVERIFY(doc->pins().empty());
+        QCOMPARE(doc->world().goals.size(), std::size_t(1));
+        doc->undoStack()->redo();
+        QCOMPARE(doc->pins().at(cube), pin);
+        // A click off the top refuses the pin with the reason.
+        QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(cubeCentre));
+        QTest::mouseClick(view, Qt::LeftButton, {},
+                          pixelOf(*top * Eigen::Vector3d(0.299, 0.399, 0.0)));
+        QVERIFY(!goals->lastRefusal().isEmpty());
+        QCOMPARE(doc->pins().at(cube), pin);
+        // Deleting the goal drops its pin.
+        doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
+        QVERIFY(doc->pins().empty());
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
+    }
+
     void exportedPddlParsesInOurPlanner() {
         auto w = world::loadWorld(source("worlds/tabletop.xml").toStdString());
         QVERIFY(w.has_value());
@@ -376,10 +451,6 @@ private slots:
 
     void planInWorkerAnimateApplyUndo() {
         if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
-        // The full geometric run on tabletop.xml ended this process in the first trial of this
-        // suite; it runs only when asked for until that is understood.
-        if (!qEnvironmentVariableIsSet("TS_GUI_PLAN_TEST"))
-            QSKIP("set TS_GUI_PLAN_TEST=1 to plan tabletop.xml");
         MainWindow window;
         QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
         Document* doc = window.document();
@@ -496,10 +567,40 @@ private slots:
             QVERIFY(controller.running());
             controller.cancel();
             QVERIFY(done.wait(5000));
-            qInfo("run %d: cancel latency %lld ms", run + 1, controller.lastCancelLatencyMs());
+            qInfo("run %d: cancel latency %.1f ms (to finished() %.1f ms)", run + 1,
+                  controller.lastCancelLatencyMs(), controller.lastCancelToFinishedMs());
+            QVERIFY(controller.lastCancelLatencyMs() >= 0);
             QVERIFY(controller.lastResult() != nullptr);
             QCOMPARE(controller.lastResult()->status, tamp::SolveStatus::Cancelled);
             QVERIFY(!controller.running());
+        }
+    }
+
+    void cancelOfHardGeometricProblemIsQuick() {
+        // hampered.xml keeps the real loop busy for over a minute (IK, arm and base paths,
+        // replanning). Cancel at a few moments of the run; the loop must return within
+        // 100 ms of the request (the bound), measured from the steady-clock stamps the
+        // controller takes when cancel() is called and when solve() returns on the worker.
+        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
+        auto w = world::loadWorld(source("worlds/hampered.xml").toStdString());
+        QVERIFY(w.has_value());
+        QVERIFY(!w->goals.empty());
+        PlanningController controller;
+        for (int delayMs : {400, 1500}) {
+            QSignalSpy done(&controller, &PlanningController::finished);
+            QString why;
+            QVERIFY2(controller.start(*w, QStringLiteral("hampered"), &why), qPrintable(why));
+            QTest::qWait(delayMs);
+            if (!controller.running()) QSKIP("hampered.xml finished before the cancel");
+            controller.cancel();
+            QVERIFY(done.wait(10000));
+            const double latency = controller.lastCancelLatencyMs();
+            qInfo("cancel after %d ms: loop returned %.1f ms after cancel(), finished() "
+                  "%.1f ms after it",
+                  delayMs, latency, controller.lastCancelToFinishedMs());
+            QVERIFY(controller.lastResult() != nullptr);
+            QCOMPARE(controller.lastResult()->status, tamp::SolveStatus::Cancelled);
+            QVERIFY2(latency >= 0 && latency < 100.0, qPrintable(QString::number(latency)));
         }
     }
 };
