@@ -70,6 +70,31 @@ struct GeometricBackend::Impl {
         return *furniture;
     }
 
+    struct Reach {
+        double edgeGap = std::numeric_limits<double>::infinity(); ///< spot to the edge (m)
+        Vector3d stand = Vector3d::Zero(); ///< where the base would stand, world
+    };
+    /// The nearest edge of `surf` (of `owner`) with free floor in front of it, for a spot
+    /// given in the surface frame; nullopt when no edge is open.
+    std::optional<Reach> nearestOpenEdge(world::EntityId owner, const world::SupportSurface& surf,
+                                         double lx, double ly) {
+        auto world_T_surface = scene.surfacePose(owner, surf.name);
+        if (!world_T_surface) return std::nullopt;
+        const world::GridMap& floor = furnitureMap();
+        const double hx = 0.5 * surf.sizeX, hy = 0.5 * surf.sizeY;
+        const std::array<std::array<double, 3>, 4> edges = {
+            {{hx - lx, 1, 0}, {hx + lx, -1, 0}, {hy - ly, 0, 1}, {hy + ly, 0, -1}}};
+        std::optional<Reach> best;
+        for (const auto& [gap, ex, ey] : edges) {
+            const double ox = ex != 0 ? ex * (hx + kStandOff) : lx;
+            const double oy = ey != 0 ? ey * (hy + kStandOff) : ly;
+            Vector3d w = world_T_surface->isometry() * Vector3d(ox, oy, 0.0);
+            if (!world::isFree(floor.dilated, w.x(), w.y())) continue;
+            if (!best || gap < best->edgeGap) best = Reach{gap, w};
+        }
+        return best;
+    }
+
     Impl(const world::WorldDocument& doc, robot::RobotModelPtr m, std::uint64_t seed,
          const GeometricOptions& opt)
         : options(opt), scene(doc.scene), model(std::move(m)), kin(*model),
@@ -542,13 +567,49 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
     }
     double clock = r.startTime;
     out.trajectory.startTime = clock;
-    // The sampled yaw and its quarter turns (boxes and cylinders look the same).
+    // The yaw that brings the gripper in from the nearest open edge of the surface (the
+    // whole-body IK seeds the base behind the target along the approach), then its quarter
+    // turns (boxes and cylinders look the same). The sampled spot kept a clearance that
+    // holds for any yaw of the item.
+    double yaw0 = r.yaw;
+    Vec3 spot = r.position;
+    {
+        Isometry3d held_T_gripper = m.gripper_T_held.inverse();
+        Vector3d a0 = held_T_gripper.linear().col(0);
+        const world::Entity* se = m.scene.find(*ref);
+        std::optional<Impl::Reach> best;
+        if (se) {
+            for (const auto& surf : se->surfaces) {
+                auto world_T_surface = m.scene.surfacePose(*ref, surf.name);
+                if (!world_T_surface) continue;
+                Vector3d l = world_T_surface->isometry().inverse() *
+                             Vector3d(r.position.x, r.position.y, r.position.z);
+                if (std::abs(l.z()) > 0.1 || std::abs(l.x()) > 0.5 * surf.sizeX + 0.01 ||
+                    std::abs(l.y()) > 0.5 * surf.sizeY + 0.01)
+                    continue;
+                best = m.nearestOpenEdge(*ref, surf, l.x(), l.y());
+                // The position may have been sampled for an item of another height: rest
+                // this one's footprint on the surface.
+                if (const world::Entity* ie = m.scene.find(*item)) {
+                    Vector3d w = world_T_surface->isometry() *
+                                 Vector3d(l.x(), l.y(), world::footprintOf(*ie).originHeight);
+                    spot.z = w.z();
+                }
+                break;
+            }
+        }
+        if (best && std::hypot(a0.x(), a0.y()) > 0.3) {
+            const double want =
+                std::atan2(r.position.y - best->stand.y(), r.position.x - best->stand.x());
+            yaw0 = want - std::atan2(a0.y(), a0.x());
+        }
+    }
     std::vector<Isometry3d> targets;
-    for (int k = 0; k < 4; ++k) {
+    for (int k : {0, 1, 3, 2}) {
         Isometry3d world_T_item = Isometry3d::Identity();
         world_T_item.linear() =
-            Eigen::AngleAxisd(r.yaw + k * kPi / 2, Vector3d::UnitZ()).toRotationMatrix();
-        world_T_item.translation() = Vector3d(r.position.x, r.position.y, r.position.z + 0.005);
+            Eigen::AngleAxisd(yaw0 + k * kPi / 2, Vector3d::UnitZ()).toRotationMatrix();
+        world_T_item.translation() = Vector3d(spot.x, spot.y, spot.z + 0.005);
         targets.push_back(world_T_item * m.gripper_T_held.inverse());
     }
     Eigen::VectorXd q0 = m.q;
@@ -566,8 +627,9 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
     // Release onto the surface: the item's frame rests at the sampled position.
     clock += 0.5;
     Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
-    double yaw = r.yaw + double(ik.candidate) * kPi / 2;
-    geometry::Pose rest = geometry::Pose::fromXyzYaw(r.position.x, r.position.y, r.position.z, yaw);
+    constexpr int kTurns[4] = {0, 1, 3, 2};
+    double yaw = yaw0 + double(kTurns[std::min<std::size_t>(ik.candidate, 3)]) * kPi / 2;
+    geometry::Pose rest = geometry::Pose::fromXyzYaw(spot.x, spot.y, spot.z, yaw);
     m.held.reset();
     m.rc->detach();
     for (auto o : m.sc->objectsOf(*item))
@@ -579,8 +641,8 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
     else
         (void)m.scene.reparent(*item, *ref);
     m.sc->sync(m.scene);
-    out.trajectory.attachments.push_back({clock, r.item, r.reference, r.position, yaw});
-    out.itemPosition = r.position;
+    out.trajectory.attachments.push_back({clock, r.item, r.reference, spot, yaw});
+    out.itemPosition = spot;
     out.itemYaw = yaw;
     if (auto f = m.retreat({*item}, stop, out, clock)) {
         out.failure = *f;
@@ -674,7 +736,6 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
     fp.clearance = std::max(fp.clearance, kPlaceClearance);
     const double extent = std::max(fp.sizeX, std::max(fp.sizeY, 2 * fp.radius));
     const double keep = extent + kPlaceClearance;
-    const world::GridMap& floor = m.furnitureMap();
     // Candidates on the surfaces; the one nearest to an edge the robot can stand at wins
     // (a comfortable reach: the whole-body IK then finds a base pose that clears the
     // furniture), with a little noise so repeated requests spread along the edge.
@@ -695,21 +756,9 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
         });
         if (clash) continue;
         ++found;
-        // Distance to the nearest edge with free floor in front of it.
-        double reach = std::numeric_limits<double>::infinity();
-        const double lx = local->position.x(), ly = local->position.y();
-        const double hx = 0.5 * surf.sizeX, hy = 0.5 * surf.sizeY;
-        const std::array<std::array<double, 3>, 4> edges = {
-            {{hx - lx, 1, 0}, {hx + lx, -1, 0}, {hy - ly, 0, 1}, {hy + ly, 0, -1}}};
-        for (const auto& [gap, ex, ey] : edges) {
-            // Local point outside that edge, level with the spot, where the base would stand.
-            const double ox = ex != 0 ? ex * (hx + kStandOff) : lx;
-            const double oy = ey != 0 ? ey * (hy + kStandOff) : ly;
-            Vector3d w = world_T_surface->isometry() * Vector3d(ox, oy, 0.0);
-            if (!world::isFree(floor.dilated, w.x(), w.y())) continue;
-            reach = std::min(reach, gap);
-        }
-        if (!std::isfinite(reach)) reach = 1.0 + std::hypot(lx, ly);
+        auto open = m.nearestOpenEdge(*sid, surf, local->position.x(), local->position.y());
+        const double reach =
+            open ? open->edgeGap : 1.0 + std::hypot(local->position.x(), local->position.y());
         const double score = reach + rng.uniform(0.0, 0.04);
         if (score < bestScore) {
             bestScore = score;

@@ -66,6 +66,7 @@ std::string planText(const std::vector<std::string>& plan) {
 namespace {
 
 constexpr std::size_t kSpareFreePositions = 3;
+constexpr double kPlannerCallSeconds = 6.0; ///< cap of one task-planner call (s)
 
 class Loop {
 public:
@@ -197,7 +198,7 @@ private:
             if (deadline_.stop()) break;
             if (!always && r.kind == SampleRequest::Kind::PlacePosition &&
                 state_.freePositions(r.support).size() >=
-                    goalDemand(r.support) + kSpareFreePositions)
+                    goalDemand(r.support) + kSpareFreePositions + state_.blockFacts().size())
                 continue;
             if (r.kind == SampleRequest::Kind::BasePose) {
                 auto pose = backend_.sampleBasePose(r.support, sampler_);
@@ -415,7 +416,12 @@ private:
 
             PlanOptions po;
             po.optimal = options_.optimal;
-            po.timeoutSeconds = remaining();
+            // One call is capped: a search that cannot find a plan explores the whole
+            // (large) state space, while a new pose or forgotten block fact usually opens
+            // a quick plan. A capped call counts as "no plan".
+            po.timeoutSeconds = options_.timeoutSeconds > 0
+                                    ? std::min(remaining(), kPlannerCallSeconds)
+                                    : kPlannerCallSeconds;
             po.cancel = options_.cancel;
             PlanOutcome plan = planner_.plan(domain_, current().problemText, po);
             record_.totals.solver += plan.seconds;
@@ -435,7 +441,7 @@ private:
             case PlanStatus::Cancelled: return finish(SolveStatus::Cancelled, "cancelled");
             case PlanStatus::Timeout:
                 if (auto s = stopped()) return *s;
-                return finish(SolveStatus::Timeout, "the task planner ran out of time");
+                [[fallthrough]];
             case PlanStatus::NoPlan: {
                 Event e = event(EventKind::NoPlan);
                 e.text = plan.solver;
