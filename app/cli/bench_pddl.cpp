@@ -225,7 +225,10 @@ core::Result<Loaded> load(const ProblemSpec& spec, double timeout) {
     auto problem = pddl::parseProblem(
         problemText, spec.problemPath.empty() ? spec.problem : spec.problemPath, *domain);
     if (!problem) return std::unexpected(problem.error());
-    auto task = pddl::ground(*domain, *problem, core::Deadline(timeout, interruptToken()));
+    pddl::GroundOptions groundOptions;
+    groundOptions.compileFreeParameters = true;
+    auto task =
+        pddl::ground(*domain, *problem, core::Deadline(timeout, interruptToken()), groundOptions);
     if (!task) return std::unexpected(task.error());
     return Loaded{std::move(*domain), std::move(*problem), std::move(*task)};
 }
@@ -279,8 +282,8 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
         // Every plan is checked by the lifted validator (independent of the grounder).
         std::vector<pddl::PlanStep> steps;
         bool parsed = true;
-        for (pddl::ActionId a : s.plan) {
-            auto step = pddl::parseStep(loaded->task.actions[std::size_t(a)].name);
+        for (const std::string& name : s.steps) {
+            auto step = pddl::parseStep(name);
             if (!step) {
                 parsed = false;
                 break;

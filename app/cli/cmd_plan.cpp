@@ -82,6 +82,8 @@ std::optional<Inputs> loadInputs(const std::string& command, const std::string& 
         }
         return std::nullopt;
     }
+    for (const auto& w : domain.value->warnings)
+        std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     auto problem = pddl::parseProblemAll(*problemText, problemPath, *domain.value);
     if (!problem.ok()) {
         if (problem.diagnostics.empty())
@@ -263,8 +265,11 @@ int runPlan(const ParsedArgs& args) {
     auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
     if (!inputs) return code;
 
-    auto task = pddl::ground(inputs->domain, inputs->problem,
-                             core::Deadline(s.search.timeoutSeconds, interruptToken()));
+    pddl::GroundOptions groundOptions;
+    groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
+    auto task =
+        pddl::ground(inputs->domain, inputs->problem,
+                     core::Deadline(s.search.timeoutSeconds, interruptToken()), groundOptions);
     if (!task) {
         const core::Error& e = task.error();
         if (e.code == core::ErrorCode::Unsolvable) {
@@ -292,17 +297,18 @@ int runPlan(const ParsedArgs& args) {
     std::optional<pddl::ValidationReport> report;
     if (r.status == pddl::SearchStatus::Solved) {
         steps.reserve(r.plan.size());
-        for (pddl::ActionId id : r.plan) {
-            if (id < 0 || static_cast<std::size_t>(id) >= task->actions.size())
+        for (std::size_t i = 0; i < r.plan.size(); ++i) {
+            const pddl::ActionId id = r.plan[i];
+            if (id < 0 || static_cast<std::size_t>(id) >= task->actions.size() ||
+                i >= r.steps.size())
                 return reportError("plan", core::internalError("the search returned action index " +
                                                                std::to_string(id) +
                                                                ", outside the ground task"));
-            auto step = pddl::parseStep(task->actions[static_cast<std::size_t>(id)].name);
+            auto step = pddl::parseStep(r.steps[i]);
             if (!step) {
                 core::Error e = step.error();
                 e.code = core::ErrorCode::Internal;
-                e.within("reading ground action " +
-                         task->actions[static_cast<std::size_t>(id)].name);
+                e.within("reading ground action " + r.steps[i]);
                 return reportError("plan", e);
             }
             steps.push_back(std::move(*step));

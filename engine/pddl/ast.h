@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace ts::pddl {
 
 /// A 1-based line/column in the file named by the enclosing Domain or Problem.
@@ -115,6 +117,9 @@ struct Domain {
     std::vector<FunctionDecl> functions;
     std::vector<Action> actions;
     Pos pos;
+    /// Accepted oddities (a type declared twice with the same parents, as FF and Fast
+    /// Downward accept), with file:line; not compared.
+    std::vector<core::Error> warnings;
 
     [[nodiscard]] const PredicateDecl* findPredicate(const std::string& name) const;
     [[nodiscard]] const FunctionDecl* findFunction(const std::string& name) const;

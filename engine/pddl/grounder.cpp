@@ -45,6 +45,8 @@ struct BaseAction {
     std::vector<Lit> litAdd;
     std::vector<Lit> litDel;
     std::int64_t cost = 1;
+    /// Compiled free parameters: (argument, atoms that may hold with their objects).
+    std::vector<std::pair<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>>> free;
 };
 
 void sortUnique(std::vector<std::int32_t>& v) {
@@ -61,6 +63,8 @@ public:
     Grounder(const LTask& t, const core::Deadline& deadline) : t_(t), deadline_(deadline) {}
 
     core::Result<GroundTask> run() {
+        for (const auto& [k, v] : t_.numericInit)
+            numericValue_[numericKey(k)] = v;
         const auto nPred = t_.predicates.size();
         initByPred_.resize(nPred);
         reachedByPred_.resize(nPred);
@@ -97,6 +101,7 @@ private:
     std::size_t cnfLiterals_ = 0;
 
     std::unordered_map<std::string, std::int32_t> atomIndex_;
+    std::unordered_map<std::string, std::int64_t> numericValue_; ///< (function, args) -> value
     std::vector<std::int32_t> atomPred_;
     std::vector<std::int32_t> atomArgStart_;
     std::vector<std::int32_t> atomArgs_;
@@ -125,6 +130,9 @@ private:
     std::vector<char> negated_; ///< by atom: a complement fact is needed
 
     // ---- atoms ----------------------------------------------------------------------
+    static std::string numericKey(const std::vector<std::int32_t>& k) {
+        return {reinterpret_cast<const char*>(k.data()), k.size() * sizeof(std::int32_t)};
+    }
     const std::string& key(std::int32_t pred, const std::int32_t* args, std::size_t n) {
         keyBuf_.assign(reinterpret_cast<const char*>(&pred), sizeof pred);
         keyBuf_.append(reinterpret_cast<const char*>(args), n * sizeof(std::int32_t));
@@ -337,6 +345,47 @@ private:
                 if (c.kind == LFormula::Kind::Lit) out.push_back(&c.lit);
     }
 
+    /// Calls fn(atom, object) for every atom of fp.atom's predicate (initial atoms when
+    /// `initial`, else processed ones) that matches fp.atom under b in all other arguments.
+    template <typename Fn>
+    void freeMatches(const LFreeParameter& fp, const std::vector<std::int32_t>& b, bool initial,
+                     Fn&& fn) {
+        const auto pred = std::size_t(fp.atom.predicate);
+        const int which = initial ? 0 : 1;
+        const std::vector<std::int32_t>* best =
+            initial ? &initByPred_[pred] : &reachedByPred_[pred];
+        for (std::size_t k = 0; k < fp.atom.args.size(); ++k) {
+            if (std::int32_t(k) == fp.position) continue;
+            const std::int32_t v = value(fp.atom.args[k], b);
+            if (v < 0) continue;
+            const auto& list =
+                posIndex_[which][predBase_[pred] + k * t_.objects.size() + std::size_t(v)];
+            if (list.size() < best->size()) best = &list;
+        }
+        for (std::int32_t id : *best) {
+            const std::int32_t* args = argsOf(id);
+            bool match = true;
+            for (std::size_t k = 0; match && k < fp.atom.args.size(); ++k)
+                if (std::int32_t(k) != fp.position && args[k] != value(fp.atom.args[k], b))
+                    match = false;
+            if (match && !fn(id, args[fp.position])) return;
+        }
+    }
+
+    /// A compiled action needs one instance of each free parameter's atom initially (their
+    /// number never changes).
+    bool freeParametersHold(const LAction& a, const std::vector<std::int32_t>& b) {
+        for (const auto& fp : a.freeParameters) {
+            bool any = false;
+            freeMatches(fp, b, true, [&](std::int32_t, std::int32_t) {
+                any = true;
+                return false;
+            });
+            if (!any) return false;
+        }
+        return true;
+    }
+
     // ---- relaxed reachability -------------------------------------------------------
     void prepareActions() {
         const auto nA = t_.actions.size();
@@ -433,6 +482,7 @@ private:
             if (c.predicate >= 0 && !t_.predicates[std::size_t(c.predicate)].isStatic) continue;
             if (evalLit(c, b) == kLitFalse) return;
         }
+        if (!a.freeParameters.empty() && !freeParametersHold(a, b)) return;
         std::string k;
         k.reserve(a.paramSlots.size() * 4);
         for (auto s : a.paramSlots) {
@@ -777,18 +827,33 @@ private:
         if (!addCnf(a.pre, b, a.slotDomain, g.pre, g.clauses) || tooLarge_ || stopped_) return {};
         if (!simplifyUnits(g.pre, g.clauses)) return {};
         g.name = "(" + a.name;
-        for (std::int32_t k = 0; k < a.visibleParams; ++k)
-            g.name += " " + t_.objects[std::size_t(b[std::size_t(a.paramSlots[std::size_t(k)])])];
+        for (std::int32_t k = 0; k < a.visibleParams; ++k) {
+            // Slots 0 .. visibleParams-1 are the PDDL parameters.
+            const std::int32_t v = b[std::size_t(k)];
+            if (v >= 0) {
+                g.name += " " + t_.objects[std::size_t(v)];
+                continue;
+            }
+            for (const auto& fp : a.freeParameters)
+                if (fp.slot == k) g.name += " " + fp.variable;
+        }
         g.name += ")";
+        for (const auto& fp : a.freeParameters) {
+            std::vector<std::pair<std::int32_t, std::int32_t>> choices;
+            freeMatches(fp, b, false, [&](std::int32_t id, std::int32_t object) {
+                choices.emplace_back(id, object);
+                return true;
+            });
+            g.free.emplace_back(fp.slot, std::move(choices));
+        }
         if (t_.metric) {
             g.cost = a.costConstant;
             for (const auto& term : a.costTerms) {
                 std::vector<std::int32_t> k{term.function};
                 for (const auto& arg : term.args)
                     k.push_back(value(arg, b));
-                auto it = std::find_if(t_.numericInit.begin(), t_.numericInit.end(),
-                                       [&](const auto& e) { return e.first == k; });
-                if (it == t_.numericInit.end()) {
+                auto it = numericValue_.find(numericKey(k));
+                if (it == numericValue_.end()) {
                     std::string fn = "(" + t_.functions[std::size_t(term.function)];
                     for (std::size_t i = 1; i < k.size(); ++i)
                         fn += " " + t_.objects[std::size_t(k[i])];
@@ -1102,6 +1167,15 @@ private:
             }
             a.cost = g.cost;
             if (a.cost != 1) anyCost = true;
+            for (const auto& [argument, choices] : g.free) {
+                FreeParameter fp;
+                fp.argument = argument;
+                for (const auto& [atom, object] : choices)
+                    if (factOf[std::size_t(atom) * 2] >= 0)
+                        fp.choices.emplace_back(factOf[std::size_t(atom) * 2],
+                                                t_.objects[std::size_t(object)]);
+                a.freeParameters.push_back(std::move(fp));
+            }
             task.actions.push_back(std::move(a));
             g = BaseAction{}; // release as we go: keeps the peak memory down
         }
@@ -1135,8 +1209,15 @@ private:
 
 core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
                                 const core::Deadline& deadline) {
+    return ground(domain, problem, deadline, GroundOptions{});
+}
+
+core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
+                                const core::Deadline& deadline, const GroundOptions& options) {
     core::Stopwatch watch;
-    auto lifted = normalise(domain, problem);
+    NormaliseOptions normaliseOptions;
+    normaliseOptions.compileFreeParameters = options.compileFreeParameters;
+    auto lifted = normalise(domain, problem, normaliseOptions);
     if (!lifted) return core::fail(lifted.error());
     auto task = Grounder(*lifted, deadline).run();
     if (task) task->stats.seconds = watch.seconds();

@@ -27,8 +27,17 @@
 
 namespace ts::pddl {
 
+struct GroundOptions {
+    /// See NormaliseOptions::compileFreeParameters (normalise.h). Plans must then be turned
+    /// into PDDL steps with planSteps() / SearchResult::steps instead of the action names.
+    bool compileFreeParameters = false;
+};
+
 [[nodiscard]] core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
                                               const core::Deadline& deadline = core::Deadline{});
+[[nodiscard]] core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
+                                              const core::Deadline& deadline,
+                                              const GroundOptions& options);
 
 /// Reads, parses and grounds two files.
 [[nodiscard]] core::Result<GroundTask> groundFiles(const std::string& domainPath,

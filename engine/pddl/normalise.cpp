@@ -2,16 +2,19 @@
 #include "pddl/normalise.h"
 
 #include <algorithm>
+#include <map>
 #include <unordered_set>
 
 namespace ts::pddl {
 namespace {
 
 constexpr std::size_t kMaxLiftedClauses = 256;
+constexpr std::size_t kMaxSplitCopies = 64;
 
 class Normaliser {
 public:
-    Normaliser(const Domain& d, const Problem& p) : d_(d), p_(p) {}
+    Normaliser(const Domain& d, const Problem& p, const NormaliseOptions& o)
+        : d_(d), p_(p), options_(o) {}
 
     core::Result<LTask> run() {
         LTask t;
@@ -66,8 +69,9 @@ public:
         for (const auto& a : d_.actions)
             markFluents(a.effect, t);
 
-        for (const auto& a : d_.actions)
-            t.actions.push_back(action(a));
+        for (std::size_t i = 0; i < d_.actions.size(); ++i)
+            for (auto& a : actions(d_.actions[i], std::int32_t(i)))
+                t.actions.push_back(std::move(a));
 
         for (const auto& atom : p_.init) {
             std::vector<std::int32_t> args;
@@ -85,6 +89,7 @@ public:
             t.numericInit.emplace_back(std::move(key), nf.value);
         }
         t.metric = p_.minimizeTotalCost;
+        if (options_.compileFreeParameters) compileFreeParameters(t);
 
         slotDomain_.clear();
         scope_.clear();
@@ -96,12 +101,186 @@ public:
 private:
     const Domain& d_;
     const Problem& p_;
+    NormaliseOptions options_;
     const std::unordered_map<std::string, std::int32_t>* objectIndex_ = nullptr;
     std::unordered_map<std::string, std::vector<std::int32_t>> typeObjects_;
     std::unordered_map<std::string, std::int32_t> predIndex_;
     std::unordered_map<std::string, std::int32_t> funcIndex_;
     std::vector<std::vector<std::int32_t>> slotDomain_;
     std::vector<std::pair<std::string, std::int32_t>> scope_;
+
+    // ---- free parameters ------------------------------------------------------------
+    static bool sameTerm(const LTerm& a, const LTerm& b) {
+        return a.isVar == b.isVar && a.index == b.index;
+    }
+    static bool sameLit(const LLit& a, const LLit& b) {
+        if (a.predicate != b.predicate || a.negated != b.negated || a.args.size() != b.args.size())
+            return false;
+        for (std::size_t k = 0; k < a.args.size(); ++k)
+            if (!sameTerm(a.args[k], b.args[k])) return false;
+        return true;
+    }
+    static bool mentions(const LLit& l, std::int32_t slot) {
+        return std::any_of(l.args.begin(), l.args.end(),
+                           [&](const LTerm& t) { return t.isVar && t.index == slot; });
+    }
+    static bool mentions(const LFormula& f, std::int32_t slot) {
+        if (f.kind == LFormula::Kind::Lit) return mentions(f.lit, slot);
+        for (const auto& c : f.children)
+            if (mentions(c, slot)) return true;
+        for (const auto& clause : f.clauses)
+            for (const auto& l : clause)
+                if (mentions(l, slot)) return true;
+        return false;
+    }
+
+    /// True when, for predicate `pred`, at most one atom per value of the arguments other than
+    /// `position` holds initially and every action that changes the predicate deletes exactly
+    /// one required atom and adds exactly one with the same other arguments (so the number per
+    /// value never changes).
+    static bool countInvariant(const LTask& t, std::int32_t pred, std::int32_t position) {
+        std::unordered_set<std::string> keys;
+        for (const auto& [p, args] : t.init) {
+            if (p != pred) continue;
+            std::string key;
+            for (std::size_t k = 0; k < args.size(); ++k)
+                if (std::int32_t(k) != position)
+                    key.append(reinterpret_cast<const char*>(&args[k]), sizeof args[k]);
+            if (!keys.insert(key).second) return false;
+        }
+        for (const auto& a : t.actions) {
+            const LLit* add = nullptr;
+            const LLit* del = nullptr;
+            int adds = 0, dels = 0;
+            for (std::size_t e = 0; e < a.effects.size(); ++e) {
+                const LEffect& eff = a.effects[e];
+                const bool top = eff.vars.empty() && eff.condition.kind == LFormula::Kind::True;
+                for (const auto& l : eff.adds)
+                    if (l.predicate == pred) {
+                        if (!top) return false;
+                        add = &l;
+                        ++adds;
+                    }
+                for (const auto& l : eff.dels)
+                    if (l.predicate == pred) {
+                        if (!top) return false;
+                        del = &l;
+                        ++dels;
+                    }
+            }
+            if (adds == 0 && dels == 0) continue;
+            if (adds != 1 || dels != 1) return false;
+            if (std::none_of(a.joinAtoms.begin(), a.joinAtoms.end(),
+                             [&](const LLit& j) { return sameLit(j, *del); }))
+                return false;
+            for (std::size_t k = 0; k < add->args.size(); ++k)
+                if (std::int32_t(k) != position && !sameTerm(add->args[k], del->args[k]))
+                    return false;
+        }
+        return true;
+    }
+
+    void compileFreeParameters(LTask& t) {
+        // Found on the unchanged task (the invariant check reads every action), applied after.
+        std::map<std::pair<std::int32_t, std::int32_t>, bool> invariant;
+        std::vector<std::pair<std::size_t, LFreeParameter>> found;
+        for (std::size_t ai = 0; ai < t.actions.size(); ++ai) {
+            const LAction& a = t.actions[ai];
+            for (std::int32_t slot = 0; slot < a.visibleParams; ++slot) {
+                // Exactly one join atom mentions the slot, once; nothing else does except
+                // that atom's unconditional delete.
+                std::int32_t atomIndex = -1, position = -1;
+                bool ok = true;
+                for (std::size_t j = 0; ok && j < a.joinAtoms.size(); ++j) {
+                    const LLit& l = a.joinAtoms[j];
+                    for (std::size_t k = 0; k < l.args.size(); ++k)
+                        if (l.args[k].isVar && l.args[k].index == slot) {
+                            if (atomIndex >= 0) ok = false;
+                            atomIndex = std::int32_t(j);
+                            position = std::int32_t(k);
+                        }
+                }
+                if (!ok || atomIndex < 0) continue;
+                const LLit& atom = a.joinAtoms[std::size_t(atomIndex)];
+                if (t.predicates[std::size_t(atom.predicate)].isStatic) continue;
+                if (std::any_of(a.checks.begin(), a.checks.end(),
+                                [&](const LLit& l) { return mentions(l, slot); }))
+                    continue;
+                const std::vector<LFormula> single{a.pre};
+                const auto& parts = a.pre.kind == LFormula::Kind::And ? a.pre.children : single;
+                int atomParts = 0;
+                for (const auto& f : parts) {
+                    if (f.kind == LFormula::Kind::Lit && sameLit(f.lit, atom))
+                        ++atomParts;
+                    else if (mentions(f, slot))
+                        ok = false;
+                }
+                if (!ok || atomParts != 1) continue;
+                int deletes = 0;
+                for (const auto& eff : a.effects) {
+                    const bool top = eff.vars.empty() && eff.condition.kind == LFormula::Kind::True;
+                    if (mentions(eff.condition, slot)) ok = false;
+                    for (const auto& l : eff.adds)
+                        if (mentions(l, slot)) ok = false;
+                    for (const auto& l : eff.dels)
+                        if (mentions(l, slot)) {
+                            if (top && sameLit(l, atom))
+                                ++deletes;
+                            else
+                                ok = false;
+                        }
+                }
+                for (const auto& c : a.costTerms)
+                    for (const auto& arg : c.args)
+                        if (arg.isVar && arg.index == slot) ok = false;
+                if (!ok || deletes != 1) continue;
+                auto key = std::make_pair(atom.predicate, position);
+                auto it = invariant.find(key);
+                if (it == invariant.end())
+                    it = invariant.emplace(key, countInvariant(t, atom.predicate, position)).first;
+                if (!it->second) continue;
+                LFreeParameter fp;
+                fp.slot = slot;
+                fp.variable = d_.actions[std::size_t(a.source)].params[std::size_t(slot)].name;
+                fp.atom = atom;
+                fp.position = position;
+                found.emplace_back(ai, std::move(fp));
+            }
+        }
+        for (auto& [ai, fp] : found) {
+            // No join on the atom; a forall delete instead of the delete.
+            LAction& a = t.actions[ai];
+            const LLit atom = fp.atom;
+            auto isAtom = [&](const LLit& l) { return sameLit(l, atom); };
+            a.joinAtoms.erase(std::find_if(a.joinAtoms.begin(), a.joinAtoms.end(), isAtom));
+            if (a.pre.kind == LFormula::Kind::And) {
+                auto& ch = a.pre.children;
+                ch.erase(std::find_if(ch.begin(), ch.end(), [&](const LFormula& f) {
+                    return f.kind == LFormula::Kind::Lit && isAtom(f.lit);
+                }));
+                if (ch.size() == 1) {
+                    LFormula only = std::move(ch[0]);
+                    a.pre = std::move(only);
+                }
+            } else {
+                a.pre = make(LFormula::Kind::True);
+            }
+            a.paramSlots.erase(std::find(a.paramSlots.begin(), a.paramSlots.end(), fp.slot));
+            for (auto& eff : a.effects) {
+                if (!eff.vars.empty() || eff.condition.kind != LFormula::Kind::True) continue;
+                auto d = std::find_if(eff.dels.begin(), eff.dels.end(), isAtom);
+                if (d == eff.dels.end()) continue;
+                eff.dels.erase(d);
+                break;
+            }
+            LEffect all;
+            all.vars = {fp.slot};
+            all.condition = make(LFormula::Kind::True);
+            all.dels = {atom};
+            a.effects.push_back(std::move(all));
+            a.freeParameters.push_back(std::move(fp));
+        }
+    }
 
     void markFluents(const Effect& e, LTask& t) {
         if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) {
@@ -273,52 +452,102 @@ private:
         }
     }
 
-    LAction action(const Action& a) {
-        LAction out;
-        out.name = a.name;
+    /// Flattens a conjunction; top-level existentials' variables go to `slots`.
+    static void flatten(LFormula f, std::vector<LFormula>& conj, std::vector<std::int32_t>& slots) {
+        std::vector<LFormula> work{std::move(f)};
+        std::vector<LFormula> out;
+        while (!work.empty()) {
+            LFormula g = std::move(work.back());
+            work.pop_back();
+            if (g.kind == LFormula::Kind::And) {
+                for (auto& ch : g.children)
+                    work.push_back(std::move(ch));
+            } else if (g.kind == LFormula::Kind::Exists) {
+                for (auto v : g.vars)
+                    slots.push_back(v);
+                work.push_back(std::move(g.children[0]));
+            } else if (g.kind != LFormula::Kind::True) {
+                out.push_back(std::move(g));
+            }
+        }
+        std::reverse(out.begin(), out.end());
+        for (auto& g : out)
+            conj.push_back(std::move(g));
+    }
+
+    /// A disjunction whose clause form is much larger than its disjunct count (caldera-like
+    /// (or (and ...) (and ...) ...)): such an action is split into one copy per disjunct,
+    /// as Fast Downward's translator does, instead of being expanded into clauses.
+    static bool worthSplitting(const LFormula& f) {
+        if (f.kind != LFormula::Kind::Or || f.children.size() > kMaxSplitCopies) return false;
+        double clauses = 1;
+        for (const auto& c : f.children)
+            clauses *= c.kind == LFormula::Kind::And      ? double(c.children.size())
+                       : c.kind == LFormula::Kind::Exists ? 4.0
+                                                          : 1.0;
+        return clauses > 2.0 * double(f.children.size()) && clauses > 16;
+    }
+
+    std::vector<LAction> actions(const Action& a, std::int32_t source) {
+        LAction base;
+        base.name = a.name;
+        base.source = source;
         slotDomain_.clear();
         scope_.clear();
         for (const auto& p : a.params)
-            out.paramSlots.push_back(newSlot(p));
-        out.visibleParams = std::int32_t(a.params.size());
+            base.paramSlots.push_back(newSlot(p));
+        base.visibleParams = std::int32_t(a.params.size());
         LFormula pre = a.hasPrecondition ? nnf(a.precondition, false) : make(LFormula::Kind::True);
-        // Existentials at the top level become parameters (their choice is the action's).
-        std::vector<LFormula> conj;
-        std::vector<LFormula> work{std::move(pre)};
-        while (!work.empty()) {
-            LFormula f = std::move(work.back());
-            work.pop_back();
-            if (f.kind == LFormula::Kind::And) {
-                for (auto& ch : f.children)
-                    work.push_back(std::move(ch));
-            } else if (f.kind == LFormula::Kind::Exists) {
-                for (auto v : f.vars)
-                    out.paramSlots.push_back(v);
-                work.push_back(std::move(f.children[0]));
-            } else {
-                conj.push_back(std::move(f));
-            }
-        }
-        std::reverse(conj.begin(), conj.end());
-        for (const auto& f : conj) {
-            if (f.kind != LFormula::Kind::Lit) continue;
-            if (f.lit.predicate >= 0 && !f.lit.negated)
-                out.joinAtoms.push_back(f.lit);
-            else
-                out.checks.push_back(f.lit);
-        }
-        out.pre = junction(LFormula::Kind::And, std::move(conj));
-
         if (a.hasEffect) {
             LEffect top;
             top.condition = make(LFormula::Kind::True);
             std::vector<LEffect> nested;
-            effect(a.effect, top, nested, out);
-            out.effects.push_back(std::move(top));
+            effect(a.effect, top, nested, base);
+            base.effects.push_back(std::move(top));
             for (auto& e : nested)
-                out.effects.push_back(std::move(e));
+                base.effects.push_back(std::move(e));
         }
-        out.slotDomain = slotDomain_;
+        base.slotDomain = slotDomain_;
+
+        // Existentials at the top level become parameters (their choice is the action's).
+        struct Variant {
+            std::vector<LFormula> conj;
+            std::vector<std::int32_t> slots;
+        };
+        std::vector<Variant> done, work(1);
+        flatten(std::move(pre), work[0].conj, work[0].slots);
+        while (!work.empty()) {
+            Variant v = std::move(work.back());
+            work.pop_back();
+            auto it = std::find_if(v.conj.begin(), v.conj.end(), worthSplitting);
+            if (it == v.conj.end() ||
+                done.size() + work.size() + it->children.size() > kMaxSplitCopies) {
+                done.push_back(std::move(v));
+                continue;
+            }
+            LFormula disjunction = std::move(*it);
+            v.conj.erase(it);
+            for (auto c = disjunction.children.rbegin(); c != disjunction.children.rend(); ++c) {
+                Variant copy = v;
+                flatten(std::move(*c), copy.conj, copy.slots);
+                work.push_back(std::move(copy));
+            }
+        }
+        std::vector<LAction> out;
+        for (auto& v : done) {
+            LAction act = base;
+            act.paramSlots.insert(act.paramSlots.end(), v.slots.begin(), v.slots.end());
+            for (const auto& f : v.conj) {
+                if (f.kind != LFormula::Kind::Lit) continue;
+                if (f.lit.predicate >= 0 && !f.lit.negated)
+                    act.joinAtoms.push_back(f.lit);
+                else
+                    act.checks.push_back(f.lit);
+            }
+            act.pre = junction(LFormula::Kind::And, std::move(v.conj));
+            if (act.pre.kind == LFormula::Kind::False) continue;
+            out.push_back(std::move(act));
+        }
         return out;
     }
 
@@ -377,8 +606,9 @@ private:
 
 } // namespace
 
-core::Result<LTask> normalise(const Domain& domain, const Problem& problem) {
-    return Normaliser(domain, problem).run();
+core::Result<LTask> normalise(const Domain& domain, const Problem& problem,
+                              const NormaliseOptions& options) {
+    return Normaliser(domain, problem, options).run();
 }
 
 } // namespace ts::pddl

@@ -54,8 +54,21 @@ struct LCostTerm {
     std::vector<LTerm> args;
 };
 
+/// A parameter compiled away (see NormaliseOptions::compileFreeParameters): it occurred only
+/// in the positive precondition `atom` and in its delete; `atom` is a fluent of which at most
+/// one instance per value of its other arguments holds in every reachable state, and that
+/// number never changes. The action then deletes every instance of `atom` (a no-op for the
+/// false ones) and requires one instance with its other arguments in the initial state.
+struct LFreeParameter {
+    std::int32_t slot = -1; ///< the parameter (also its position in the action's name)
+    std::string variable;   ///< "?curr_arm_pos", kept in the ground action's name
+    LLit atom;
+    std::int32_t position = -1; ///< of the parameter among atom.args
+};
+
 struct LAction {
     std::string name;
+    std::int32_t source = 0;              ///< index of the domain's action (split actions share it)
     std::int32_t visibleParams = 0;       ///< slots 0.. are the PDDL parameters
     std::vector<std::int32_t> paramSlots; ///< instantiated slots (params + lifted exists)
     std::vector<std::vector<std::int32_t>> slotDomain; ///< objects per slot, sorted
@@ -66,6 +79,7 @@ struct LAction {
     std::int64_t costConstant = 0;
     std::vector<LCostTerm> costTerms;
     bool hasCostEffect = false;
+    std::vector<LFreeParameter> freeParameters;
 };
 
 struct LPredicate {
@@ -88,6 +102,15 @@ struct LTask {
     bool metric = false; ///< minimize total-cost
 };
 
-[[nodiscard]] core::Result<LTask> normalise(const Domain& domain, const Problem& problem);
+struct NormaliseOptions {
+    /// Compiles parameters that are functionally determined by the state (TIAGo's
+    /// ?curr_arm_pos of pick/place/move_arm) out of the action: one ground action instead of
+    /// one per value. Ground actions then carry GroundAction::freeParameters and their names
+    /// a "?variable" placeholder; planSteps() (search.h) resolves it along a plan.
+    bool compileFreeParameters = false;
+};
+
+[[nodiscard]] core::Result<LTask> normalise(const Domain& domain, const Problem& problem,
+                                            const NormaliseOptions& options = {});
 
 } // namespace ts::pddl

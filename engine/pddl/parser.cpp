@@ -406,9 +406,14 @@ private:
                         decl.parents.push_back(p);
                         added = true;
                     }
-                if (!added)
-                    diag_.error(t.pos, "duplicate type '" + t.name + "' (first declared at " +
-                                           at(it->second) + ")");
+                if (!added) {
+                    // FF and Fast Downward accept the repetition; so do we, with a warning.
+                    core::Error w{core::ErrorCode::BadInput,
+                                  "duplicate type '" + t.name + "' (first declared at " +
+                                      at(it->second) + "), the repetition is ignored"};
+                    w.location = diag_.location(t.pos);
+                    dom.warnings.push_back(std::move(w));
+                }
                 continue;
             }
             declared[t.name] = t.pos;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "pddl/heuristics.h"
 #include "pddl/search_space.h"
@@ -289,7 +290,14 @@ Outcome enforcedHillClimbing(const SearchSpace& space, FFEvaluator& ff,
             helpfulBegin.push_back(std::uint32_t(helpfulPool.size()));
             std::optional<StateId> better;
             std::int64_t betterH = h;
+            const std::uint64_t plateauStart = stats.evaluated;
             for (StateId u = 0; u < local.size() && !better; ++u) {
+                // A large plateau: greedy best-first search does better there.
+                if (options.ehcPlateauEvaluations > 0 &&
+                    stats.evaluated - plateauStart > options.ehcPlateauEvaluations) {
+                    ff.exploration().resetGoal();
+                    return {SearchStatus::Unsolvable, {}};
+                }
                 ++stats.expanded;
                 std::size_t hb = helpfulBegin[u], he = helpfulBegin[u + 1];
                 for (std::size_t k = hb; k < he; ++k) {
@@ -423,7 +431,98 @@ Outcome greedySearch(const SearchSpace& space, FFEvaluator& ff, const SearchOpti
     return {SearchStatus::Unsolvable, {}};
 }
 
-// A* with reopening; ties broken on lower h, then first in.
+// The A* open list. Keys are (f, h), lower first; among equal keys the last pushed comes
+// first (depth-first tie-breaking, deterministic). With small integer keys entries live in
+// buckets indexed by f and h (no comparisons, no allocation once warm); otherwise a binary
+// heap orders them.
+class AStarOpen {
+public:
+    struct Entry {
+        StateId id;
+        std::int64_t g;
+    };
+
+    explicit AStarOpen(bool useBuckets) : buckets_(useBuckets) {}
+
+    [[nodiscard]] bool empty() const { return size_ == 0; }
+    [[nodiscard]] std::size_t size() const { return size_; }
+
+    void push(std::int64_t f, std::int64_t h, Entry e) {
+        ++size_;
+        if (buckets_ && f < kMaxBucketKey && h < kMaxBucketKey) {
+            const auto fi = std::size_t(f), hi = std::size_t(h);
+            if (fi >= byF_.size()) byF_.resize(fi + 1);
+            auto& row = byF_[fi];
+            if (hi >= row.size()) row.resize(hi + 1);
+            row[hi].push_back(e);
+            if (fi < minF_) minF_ = fi;
+            return;
+        }
+        heap_.push_back({f, h, seq_++, e});
+        std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+
+    /// Removes and returns the first entry (the open list must not be empty).
+    Entry pop() {
+        --size_;
+        std::vector<Entry>* bucket = nullptr;
+        std::size_t bucketH = 0;
+        for (; minF_ < byF_.size(); ++minF_) {
+            auto& row = byF_[minF_];
+            for (std::size_t h = 0; h < row.size(); ++h)
+                if (!row[h].empty()) {
+                    bucket = &row[h];
+                    bucketH = h;
+                    break;
+                }
+            if (bucket) break;
+        }
+        bool fromHeap = !heap_.empty();
+        if (fromHeap && bucket) {
+            const HeapEntry& top = heap_.front();
+            fromHeap = top.f < std::int64_t(minF_) ||
+                       (top.f == std::int64_t(minF_) && top.h < std::int64_t(bucketH));
+        }
+        if (!fromHeap) {
+            Entry e = bucket->back();
+            bucket->pop_back();
+            return e;
+        }
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        Entry e = heap_.back().entry;
+        heap_.pop_back();
+        return e;
+    }
+
+    [[nodiscard]] std::size_t bytes() const {
+        std::size_t b = heap_.capacity() * sizeof(HeapEntry);
+        for (const auto& row : byF_)
+            for (const auto& bucket : row)
+                b += bucket.capacity() * sizeof(Entry);
+        return b;
+    }
+
+private:
+    static constexpr std::int64_t kMaxBucketKey = 1 << 16;
+    struct HeapEntry {
+        std::int64_t f, h;
+        std::uint64_t seq;
+        Entry entry;
+    };
+    static bool later(const HeapEntry& a, const HeapEntry& b) {
+        if (a.f != b.f) return a.f > b.f;
+        if (a.h != b.h) return a.h > b.h;
+        return a.seq < b.seq; // the last pushed first
+    }
+    bool buckets_;
+    std::vector<std::vector<std::vector<Entry>>> byF_;
+    std::size_t minF_ = 0;
+    std::vector<HeapEntry> heap_;
+    std::uint64_t seq_ = 0;
+    std::size_t size_ = 0;
+};
+
+// A* with reopening; ties broken on lower h, then last in.
 Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64_t bound,
               SearchLimits& limits, SearchStats& stats) {
     std::unique_ptr<LmCut> lmcut;
@@ -433,80 +532,77 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
     else if (options.heuristic == HeuristicKind::HMax)
         hmax = std::make_unique<RelaxedExploration>(space.task(), CostType::Actual);
     auto heuristic = [&](const std::uint64_t* s) -> std::int64_t {
-        ++stats.evaluated;
         if (lmcut) return lmcut->evaluate(s);
         if (hmax) return hmax->hMax(s);
         return 0;
     };
-    const std::uint32_t mask = lmcut ? 0 : (hmax ? 7 : 255);
+    const std::uint32_t mask = lmcut ? 0 : (hmax ? 7 : 1023);
 
-    struct Entry {
-        StateId id;
-        std::int64_t g;
-    };
-    std::map<std::pair<std::int64_t, std::int64_t>, std::deque<Entry>> open;
-    std::size_t queued = 0;
+    using Entry = AStarOpen::Entry;
+    AStarOpen open(true);
     StateRegistry registry(space.words());
-    std::vector<StateId> parent;
-    std::vector<ActionId> via;
-    std::vector<std::int64_t> g, h;
-    std::vector<char> closed;
+    struct Info {
+        std::int64_t g;
+        std::int64_t h;
+        StateId parent;
+        ActionId via;
+        bool closed;
+    };
+    std::vector<Info> info;
     std::vector<ActionId> applicable;
     std::vector<std::uint64_t> succ(space.words());
 
     std::vector<std::uint64_t> init = space.initialState();
     registry.insert(init.data());
-    parent.push_back(kNoState);
-    via.push_back(-1);
-    g.push_back(0);
-    h.push_back(heuristic(init.data()));
-    closed.push_back(0);
-    if (h[0] >= kInfiniteCost || h[0] >= bound) return {SearchStatus::Unsolvable, {}};
-    open[{h[0], h[0]}].push_back({0, 0});
-    queued = 1;
-    auto lastKey = open.begin();
-    while (queued > 0) {
-        std::size_t bytes = registry.bytes() + parent.capacity() * 29 + queued * 16;
-        if (limits.stop(bytes, mask, "A*")) return {limits.reason(), {}};
-        auto it = open.begin();
-        Entry e = it->second.front();
-        it->second.pop_front();
-        if (it->second.empty()) {
-            if (lastKey == it) lastKey = open.end();
-            open.erase(it);
+    std::int64_t h0 = heuristic(init.data());
+    ++stats.evaluated;
+    info.push_back({0, h0, kNoState, -1, false});
+    if (h0 >= kInfiniteCost || h0 >= bound) return {SearchStatus::Unsolvable, {}};
+    open.push(h0, h0, {0, 0});
+    auto trace = [&](StateId goal) {
+        std::vector<ActionId> plan;
+        for (StateId s = goal; info[s].parent != kNoState; s = info[s].parent)
+            plan.push_back(info[s].via);
+        std::reverse(plan.begin(), plan.end());
+        return plan;
+    };
+    while (!open.empty()) {
+        std::size_t bytes = registry.bytes() + info.capacity() * sizeof(Info) + open.size() * 16;
+        if (limits.stop(bytes, mask, "A*")) {
+            limits.note(registry.bytes() + info.capacity() * sizeof(Info) + open.bytes());
+            return {limits.reason(), {}};
         }
-        --queued;
-        if (e.g > g[e.id] || closed[e.id]) continue;
-        closed[e.id] = 1;
-        if (space.isGoal(registry.state(e.id)))
-            return {SearchStatus::Solved, tracePlan(e.id, parent, via)};
+        Entry e = open.pop();
+        Info& cur = info[e.id];
+        if (e.g > cur.g || cur.closed) continue;
+        cur.closed = true;
+        const std::uint64_t* state = registry.state(e.id);
+        if (space.isGoal(state)) return {SearchStatus::Solved, trace(e.id)};
         ++stats.expanded;
-        space.applicable(registry.state(e.id), applicable);
+        space.applicable(state, applicable);
         stats.generated += applicable.size();
+        const std::int64_t g = e.g;
         for (ActionId a : applicable) {
-            space.apply(registry.state(e.id), a, succ.data());
-            std::int64_t gs = g[e.id] + space.cost(a);
+            space.apply(state, a, succ.data());
+            std::int64_t gs = g + space.cost(a);
             auto [s, fresh] = registry.insert(succ.data());
+            std::int64_t hs;
             if (fresh) {
-                parent.push_back(e.id);
-                via.push_back(a);
-                g.push_back(gs);
-                closed.push_back(0);
-                h.push_back(heuristic(registry.state(s)));
+                hs = heuristic(registry.state(s));
+                ++stats.evaluated;
+                info.push_back({gs, hs, e.id, a, false});
                 if (mask == 0 && limits.stop(bytes, 0, "A*")) return {limits.reason(), {}};
             } else {
-                if (gs >= g[s] || h[s] >= kInfiniteCost) continue;
-                g[s] = gs;
-                parent[s] = e.id;
-                via[s] = a;
-                closed[s] = 0;
+                Info& old = info[s];
+                if (gs >= old.g || old.h >= kInfiniteCost) continue;
+                old.g = gs;
+                old.parent = e.id;
+                old.via = a;
+                old.closed = false;
+                hs = old.h;
             }
-            if (h[s] >= kInfiniteCost || gs + h[s] >= bound) continue;
-            std::pair<std::int64_t, std::int64_t> key{gs + h[s], h[s]};
-            if (lastKey == open.end() || lastKey->first != key)
-                lastKey = open.try_emplace(key).first;
-            lastKey->second.push_back({s, gs});
-            ++queued;
+            if (hs >= kInfiniteCost || gs + hs >= bound) continue;
+            open.push(gs + hs, hs, {s, gs});
         }
     }
     return {SearchStatus::Unsolvable, {}};
@@ -527,6 +623,45 @@ Outcome ffStyle(const SearchSpace& space, const SearchOptions& options, SearchLi
 }
 
 } // namespace
+
+std::vector<std::string> planSteps(const GroundTask& task, const std::vector<ActionId>& plan) {
+    std::vector<std::string> steps;
+    steps.reserve(plan.size());
+    SearchSpace space(task);
+    std::vector<std::uint64_t> state = space.initialState(), next(space.words());
+    for (ActionId a : plan) {
+        const GroundAction& action = task.actions[std::size_t(a)];
+        if (action.freeParameters.empty()) {
+            steps.push_back(action.name);
+        } else {
+            // "(name arg0 arg1 ...)": replace the free arguments' placeholders.
+            std::vector<std::string> tokens;
+            std::string inner = action.name.substr(1, action.name.size() - 2);
+            std::size_t i = 0;
+            while (i < inner.size()) {
+                std::size_t j = inner.find(' ', i);
+                if (j == std::string::npos) j = inner.size();
+                if (j > i) tokens.push_back(inner.substr(i, j - i));
+                i = j + 1;
+            }
+            for (const auto& fp : action.freeParameters) {
+                const auto index = std::size_t(fp.argument) + 1;
+                for (const auto& [fact, object] : fp.choices)
+                    if (index < tokens.size() && SearchSpace::test(state.data(), fact)) {
+                        tokens[index] = object;
+                        break;
+                    }
+            }
+            std::string name = "(";
+            for (std::size_t k = 0; k < tokens.size(); ++k)
+                name += (k ? " " : "") + tokens[k];
+            steps.push_back(name + ")");
+        }
+        space.apply(state.data(), a, next.data());
+        state.swap(next);
+    }
+    return steps;
+}
 
 SearchResult search(const GroundTask& task, const SearchOptions& options) {
     SearchResult result;
@@ -561,6 +696,7 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
     }
     result.status = out.status;
     result.plan = std::move(out.plan);
+    result.steps = planSteps(task, result.plan);
     result.cost = planCost(space, result.plan);
     result.stats.seconds = limits.elapsed();
     result.stats.groundingSeconds = task.stats.seconds;

@@ -43,6 +43,9 @@ struct SearchOptions {
     bool goalAgenda = true;           ///< FF-style: enforced hill-climbing over a goal agenda
     bool enforcedHillClimbing = true; ///< FF-style: false goes straight to greedy search
     bool ffActionCosts = false;       ///< h_FF prices actions at cost + 1 instead of 1
+    /// FF-style: enforced hill-climbing gives up (and greedy search takes over) when one
+    /// breadth-first plateau search needs more heuristic evaluations than this; 0: never.
+    std::uint64_t ehcPlateauEvaluations = 4000;
 };
 
 struct SearchStats {
@@ -59,11 +62,19 @@ struct SearchStats {
 struct SearchResult {
     SearchStatus status = SearchStatus::Unsolvable;
     std::vector<ActionId> plan; ///< indices into task.actions, in order
-    std::int64_t cost = 0;      ///< sum of action costs (plan length with unit costs)
+    /// The plan as PDDL calls "(pick cube1 shelf1 arm1 pos1 up_pos base1)", free parameters
+    /// (task.h) resolved: use these rather than task.actions[a].name.
+    std::vector<std::string> steps;
+    std::int64_t cost = 0; ///< sum of action costs (plan length with unit costs)
     bool provedOptimal = false;
     SearchStats stats;
 };
 
 [[nodiscard]] SearchResult search(const GroundTask& task, const SearchOptions& options);
+
+/// The PDDL calls of a plan of the task: action names with their free parameters resolved in
+/// the states along the plan from the initial state.
+[[nodiscard]] std::vector<std::string> planSteps(const GroundTask& task,
+                                                 const std::vector<ActionId>& plan);
 
 } // namespace ts::pddl

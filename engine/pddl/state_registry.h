@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -16,43 +17,61 @@ inline constexpr StateId kNoState = 0xffffffffu;
 
 class StateRegistry {
 public:
-    explicit StateRegistry(std::size_t words) : words_(words) { table_.assign(1024, kNoState); }
+    explicit StateRegistry(std::size_t words) : words_(words) { table_.assign(1024, kEmpty); }
 
     [[nodiscard]] std::size_t words() const { return words_; }
-    [[nodiscard]] std::size_t size() const { return hashes_.size(); }
+    [[nodiscard]] std::size_t size() const { return size_; }
+    /// Stays valid while the registry lives: states are stored in fixed-size chunks, never
+    /// moved.
     [[nodiscard]] const std::uint64_t* state(StateId id) const {
-        return data_.data() + std::size_t(id) * words_;
+        return chunks_[id >> kChunkBits].get() + std::size_t(id & kChunkMask) * words_;
     }
-    /// Bytes held by the registry (states, hashes and table).
+    /// Bytes held by the registry (states and table).
     [[nodiscard]] std::size_t bytes() const {
-        return data_.capacity() * 8 + hashes_.capacity() * 4 + table_.capacity() * 4;
+        return chunks_.size() * (std::size_t(1) << kChunkBits) * words_ * 8 + table_.capacity() * 8;
     }
 
     /// Returns the id of the state and whether it was new.
     std::pair<StateId, bool> insert(const std::uint64_t* s) {
-        std::uint32_t h = hash(s);
+        const std::uint32_t h = hash(s);
+        const std::uint64_t tag = std::uint64_t(h) << 32;
         std::size_t mask = table_.size() - 1;
         std::size_t i = h & mask;
-        while (table_[i] != kNoState) {
-            StateId id = table_[i];
-            if (hashes_[id] == h && std::memcmp(state(id), s, words_ * 8) == 0) return {id, false};
+        while (table_[i] != kEmpty) {
+            // An entry is (hash << 32 | id): most mismatches are decided without the state.
+            const std::uint64_t entry = table_[i];
+            if ((entry & kHashMask) == tag && equal(state(StateId(entry)), s))
+                return {StateId(entry), false};
             i = (i + 1) & mask;
         }
-        StateId id = StateId(hashes_.size());
-        data_.insert(data_.end(), s, s + words_);
-        hashes_.push_back(h);
-        table_[i] = id;
-        if (hashes_.size() * 2 > table_.size()) grow();
+        const auto id = StateId(size_);
+        if (chunks_.size() <= (id >> kChunkBits))
+            chunks_.emplace_back(new std::uint64_t[(std::size_t(1) << kChunkBits) * words_]);
+        std::memcpy(chunks_[id >> kChunkBits].get() + std::size_t(id & kChunkMask) * words_, s,
+                    words_ * 8);
+        ++size_;
+        table_[i] = tag | id;
+        if (size_ * 2 > table_.size()) grow();
         return {id, true};
     }
 
     void clear() {
-        data_.clear();
-        hashes_.clear();
-        std::fill(table_.begin(), table_.end(), kNoState);
+        size_ = 0;
+        if (chunks_.size() > 1) chunks_.resize(1);
+        std::fill(table_.begin(), table_.end(), kEmpty);
     }
 
 private:
+    static constexpr std::uint64_t kEmpty = ~0ull;
+    static constexpr std::uint64_t kHashMask = 0xffffffff00000000ull;
+    static constexpr unsigned kChunkBits = 12;
+    static constexpr StateId kChunkMask = (StateId(1) << kChunkBits) - 1;
+
+    bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
+        for (std::size_t w = 0; w < words_; ++w)
+            if (a[w] != b[w]) return false;
+        return true;
+    }
     std::uint32_t hash(const std::uint64_t* s) const {
         std::uint64_t h = 0x9e3779b97f4a7c15ull ^ words_;
         for (std::size_t w = 0; w < words_; ++w) {
@@ -65,21 +84,22 @@ private:
         return std::uint32_t(h);
     }
     void grow() {
-        std::vector<StateId> table(table_.size() * 2, kNoState);
+        std::vector<std::uint64_t> table(table_.size() * 2, kEmpty);
         std::size_t mask = table.size() - 1;
-        for (StateId id = 0; id < hashes_.size(); ++id) {
-            std::size_t i = hashes_[id] & mask;
-            while (table[i] != kNoState)
+        for (std::uint64_t entry : table_) {
+            if (entry == kEmpty) continue;
+            std::size_t i = (entry >> 32) & mask;
+            while (table[i] != kEmpty)
                 i = (i + 1) & mask;
-            table[i] = id;
+            table[i] = entry;
         }
         table_ = std::move(table);
     }
 
     std::size_t words_;
-    std::vector<std::uint64_t> data_;
-    std::vector<std::uint32_t> hashes_;
-    std::vector<StateId> table_;
+    std::size_t size_ = 0;
+    std::vector<std::unique_ptr<std::uint64_t[]>> chunks_;
+    std::vector<std::uint64_t> table_;
 };
 
 } // namespace ts::pddl

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ts::pddl {
@@ -30,19 +31,30 @@ using FactId = std::int32_t;
 using ActionId = std::int32_t;
 
 struct ConditionalEffect {
-    std::vector<FactId> condition;  ///< conjunction of facts, sorted, unique
+    std::vector<FactId> condition; ///< conjunction of facts, sorted, unique
     std::vector<FactId> add;
     std::vector<FactId> del;
 };
 
+/// A parameter that the grounder compiled out of the action (GroundOptions::
+/// compileFreeParameters): its value is the object of the one choice whose fact holds in the
+/// state the action is applied in.
+struct FreeParameter {
+    std::int32_t argument = 0; ///< index among the action's PDDL parameters
+    std::vector<std::pair<FactId, std::string>> choices;
+};
+
 struct GroundAction {
-    std::string name;                           ///< "(pick c1 shelf-3 arm p1 up_pos b0)"
-    std::vector<FactId> pre;                    ///< sorted, unique
-    std::vector<std::vector<FactId>> clauses;   ///< each: a disjunction, sorted, unique
-    std::vector<FactId> add;                    ///< unconditional, sorted, unique
-    std::vector<FactId> del;                    ///< unconditional, sorted, unique
-    std::vector<ConditionalEffect> effects;     ///< conditional effects
+    /// "(pick c1 shelf-3 arm p1 up_pos b0)"; a free parameter shows as its variable
+    /// ("?curr_arm_pos") until planSteps() (search.h) resolves it.
+    std::string name;
+    std::vector<FactId> pre;                  ///< sorted, unique
+    std::vector<std::vector<FactId>> clauses; ///< each: a disjunction, sorted, unique
+    std::vector<FactId> add;                  ///< unconditional, sorted, unique
+    std::vector<FactId> del;                  ///< unconditional, sorted, unique
+    std::vector<ConditionalEffect> effects;   ///< conditional effects
     std::int64_t cost = 1;
+    std::vector<FreeParameter> freeParameters; ///< empty unless compiled
 };
 
 struct GroundingStats {
@@ -52,12 +64,12 @@ struct GroundingStats {
 };
 
 struct GroundTask {
-    std::vector<std::string> facts;   ///< fact names: "(at truck1 loc2)", "(not (free arm))"
+    std::vector<std::string> facts; ///< fact names: "(at truck1 loc2)", "(not (free arm))"
     std::vector<GroundAction> actions;
-    std::vector<FactId> init;         ///< the true facts of the initial state, sorted
-    std::vector<FactId> goal;         ///< conjunction, sorted (goal clauses below)
-    std::vector<std::vector<FactId>> goalClauses;  ///< disjunctive goal parts
-    bool unitCost = true;             ///< no :action-costs metric: every action costs 1
+    std::vector<FactId> init;                     ///< the true facts of the initial state, sorted
+    std::vector<FactId> goal;                     ///< conjunction, sorted (goal clauses below)
+    std::vector<std::vector<FactId>> goalClauses; ///< disjunctive goal parts
+    bool unitCost = true;                         ///< no :action-costs metric: every action costs 1
     GroundingStats stats;
 };
 
@@ -68,4 +80,4 @@ struct GroundTask {
 /// case; the grounder keeps clause counts small by pruning static facts.
 [[nodiscard]] GroundTask splitDisjunctions(const GroundTask& task);
 
-}  // namespace ts::pddl
+} // namespace ts::pddl

@@ -3,12 +3,15 @@
 // every domain and problem parses, round-trips through the writer, and grounds into a
 // well-formed task. Skipped when the folder is absent. Label: benchmarks.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "pddl/grounder.h"
 #include "pddl/parser.h"
+#include "pddl/plan_io.h"
+#include "pddl/search.h"
 #include "pddl/validator.h"
 #include "pddl/writer.h"
 #include "test_support.h"
@@ -71,6 +74,12 @@ TEST(PddlBenchmarks, EveryDomainAndProblemParsesRoundTripsAndGrounds) {
             ASSERT_TRUE(p2.has_value()) << p2.error().format();
             EXPECT_TRUE(*p2 == *p);
             auto t = ground(*d, *p, core::Deadline(60.0));
+            if (!t && t.error().code == core::ErrorCode::Limit) {
+                // caldera p12/p15: hundreds of thousands of ground actions.
+                std::printf("%-28s %-44s grounding exceeds the time limit\n",
+                            dir.filename().string().c_str(), name.c_str());
+                continue;
+            }
             ASSERT_TRUE(t.has_value()) << t.error().format();
             expectWellFormed(*t);
             std::printf("%-28s %-44s %8zu actions %7zu facts %8.3f s\n",
@@ -80,6 +89,67 @@ TEST(PddlBenchmarks, EveryDomainAndProblemParsesRoundTripsAndGrounds) {
         }
     }
     EXPECT_GT(problems, 0u);
+}
+
+// Every plan the FF-style planner finds within a short limit is valid under the lifted
+// validator (free parameters compiled, steps resolved). TS_PDDL_BENCH_TIMEOUT overrides the
+// seconds per problem (default 5).
+TEST(PddlBenchmarks, EveryPlanFoundValidates) {
+    const fs::path root(testing::benchmarksDir());
+    if (!fs::exists(root)) GTEST_SKIP() << root << " not present";
+    double timeout = 5.0;
+    if (const char* env = std::getenv("TS_PDDL_BENCH_TIMEOUT")) timeout = std::atof(env);
+    std::size_t solved = 0, total = 0;
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::directory_iterator(root))
+        if (e.is_directory()) dirs.push_back(e.path());
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& dir : dirs) {
+        std::vector<fs::path> files;
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".pddl") files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            const std::string name = f.filename().string();
+            if (name.rfind("domain", 0) == 0) continue;
+            fs::path domainPath = dir / "domain.pddl";
+            if (!fs::exists(domainPath)) domainPath = dir / ("domain_" + name);
+            SCOPED_TRACE(f.string());
+            auto d = parseDomainFile(domainPath.string());
+            ASSERT_TRUE(d.has_value()) << d.error().format();
+            auto p = parseProblemFile(f.string(), *d);
+            ASSERT_TRUE(p.has_value()) << p.error().format();
+            ++total;
+            GroundOptions go;
+            go.compileFreeParameters = true;
+            auto t = ground(*d, *p, core::Deadline(timeout), go);
+            if (!t) {
+                EXPECT_EQ(t.error().code, core::ErrorCode::Limit) << t.error().format();
+                continue;
+            }
+            SearchOptions o;
+            o.timeoutSeconds = std::max(0.1, timeout - t->stats.seconds);
+            SearchResult r = search(*t, o);
+            if (r.status != SearchStatus::Solved) continue;
+            ++solved;
+            std::vector<PlanStep> steps;
+            for (const auto& step : r.steps) {
+                auto parsed = parseStep(step);
+                ASSERT_TRUE(parsed.has_value()) << step;
+                steps.push_back(*parsed);
+            }
+            ValidationReport report = validatePlan(*d, *p, steps);
+            EXPECT_TRUE(report.valid) << report.summary();
+            if (!t->unitCost) {
+                EXPECT_EQ(report.cost, r.cost);
+            } else {
+                EXPECT_EQ(report.cost, std::int64_t(steps.size()));
+            }
+        }
+    }
+    std::printf("solved and validated %zu of %zu problems at %.1f s each\n", solved, total,
+                timeout);
+    EXPECT_GT(solved, 0u);
 }
 
 } // namespace

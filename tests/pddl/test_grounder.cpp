@@ -7,6 +7,8 @@
 #include "ground_search.h"
 #include "library_problem.h"
 #include "pddl/grounder.h"
+#include "pddl/plan_io.h"
+#include "pddl/search.h"
 #include "pddl/validator.h"
 #include "test_support.h"
 
@@ -226,6 +228,206 @@ TEST(PddlGrounder, DeadlineStopsGrounding) {
     auto t = ground(*d, *p, core::Deadline(0, cancel.token()));
     ASSERT_FALSE(t.has_value());
     EXPECT_EQ(t.error().code, core::ErrorCode::Cancelled);
+}
+
+// ---- free parameters: compiled into deletes of every instance ---------------------------
+
+std::vector<PlanStep> resolvedSteps(const GroundTask& t, const std::vector<ActionId>& plan) {
+    std::vector<PlanStep> steps;
+    for (const auto& name : planSteps(t, plan)) {
+        auto step = parseStep(name);
+        EXPECT_TRUE(step.has_value()) << name;
+        if (step) steps.push_back(*step);
+    }
+    return steps;
+}
+
+GroundOptions compiled() {
+    GroundOptions o;
+    o.compileFreeParameters = true;
+    return o;
+}
+
+TEST(PddlGrounder, FreeParametersCompileAndPlansStayValidAndOptimal) {
+    auto d = parseDomain(testing::readData("tiago-domain.pddl"), "tiago");
+    ASSERT_TRUE(d.has_value());
+    std::vector<std::pair<std::string, Problem>> problems;
+    for (const char* file : {"tiago-one-cube.pddl", "tiago-blocked.pddl"}) {
+        auto p = parseProblemFile(testing::dataPath(file), *d);
+        ASSERT_TRUE(p.has_value()) << p.error().format();
+        problems.emplace_back(file, *p);
+    }
+    for (bool hampered : {false, true}) {
+        auto p = parseProblem(testing::libraryProblem(3, 2, hampered), "library", *d);
+        ASSERT_TRUE(p.has_value()) << p.error().format();
+        problems.emplace_back(hampered ? "library-3-hampered" : "library-3", *p);
+    }
+    for (const auto& [label, problem] : problems) {
+        SCOPED_TRACE(label);
+        auto plain = ground(*d, problem);
+        auto small = ground(*d, problem, core::Deadline{}, compiled());
+        ASSERT_TRUE(plain && small);
+        EXPECT_LT(small->actions.size(), plain->actions.size());
+        std::size_t withFree = 0;
+        for (const auto& a : small->actions) {
+            if (a.freeParameters.empty()) continue;
+            ++withFree;
+            // The placeholder stays in the name; the choices are the arm pose facts.
+            EXPECT_NE(a.name.find(" ?"), std::string::npos) << a.name;
+            for (const auto& fp : a.freeParameters)
+                for (const auto& [fact, object] : fp.choices)
+                    EXPECT_EQ(small->facts[std::size_t(fact)], "(arm_at " + object + ")");
+        }
+        EXPECT_GT(withFree, 0u);
+        // Same optimal cost, and the compiled plan is valid once its steps are resolved.
+        auto a = uniformCost(*plain);
+        auto b = uniformCost(*small);
+        ASSERT_TRUE(a.solved && b.solved);
+        EXPECT_EQ(a.cost, b.cost);
+        auto report = validatePlan(*d, problem, resolvedSteps(*small, b.plan));
+        EXPECT_TRUE(report.valid) << report.summary();
+        // The FF-style search's resolved steps validate too.
+        SearchOptions o;
+        auto r = search(*small, o);
+        ASSERT_EQ(r.status, SearchStatus::Solved);
+        ASSERT_EQ(r.steps.size(), r.plan.size());
+        std::vector<PlanStep> steps;
+        for (const auto& name : r.steps)
+            steps.push_back(*parseStep(name));
+        EXPECT_TRUE(validatePlan(*d, problem, steps).valid);
+        // Exactly the same reachable state space.
+        EXPECT_EQ(uniformCost(*plain, true).states, uniformCost(*small, true).states);
+    }
+}
+
+TEST(PddlGrounder, FreeParameterNeedsTheCountInvariant) {
+    const char* domain = R"((define (domain walk)
+  (:predicates (at ?x) (seen ?x))
+  (:action go :parameters (?from ?to) :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to) (seen ?to)))
+  (:action leave :parameters (?x) :precondition (at ?x) :effect (and (not (at ?x)) (seen ?x)))))";
+    auto d = parseDomain(domain, "walk");
+    ASSERT_TRUE(d.has_value()) << d.error().format();
+    // `leave` deletes without adding: the number of (at ?x) facts changes, so ?from of `go`
+    // is not determined by the state and stays a parameter.
+    auto p = parseProblem("(define (problem w) (:domain walk) (:objects a b c)"
+                          " (:init (at a) (at b)) (:goal (and (seen c) (seen a))))",
+                          "p", *d);
+    ASSERT_TRUE(p.has_value());
+    auto t = ground(*d, *p, core::Deadline{}, compiled());
+    ASSERT_TRUE(t.has_value());
+    for (const auto& a : t->actions)
+        EXPECT_TRUE(a.freeParameters.empty()) << a.name;
+
+    // Without `leave`, one (at ?x) always holds: go is grounded per ?to only.
+    const char* balanced = R"((define (domain walk)
+  (:predicates (at ?x) (seen ?x))
+  (:action go :parameters (?from ?to) :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to) (seen ?to)))))";
+    auto d2 = parseDomain(balanced, "walk");
+    ASSERT_TRUE(d2.has_value());
+    auto p2 = parseProblem("(define (problem w) (:domain walk) (:objects a b c)"
+                           " (:init (at a)) (:goal (and (seen c) (seen b) (at a))))",
+                           "p", *d2);
+    ASSERT_TRUE(p2.has_value());
+    auto plain = ground(*d2, *p2);
+    auto small = ground(*d2, *p2, core::Deadline{}, compiled());
+    ASSERT_TRUE(plain && small);
+    EXPECT_EQ(plain->actions.size(), 9u);
+    EXPECT_EQ(small->actions.size(), 3u);
+    auto r = uniformCost(*small);
+    ASSERT_TRUE(r.solved);
+    EXPECT_EQ(r.cost, uniformCost(*plain).cost);
+    auto report = validatePlan(*d2, *p2, resolvedSteps(*small, r.plan));
+    EXPECT_TRUE(report.valid) << report.summary();
+    EXPECT_EQ(planSteps(*small, r.plan).front().rfind("(go a ", 0), 0u);
+
+    // Two (at ...) facts initially: the invariant fails, nothing is compiled.
+    auto p3 = parseProblem("(define (problem w) (:domain walk) (:objects a b c)"
+                           " (:init (at a) (at b)) (:goal (seen c)))",
+                           "p", *d2);
+    ASSERT_TRUE(p3.has_value());
+    auto t3 = ground(*d2, *p3, core::Deadline{}, compiled());
+    ASSERT_TRUE(t3.has_value());
+    EXPECT_EQ(t3->actions.size(), 9u);
+}
+
+// ---- caldera-style disjunctions ----------------------------------------------------------
+
+TEST(PddlGrounder, DisjunctionOfConjunctionsIsSplitNotExpandedIntoClauses) {
+    // (or (and (a1) (b1)) ... (and (a24) (b24))) has 2^24 clauses; split, it is 24 actions.
+    std::string domain = "(define (domain wide) (:requirements :adl)\n (:predicates";
+    for (int i = 1; i <= 24; ++i)
+        domain += " (a" + std::to_string(i) + ") (b" + std::to_string(i) + ")";
+    domain += " (done))\n (:action finish :parameters ()\n  :precondition (or";
+    for (int i = 1; i <= 24; ++i)
+        domain += " (and (a" + std::to_string(i) + ") (b" + std::to_string(i) + "))";
+    domain += ")\n  :effect (done))\n (:action make :parameters () :precondition (a7)\n"
+              "  :effect (b7)))";
+    auto d = parseDomain(domain, "wide");
+    ASSERT_TRUE(d.has_value()) << d.error().format();
+    auto p = parseProblem("(define (problem w) (:domain wide) (:init (a7) (b3)) (:goal (done)))",
+                          "p", *d);
+    ASSERT_TRUE(p.has_value()) << p.error().format();
+    auto t = ground(*d, *p, core::Deadline(30.0));
+    ASSERT_TRUE(t.has_value()) << t.error().format();
+    // Relaxed reachability keeps only the copy whose disjunct can hold.
+    std::size_t finishes = 0;
+    for (const auto& a : t->actions)
+        if (a.name == "(finish)") {
+            ++finishes;
+            EXPECT_TRUE(a.clauses.empty());
+        }
+    EXPECT_EQ(finishes, 1u);
+    auto r = uniformCost(*t);
+    ASSERT_TRUE(r.solved);
+    EXPECT_EQ(r.cost, 2);
+    auto report = validatePlan(*d, *p, testing::toSteps(*t, r.plan));
+    EXPECT_TRUE(report.valid) << report.summary();
+}
+
+TEST(PddlGrounder, NumericCostFunctionsWithTotalCostInInit) {
+    // elevators/citycar style: (= (f a b) N) facts in :init, (increase (total-cost) (f ?x ?y))
+    // and an explicit (= (total-cost) 0).
+    auto d = parseDomain(R"((define (domain lifts) (:requirements :typing :action-costs)
+  (:types floor)
+  (:predicates (at ?f - floor) (above ?a ?b - floor))
+  (:functions (total-cost) - number (travel ?a ?b - floor) - number)
+  (:action up :parameters (?a ?b - floor) :precondition (and (at ?a) (above ?b ?a))
+    :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (travel ?a ?b))))
+  (:action down :parameters (?a ?b - floor) :precondition (and (at ?a) (above ?a ?b))
+    :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (travel ?a ?b))))))",
+                         "lifts");
+    ASSERT_TRUE(d.has_value()) << d.error().format();
+    auto p = parseProblem(R"((define (problem l) (:domain lifts) (:objects f0 f1 f2 - floor)
+  (:init (at f0) (above f1 f0) (above f2 f0) (above f2 f1) (= (total-cost) 0)
+    (= (travel f0 f1) 2) (= (travel f1 f2) 2) (= (travel f0 f2) 7) (= (travel f1 f0) 1)
+    (= (travel f2 f1) 1) (= (travel f2 f0) 3))
+  (:goal (at f2)) (:metric minimize (total-cost))))",
+                          "l", *d);
+    ASSERT_TRUE(p.has_value()) << p.error().format();
+    auto t = ground(*d, *p);
+    ASSERT_TRUE(t.has_value()) << t.error().format();
+    EXPECT_FALSE(t->unitCost);
+    for (const auto& a : t->actions)
+        if (a.name == "(up f0 f2)") {
+            EXPECT_EQ(a.cost, 7);
+        }
+    auto r = uniformCost(*t);
+    ASSERT_TRUE(r.solved);
+    EXPECT_EQ(r.cost, 4); // f0 -> f1 -> f2 beats the direct 7
+    auto report = validatePlan(*d, *p, testing::toSteps(*t, r.plan));
+    EXPECT_TRUE(report.valid) << report.summary();
+    EXPECT_EQ(report.cost, 4);
+    for (PlannerKind planner : {PlannerKind::FF, PlannerKind::AStar}) {
+        SearchOptions o;
+        o.planner = planner;
+        auto s = search(*t, o);
+        ASSERT_EQ(s.status, SearchStatus::Solved);
+        if (planner == PlannerKind::AStar) {
+            EXPECT_EQ(s.cost, 4);
+        }
+    }
 }
 
 } // namespace

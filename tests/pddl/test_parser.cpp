@@ -177,8 +177,19 @@ TEST(PddlParser, DuplicateDefinitions) {
   (:action go :parameters () :effect (p)))
 )");
     EXPECT_EQ(a.message, "duplicate action 'go' (first defined at 3:3)");
-    auto t = domainError("(define (domain d) (:types a b a))");
-    EXPECT_EQ(t.message, "duplicate type 'a' (first declared at 1:28)");
+    // A type declared twice is accepted with a warning (FF and Fast Downward accept it).
+    auto t = parseDomainAll("(define (domain d) (:types a b a))", "d.pddl");
+    ASSERT_TRUE(t.ok()) << formatAll(t.diagnostics);
+    ASSERT_EQ(t.value->types.size(), 2u);
+    ASSERT_EQ(t.value->warnings.size(), 1u);
+    EXPECT_EQ(t.value->warnings[0].message,
+              "duplicate type 'a' (first declared at 1:28), the repetition is ignored");
+    ASSERT_TRUE(t.value->warnings[0].location.has_value());
+    EXPECT_EQ(t.value->warnings[0].location->column, 32);
+    // Declared again under another parent: multiple inheritance, no warning.
+    auto m = parseDomainAll("(define (domain d) (:types a b - object a - b))", "d.pddl");
+    ASSERT_TRUE(m.ok()) << formatAll(m.diagnostics);
+    EXPECT_TRUE(m.value->warnings.empty());
     auto c = domainError("(define (domain d) (:constants k k))");
     EXPECT_EQ(c.message, "duplicate constant 'k' (first declared at 1:32)");
     auto p = domainError("(define (domain d) (:predicates (p ?x ?x)))");
