@@ -269,6 +269,48 @@ struct CollisionWorld::Impl {
     // The pair that made the last inCollision() true: consecutive queries (a motion
     // checked state by state) usually fail on it again, so it is tried first.
     mutable std::pair<ObjectId, ObjectId> lastHit{kNoObject, kNoObject};
+    // Bumped whenever the objects, their groups/enabled flags or the ACM change.
+    std::uint64_t structure = 0;
+    // A group's enabled members and the pairs among them the ACM leaves checked, valid while
+    // `structure` is unchanged.
+    struct GroupCache {
+        std::optional<Group> group;
+        std::uint64_t structure = ~0ull;
+        std::vector<const btCollisionObject*> members;
+        std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> pairs;
+    };
+    mutable GroupCache groupCache;
+
+    const GroupCache& groupMembers(Group g) const {
+        GroupCache& c = groupCache;
+        if (c.group == g && c.structure == structure) return c;
+        c.group = g;
+        c.structure = structure;
+        c.members.clear();
+        c.pairs.clear();
+        for (const auto& o : objects)
+            if (o && o->enabled && o->info.group == g) c.members.push_back(o->co.get());
+        const QueryFilter none;
+        for (std::size_t i = 0; i < c.members.size(); ++i)
+            for (std::size_t j = i + 1; j < c.members.size(); ++j) {
+                const ObjectId ia = idOf(c.members[i]), ib = idOf(c.members[j]);
+                if (pairAllowed(at(ia), at(ib), ia, ib, none))
+                    c.pairs.emplace_back(c.members[i], c.members[j]);
+            }
+        return c;
+    }
+
+    // The per-query parts of pairAllowed (the rest is in the group cache).
+    static bool queryAllows(ObjectId ia, ObjectId ib, const QueryFilter& f) {
+        for (ObjectId x : f.ignore)
+            if (x == ia || x == ib) return false;
+        if (!f.allowPairs.empty()) {
+            const std::uint64_t key = pairKey(ia, ib);
+            for (const auto& [x, y] : f.allowPairs)
+                if (pairKey(x, y) == key) return false;
+        }
+        return true;
+    }
 
     // The exact AABB (btCollisionWorld::updateSingleAabb would add Bullet's 2 cm contact
     // threshold).
@@ -496,18 +538,16 @@ struct CollisionWorld::Impl {
         if (f.group) {
             // One tree query with the AABB around the whole group (the robot), then the
             // members against each other and against what that query found.
-            std::vector<const btCollisionObject*>& members = scratchOuter;
-            members.clear();
+            const GroupCache& group = groupMembers(*f.group);
+            const std::vector<const btCollisionObject*>& members = group.members;
+            if (members.empty()) return;
             btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
             btVector3 hi = -lo;
-            for (const auto& o : objects) {
-                if (!o || !o->enabled || o->info.group != *f.group) continue;
-                const btBroadphaseProxy* p = o->co->getBroadphaseHandle();
+            for (const btCollisionObject* co : members) {
+                const btBroadphaseProxy* p = co->getBroadphaseHandle();
                 lo.setMin(p->m_aabbMin);
                 hi.setMax(p->m_aabbMax);
-                members.push_back(o->co.get());
             }
-            if (members.empty()) return;
             scratch.clear();
             AabbCollector cb(&scratch);
             const_cast<btDbvtBroadphase&>(broadphase).aabbTest(lo, hi, cb);
@@ -515,16 +555,16 @@ struct CollisionWorld::Impl {
             others.clear();
             for (const btCollisionObject* co : scratch)
                 if (at(idOf(co)).info.group != *f.group) others.push_back(co);
+            for (const auto& [x, y] : group.pairs) {
+                if (!aabbOverlap(x, y)) continue;
+                const ObjectId ia = idOf(x), ib = idOf(y);
+                if (!queryAllows(ia, ib, f)) continue;
+                if (!fn(ia, ib)) return;
+            }
             for (std::size_t i = 0; i < members.size(); ++i) {
                 const btCollisionObject* x = members[i];
                 const ObjectId ia = idOf(x);
                 const Object& a = at(ia);
-                for (std::size_t j = i + 1; j < members.size(); ++j) {
-                    if (!aabbOverlap(x, members[j])) continue;
-                    const ObjectId ib = idOf(members[j]);
-                    if (!pairAllowed(a, at(ib), ia, ib, f)) continue;
-                    if (!fn(ia, ib)) return;
-                }
                 for (const btCollisionObject* y : others) {
                     if (!aabbOverlap(x, y)) continue;
                     const ObjectId ib = idOf(y);
@@ -607,6 +647,7 @@ ObjectId CollisionWorld::add(const geometry::Shape& shape, const geometry::Pose&
     impl_->updateAabb(*o->co);
     impl_->objects.push_back(std::move(o));
     ++impl_->live;
+    ++impl_->structure;
     return id;
 }
 
@@ -616,6 +657,7 @@ void CollisionWorld::remove(ObjectId id) {
     impl_->world.removeCollisionObject(o->co.get());
     impl_->objects[static_cast<std::size_t>(id)].reset();
     --impl_->live;
+    ++impl_->structure;
 }
 
 void CollisionWorld::clear() {
@@ -658,12 +700,14 @@ geometry::Pose CollisionWorld::pose(ObjectId id) const {
 }
 void CollisionWorld::setEnabled(ObjectId id, bool enabled) {
     impl_->at(id).enabled = enabled;
+    ++impl_->structure;
 }
 bool CollisionWorld::enabled(ObjectId id) const {
     return impl_->at(id).enabled;
 }
 void CollisionWorld::setGroup(ObjectId id, Group group) {
     impl_->at(id).info.group = group;
+    ++impl_->structure;
 }
 bool CollisionWorld::contains(ObjectId id) const {
     return impl_->get(id) != nullptr;
@@ -693,6 +737,7 @@ std::vector<ObjectId> CollisionWorld::objects() const {
 }
 
 void CollisionWorld::allowCollision(ObjectId a, ObjectId b, bool allowed) {
+    ++impl_->structure;
     if (allowed)
         impl_->allowedPairs.insert(pairKey(a, b));
     else
@@ -700,6 +745,7 @@ void CollisionWorld::allowCollision(ObjectId a, ObjectId b, bool allowed) {
 }
 
 void CollisionWorld::allowGroupCollision(Group a, Group b, bool allowed) {
+    ++impl_->structure;
     if (allowed)
         impl_->allowedGroups.insert(groupKey(a, b));
     else

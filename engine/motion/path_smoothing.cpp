@@ -99,7 +99,8 @@ int randomShortcuts(JointPath& path, MotionChecker& checker, core::Rng& rng, int
         };
         JointVector a1 = pointAt(i, s1), a2 = pointAt(j, s2);
         const double oldLen = (cum[i + 1] - s1) + (cum[j] - cum[i + 1]) + (s2 - cum[j]);
-        if (jointDistance(a1, a2) >= oldLen - 1e-9) continue;
+        // A shortcut that saves less than 0.5 % of the path is not worth its dense check.
+        if (jointDistance(a1, a2) >= oldLen - std::max(1e-9, 0.005 * total)) continue;
         if (!checker.motionValid(a1, a2)) continue;
         JointPath out(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i) + 1);
         out.push_back(std::move(a1));
