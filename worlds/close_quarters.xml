@@ -2,7 +2,8 @@
 <!-- SPDX-License-Identifier: Apache-2.0 -->
 <!-- Thesis 7.3, closing distances: the 7.2 set-up with the cubes closer together (0.12 m pitch,
      0.07 m gaps), 22 cubes (three corners removed) and a larger table-1 to put cubes aside.
-     Goal: the central cube (blue) on table-2; top grasps disabled. -->
+     Goal: the central cube (blue) on table-2; top grasps disabled. 0.20 m tall blocks, for the
+     reason given in hampered.xml. -->
 <world version="1" name="close_quarters">
   <robot x="0" y="0" yaw="0"/>
   <planner seed="11" optimal="false" time_budget="900" top_grasp="false" side_grasp="true" max_iterations="80"/>
@@ -18,8 +19,8 @@
   <object>
     <name name="cube1"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.12" y="-0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.12" y="-0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -28,8 +29,8 @@
   <object>
     <name name="cube2"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="-0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="-0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -38,8 +39,8 @@
   <object>
     <name name="cube3"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.12" y="-0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.12" y="-0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -48,8 +49,8 @@
   <object>
     <name name="cube4"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.24" y="-0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.24" y="-0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -58,8 +59,8 @@
   <object>
     <name name="cube5"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.12" y="-0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.12" y="-0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -68,8 +69,8 @@
   <object>
     <name name="cube6"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="-0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="-0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -78,8 +79,8 @@
   <object>
     <name name="cube7"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.12" y="-0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.12" y="-0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -88,8 +89,8 @@
   <object>
     <name name="cube8"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.24" y="-0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.24" y="-0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -98,8 +99,8 @@
   <object>
     <name name="cube9"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.24" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.24" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -108,8 +109,8 @@
   <object>
     <name name="cube10"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.12" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.12" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -118,8 +119,8 @@
   <object>
     <name name="cube11"/>
     <color r="0.2" g="0.4" b="1"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -128,8 +129,8 @@
   <object>
     <name name="cube12"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.12" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.12" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -138,8 +139,8 @@
   <object>
     <name name="cube13"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.24" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.24" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -148,8 +149,8 @@
   <object>
     <name name="cube14"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.24" y="0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.24" y="0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -158,8 +159,8 @@
   <object>
     <name name="cube15"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.12" y="0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.12" y="0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -168,8 +169,8 @@
   <object>
     <name name="cube16"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -178,8 +179,8 @@
   <object>
     <name name="cube17"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.12" y="0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.12" y="0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -188,8 +189,8 @@
   <object>
     <name name="cube18"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.24" y="0.12" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.24" y="0.12" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -198,8 +199,8 @@
   <object>
     <name name="cube19"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.12" y="0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.12" y="0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -208,8 +209,8 @@
   <object>
     <name name="cube20"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -218,8 +219,8 @@
   <object>
     <name name="cube21"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.12" y="0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.12" y="0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -228,8 +229,8 @@
   <object>
     <name name="cube22"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.24" y="0.24" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.24" y="0.24" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>

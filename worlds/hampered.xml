@@ -2,7 +2,9 @@
 <!-- SPDX-License-Identifier: Apache-2.0 -->
 <!-- Thesis 7.2, moving an object hampered by others: 25 cubes in a 5x5 square (0.15 m pitch,
      0.10 m gaps) on table-1; goal: the central cube (blue) on table-2. Top grasps are disabled,
-     so the robot must clear a way to the centre. -->
+     so the robot must clear a way to the centre. The cubes are 0.20 m tall blocks: a side grasp
+     of a 0.05 m cube lying 0.25 m or more inside the table puts TIAGo's wrist into the table top
+     (every IK solution collides with the reference), so short cubes cannot be fetched at all. -->
 <world version="1" name="hampered">
   <robot x="0" y="0" yaw="0"/>
   <planner seed="11" optimal="false" time_budget="900" top_grasp="false" side_grasp="true" max_iterations="80"/>
@@ -18,8 +20,8 @@
   <object>
     <name name="cube1"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.3" y="-0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.3" y="-0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -28,8 +30,8 @@
   <object>
     <name name="cube2"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.15" y="-0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.15" y="-0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -38,8 +40,8 @@
   <object>
     <name name="cube3"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="-0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="-0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -48,8 +50,8 @@
   <object>
     <name name="cube4"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.15" y="-0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.15" y="-0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -58,8 +60,8 @@
   <object>
     <name name="cube5"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.3" y="-0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.3" y="-0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -68,8 +70,8 @@
   <object>
     <name name="cube6"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.3" y="-0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.3" y="-0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -78,8 +80,8 @@
   <object>
     <name name="cube7"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.15" y="-0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.15" y="-0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -88,8 +90,8 @@
   <object>
     <name name="cube8"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="-0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="-0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -98,8 +100,8 @@
   <object>
     <name name="cube9"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.15" y="-0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.15" y="-0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -108,8 +110,8 @@
   <object>
     <name name="cube10"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.3" y="-0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.3" y="-0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -118,8 +120,8 @@
   <object>
     <name name="cube11"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.3" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.3" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -128,8 +130,8 @@
   <object>
     <name name="cube12"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.15" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.15" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -138,8 +140,8 @@
   <object>
     <name name="cube13"/>
     <color r="0.2" g="0.4" b="1"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -148,8 +150,8 @@
   <object>
     <name name="cube14"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.15" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.15" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -158,8 +160,8 @@
   <object>
     <name name="cube15"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.3" y="0" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.3" y="0" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -168,8 +170,8 @@
   <object>
     <name name="cube16"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.3" y="0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.3" y="0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -178,8 +180,8 @@
   <object>
     <name name="cube17"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.15" y="0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.15" y="0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -188,8 +190,8 @@
   <object>
     <name name="cube18"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -198,8 +200,8 @@
   <object>
     <name name="cube19"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.15" y="0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.15" y="0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -208,8 +210,8 @@
   <object>
     <name name="cube20"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.3" y="0.15" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.3" y="0.15" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -218,8 +220,8 @@
   <object>
     <name name="cube21"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.3" y="0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.3" y="0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -228,8 +230,8 @@
   <object>
     <name name="cube22"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="-0.15" y="0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="-0.15" y="0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -238,8 +240,8 @@
   <object>
     <name name="cube23"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0" y="0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0" y="0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -248,8 +250,8 @@
   <object>
     <name name="cube24"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.15" y="0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.15" y="0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>
@@ -258,8 +260,8 @@
   <object>
     <name name="cube25"/>
     <color r="1" g="0.1882" b="0.1882"/>
-    <size x="0.05" y="0.05" z="0.05"/>
-    <position x="0.3" y="0.3" z="0.025"/>
+    <size x="0.05" y="0.05" z="0.2"/>
+    <position x="0.3" y="0.3" z="0.1"/>
     <orientation x="0.0" y="0.0" z="0.0" w="1.0"/>
     <reference ref="table-1"/>
     <shape shape="box"/>

@@ -257,7 +257,7 @@ struct GeometricBackend::Impl {
 
     // --- grasps and IK -------------------------------------------------------------------
     /// Grasp candidates for an entity (its first shape), those facing the robot first.
-    std::vector<Isometry3d> graspCandidates(world::EntityId item) const {
+    std::vector<Isometry3d> graspCandidates(world::EntityId item) {
         const world::Entity* e = scene.find(item);
         if (!e || e->shapes.empty()) return {};
         geometry::Pose world_T_shape = scene.globalPose(item) * e->shapes.front().entity_T_shape;
@@ -265,7 +265,21 @@ struct GeometricBackend::Impl {
         go.allowTop = options.topGrasp;
         go.allowSide = options.sideGrasp;
         auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, go);
-        ik::sortByApproach(cands, Vector3d(q[tiago::kBaseX], q[tiago::kBaseY], 0.0));
+        // Approaching from the nearest open edge of the support first: the reach over the
+        // furniture is shortest there (and the whole-body IK puts the base behind the
+        // approach); otherwise from where the robot stands.
+        Vector3d viewpoint(q[tiago::kBaseX], q[tiago::kBaseY], 0.0);
+        if (auto under = world::surfaceUnder(scene, item, {0.02, -1.0})) {
+            const world::Entity* owner = scene.find(under->owner);
+            const world::SupportSurface* surf = owner ? owner->surface(under->surface) : nullptr;
+            auto world_T_surface = scene.surfacePose(under->owner, under->surface);
+            if (surf && world_T_surface) {
+                Vector3d l = world_T_surface->isometry().inverse() * world_T_shape.position;
+                if (auto open = nearestOpenEdge(under->owner, *surf, l.x(), l.y()))
+                    viewpoint = open->stand;
+            }
+        }
+        ik::sortByApproach(cands, viewpoint);
         std::vector<Isometry3d> out;
         for (const auto& c : cands)
             out.push_back(c.world_T_grasp);

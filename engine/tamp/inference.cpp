@@ -98,6 +98,15 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
                          "/" + std::to_string(kMaxPlaceRetries) + ")";
             return inf;
         }
+        if (failure.kind == FailureKind::IkCollidesWithReference) {
+            auto it = memory.referenceBases.find(obj);
+            int tried = it == memory.referenceBases.end() ? 0 : it->second;
+            if (tried + 1 >= kMaxReferenceBases)
+                return unsolvable(std::string("every IK solution to ") +
+                                  (pick ? "grasp " : "place ") + obj + (pick ? " on " : " onto ") +
+                                  ref + " collides with " + ref + " (from " +
+                                  std::to_string(tried + 1) + " base poses)");
+        }
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string(toString(failure.kind)) + " for " + obj + " at " + ref +

@@ -12,7 +12,10 @@
 //   since its place position is now ruled out.
 // - pick/place, IK hits the reference furniture, or pick finds no IK, or place finds no
 //   IK kMaxPlaceRetries times: (not (base_close_to ref base)) and a new base pose near ref.
-//   An item that found no IK from kMaxNoIkBases different base poses is unreachable.
+//   An item that found no IK from kMaxNoIkBases different base poses is unreachable, and
+//   so is one whose IK hit the reference from kMaxReferenceBases base poses. Placing: a
+//   reference hit first tries up to kMaxPlaceRetries other spots (the base is the IK's
+//   choice with IK with base, so the spot is the problem).
 // - place finds no IK: a new place position on the same surface, retried without
 //   replanning, up to kMaxPlaceRetries times.
 // - move_base finds no path: (not (base_path from to)) and a new base pose near the
@@ -37,6 +40,9 @@ namespace ts::tamp {
 inline constexpr int kMaxPlaceRetries = 10;
 inline constexpr int kMaxNoIkBases = 4;
 inline constexpr int kMaxDoubleBlocks = 3;
+/// IK with base: the whole-body IK places the base itself, so when it hits the reference
+/// furniture from this many start poses the item cannot be reached without it.
+inline constexpr int kMaxReferenceBases = 8;
 
 struct SampleRequest {
     enum class Kind { BasePose, PlacePosition };
@@ -64,8 +70,9 @@ struct Inference {
 
 /// Counters the loop keeps across failures.
 struct InferenceMemory {
-    int placeRetries = 0;                 ///< for the current place action
-    std::map<std::string, int> noIkBases; ///< item → base poses that gave no IK
+    int placeRetries = 0;                      ///< for the current place action
+    std::map<std::string, int> noIkBases;      ///< item → base poses that gave no IK
+    std::map<std::string, int> referenceBases; ///< item → base poses whose IK hit the reference
     int doubleBlocks = 0;
 };
 

@@ -328,6 +328,9 @@ private:
             if (out.failure.kind == FailureKind::NoIk &&
                 (call.name == "pick" || (call.name == "place" && inf.verdict == Verdict::Replan)))
                 ++memory_.noIkBases[call.arg(0)];
+            if (out.failure.kind == FailureKind::IkCollidesWithReference &&
+                inf.verdict == Verdict::Replan)
+                ++memory_.referenceBases[call.arg(0)];
             if (inf.doubleBlocking) ++memory_.doubleBlocks;
             if (inf.clearBlocks) memory_.doubleBlocks = 0;
             if (inf.verdict == Verdict::RetryPlace) {

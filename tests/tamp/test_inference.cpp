@@ -56,6 +56,33 @@ TEST(Inference, ReferenceCollisionRulesOutTheBasePose) {
     EXPECT_EQ(inf.samples[0], (SampleRequest{SampleRequest::Kind::BasePose, "table-1", {}}));
 }
 
+TEST(Inference, PickHittingTheReferenceFromManyBasePosesIsUnsolvable) {
+    auto s = hampered();
+    InferenceMemory m;
+    m.referenceBases["c"] = kMaxReferenceBases - 2;
+    auto inf = inferFromFailure(kPickC, {FailureKind::IkCollidesWithReference, "", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::Replan);
+    m.referenceBases["c"] = kMaxReferenceBases - 1;
+    inf = inferFromFailure(kPickC, {FailureKind::IkCollidesWithReference, "", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::Unsolvable);
+    EXPECT_NE(inf.reason.find("collides with table-1"), std::string::npos) << inf.reason;
+}
+
+TEST(Inference, PlaceHittingTheReferenceTriesOtherSpotsFirst) {
+    auto s = hampered();
+    InferenceMemory m;
+    auto inf = inferFromFailure(kPlaceC, {FailureKind::IkCollidesWithReference, "", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::RetryPlace);
+    ASSERT_EQ(inf.samples.size(), 1u);
+    EXPECT_EQ(inf.samples[0], (SampleRequest{SampleRequest::Kind::PlacePosition, "table-2", "c"}));
+    EXPECT_TRUE(inf.learned.empty());
+    m.placeRetries = kMaxPlaceRetries;
+    inf = inferFromFailure(kPlaceC, {FailureKind::IkCollidesWithReference, "", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::Replan);
+    ASSERT_EQ(inf.learned.size(), 1u);
+    EXPECT_EQ(inf.learned[0].toString(), "(not (base_close_to table-2 ik_base))");
+}
+
 TEST(Inference, PlaceWithoutIkRetriesTenTimesThenMovesTheBase) {
     auto s = hampered();
     InferenceMemory m;
