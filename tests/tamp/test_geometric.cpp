@@ -90,6 +90,33 @@ TEST(Geometric, SampledPosesAreFreeAndOnTheSurface) {
     }
 }
 
+TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
+    auto f = load("tabletop.xml");
+    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    auto backend = GeometricBackend::create(f->doc, f->model, 1);
+    ASSERT_TRUE(backend);
+    const std::uint64_t seed = 5;
+    std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+    core::Rng rng(seed);
+    // table-1 (0.8 x 0.6 at x = 1) holds cube1, cylinder1 and sphere1.
+    std::vector<Vec3> reserved;
+    for (const auto& it : (*backend)->snapshot().items)
+        if (it.reference == "table-1") reserved.push_back(it.position);
+    for (int i = 0; i < 4; ++i) {
+        auto p = (*backend)->samplePlacePosition("cube1", "table-1", reserved, rng);
+        ASSERT_TRUE(p) << i;
+        for (const auto& v : reserved)
+            EXPECT_GE(std::max(std::abs(v.x - p->position.x), std::abs(v.y - p->position.y)),
+                      0.05 + 0.11 - 1e-9)
+                << i;
+        // Within a comfortable reach of some edge (all four are open here).
+        const double gap =
+            std::min({0.4 - std::abs(p->position.x - 1.0), 0.3 - std::abs(p->position.y)});
+        EXPECT_LT(gap, 0.16) << i;
+        reserved.push_back(p->position);
+    }
+}
+
 } // namespace
 } // namespace ts::tamp
 #endif

@@ -155,6 +155,51 @@ TEST(Loop, PlaceWithoutIkTriesNewPositionsWithoutReplanning) {
     EXPECT_TRUE(learned(r.events).empty());
 }
 
+TEST(Loop, PickHittingTheReferenceFromEveryBasePoseEndsUnsolvable) {
+    auto b = hamperedWorld();
+    b.script.push_back({"pick", "c", {FailureKind::IkCollidesWithReference, "", {}}, 1000});
+    BruteForcePlanner p;
+    auto r = run(b, p, goalC());
+    ASSERT_EQ(r.result.status, SolveStatus::Unsolvable) << r.result.message;
+    EXPECT_NE(r.result.message.find("collides with table-1"), std::string::npos)
+        << r.result.message;
+    EXPECT_EQ(std::count(b.calls.begin(), b.calls.end(), "pick c"), kMaxReferenceBases);
+}
+
+TEST(Loop, PlaceHittingTheReferenceRetiresTheSpotAndTriesAnother) {
+    auto b = hamperedWorld();
+    b.script.push_back({"place", "c", {FailureKind::IkCollidesWithReference, "", {}}, 2});
+    BruteForcePlanner p;
+    auto r = run(b, p, goalC());
+    ASSERT_EQ(r.result.status, SolveStatus::Solved) << r.result.message;
+    EXPECT_EQ(r.result.record.iterations.size(), 2u); // no replanning
+    EXPECT_EQ(std::count(b.calls.begin(), b.calls.end(), "place c"), 3);
+    EXPECT_TRUE(learned(r.events).empty());
+    // The two refused spots are no longer offered to the planner.
+    const auto& st = r.result.finalState;
+    ASSERT_EQ(b.placeTargets.size(), 3u);
+    int freeNow = 0;
+    for (const auto& pos : st.freePositions("table-2"))
+        for (std::size_t i = 0; i < 2; ++i)
+            if (st.armPos(pos)->position == b.placeTargets[i]) ++freeNow;
+    EXPECT_EQ(freeNow, 0);
+}
+
+TEST(Loop, ABlockCycleWithoutPlanClearsTheBlockFacts) {
+    auto b = hamperedWorld();
+    // c is blocked by b1, b1 by b2 and b2 by c, each at its own position: no double
+    // blocking, but no plan either until the block facts are forgotten.
+    b.script.push_back({"pick", "c", {FailureKind::IkCollidesWithItems, "", {"b1"}}});
+    b.script.push_back({"pick", "b1", {FailureKind::IkCollidesWithItems, "", {"b2"}}});
+    b.script.push_back({"pick", "b2", {FailureKind::IkCollidesWithItems, "", {"c"}}});
+    BruteForcePlanner p;
+    auto r = run(b, p, goalC());
+    ASSERT_EQ(r.result.status, SolveStatus::Solved) << r.result.message;
+    auto facts = learned(r.events);
+    EXPECT_NE(std::find(facts.begin(), facts.end(), "(cleared all block facts)"), facts.end());
+    EXPECT_EQ(b.supportOf["c"], "table-2");
+}
+
 TEST(Loop, PlaceWithoutIkTenTimesMovesTheBase) {
     auto b = hamperedWorld();
     b.script.push_back({"place", "c", {FailureKind::NoIk, "", {}}, kMaxPlaceRetries + 1});
