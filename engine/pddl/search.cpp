@@ -437,10 +437,7 @@ Outcome greedySearch(const SearchSpace& space, FFEvaluator& ff, const SearchOpti
 // heap orders them.
 class AStarOpen {
 public:
-    struct Entry {
-        StateId id;
-        std::int64_t g;
-    };
+    using Entry = StateId;
 
     explicit AStarOpen(bool useBuckets) : buckets_(useBuckets) {}
 
@@ -462,8 +459,8 @@ public:
         std::push_heap(heap_.begin(), heap_.end(), later);
     }
 
-    /// Removes and returns the first entry (the open list must not be empty).
-    Entry pop() {
+    /// Removes and returns the first entry and its f (the open list must not be empty).
+    Entry pop(std::int64_t& f) {
         --size_;
         std::vector<Entry>* bucket = nullptr;
         std::size_t bucketH = 0;
@@ -486,9 +483,11 @@ public:
         if (!fromHeap) {
             Entry e = bucket->back();
             bucket->pop_back();
+            f = std::int64_t(minF_);
             return e;
         }
         std::pop_heap(heap_.begin(), heap_.end(), later);
+        f = heap_.back().f;
         Entry e = heap_.back().entry;
         heap_.pop_back();
         return e;
@@ -538,19 +537,19 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
     };
     const std::uint32_t mask = lmcut ? 0 : (hmax ? 7 : 1023);
 
-    using Entry = AStarOpen::Entry;
     AStarOpen open(true);
     StateRegistry registry(space.words());
     struct Info {
         std::int64_t g;
-        std::int64_t h;
+        std::int64_t h; ///< kInfiniteCost: dead end
         StateId parent;
         ActionId via;
         bool closed;
     };
+
     std::vector<Info> info;
+    info.reserve(std::size_t(1) << 16);
     std::vector<ActionId> applicable;
-    std::vector<std::uint64_t> succ(space.words());
 
     std::vector<std::uint64_t> init = space.initialState();
     registry.insert(init.data());
@@ -558,7 +557,12 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
     ++stats.evaluated;
     info.push_back({0, h0, kNoState, -1, false});
     if (h0 >= kInfiniteCost || h0 >= bound) return {SearchStatus::Unsolvable, {}};
-    open.push(h0, h0, {0, 0});
+    // Successors of one expansion are generated first and inserted after, so that the hash
+    // table's cache misses overlap (prefetch).
+    const std::size_t words = space.words();
+    std::vector<std::uint64_t> succs;
+    std::vector<std::uint32_t> hashes;
+    open.push(h0, h0, 0);
     auto trace = [&](StateId goal) {
         std::vector<ActionId> plan;
         for (StateId s = goal; info[s].parent != kNoState; s = info[s].parent)
@@ -572,37 +576,47 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
             limits.note(registry.bytes() + info.capacity() * sizeof(Info) + open.bytes());
             return {limits.reason(), {}};
         }
-        Entry e = open.pop();
-        Info& cur = info[e.id];
-        if (e.g > cur.g || cur.closed) continue;
+        std::int64_t f = 0;
+        const StateId id = open.pop(f);
+        Info& cur = info[id];
+        // An entry is stale when the state was reached more cheaply since it was pushed.
+        if (cur.closed || f - cur.h > cur.g) continue;
         cur.closed = true;
-        const std::uint64_t* state = registry.state(e.id);
-        if (space.isGoal(state)) return {SearchStatus::Solved, trace(e.id)};
+        const std::int64_t g = cur.g;
+        const std::uint64_t* state = registry.state(id);
+        if (space.isGoal(state)) return {SearchStatus::Solved, trace(id)};
         ++stats.expanded;
         space.applicable(state, applicable);
         stats.generated += applicable.size();
-        const std::int64_t g = e.g;
-        for (ActionId a : applicable) {
-            space.apply(state, a, succ.data());
+        succs.resize(applicable.size() * words);
+        hashes.resize(applicable.size());
+        for (std::size_t k = 0; k < applicable.size(); ++k) {
+            std::uint64_t* out = succs.data() + k * words;
+            space.apply(state, applicable[k], out);
+            hashes[k] = registry.hash(out);
+            registry.prefetch(hashes[k]);
+        }
+        for (std::size_t k = 0; k < applicable.size(); ++k) {
+            const ActionId a = applicable[k];
             std::int64_t gs = g + space.cost(a);
-            auto [s, fresh] = registry.insert(succ.data());
+            auto [s, fresh] = registry.insert(succs.data() + k * words, hashes[k]);
             std::int64_t hs;
             if (fresh) {
                 hs = heuristic(registry.state(s));
                 ++stats.evaluated;
-                info.push_back({gs, hs, e.id, a, false});
+                info.push_back({gs, hs, id, a, false});
                 if (mask == 0 && limits.stop(bytes, 0, "A*")) return {limits.reason(), {}};
             } else {
                 Info& old = info[s];
                 if (gs >= old.g || old.h >= kInfiniteCost) continue;
                 old.g = gs;
-                old.parent = e.id;
+                old.parent = id;
                 old.via = a;
                 old.closed = false;
                 hs = old.h;
             }
             if (hs >= kInfiniteCost || gs + hs >= bound) continue;
-            open.push(gs + hs, hs, {s, gs});
+            open.push(gs + hs, hs, s);
         }
     }
     return {SearchStatus::Unsolvable, {}};

@@ -32,8 +32,27 @@ public:
     }
 
     /// Returns the id of the state and whether it was new.
-    std::pair<StateId, bool> insert(const std::uint64_t* s) {
-        const std::uint32_t h = hash(s);
+    std::pair<StateId, bool> insert(const std::uint64_t* s) { return insert(s, hash(s)); }
+
+    /// The hash insert() uses; with prefetch() a caller can overlap the table's cache misses
+    /// of several states before inserting them.
+    [[nodiscard]] std::uint32_t hash(const std::uint64_t* s) const {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull ^ words_;
+        for (std::size_t w = 0; w < words_; ++w) {
+            h ^= s[w] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+            h *= 0xff51afd7ed558ccdull;
+        }
+        h ^= h >> 33;
+        h *= 0xc4ceb9fe1a85ec53ull;
+        h ^= h >> 29;
+        return std::uint32_t(h);
+    }
+    void prefetch(std::uint32_t h) const {
+        __builtin_prefetch(table_.data() + (h & (table_.size() - 1)));
+    }
+
+    /// insert() with the state's hash already computed.
+    std::pair<StateId, bool> insert(const std::uint64_t* s, std::uint32_t h) {
         const std::uint64_t tag = std::uint64_t(h) << 32;
         std::size_t mask = table_.size() - 1;
         std::size_t i = h & mask;
@@ -71,17 +90,6 @@ private:
         for (std::size_t w = 0; w < words_; ++w)
             if (a[w] != b[w]) return false;
         return true;
-    }
-    std::uint32_t hash(const std::uint64_t* s) const {
-        std::uint64_t h = 0x9e3779b97f4a7c15ull ^ words_;
-        for (std::size_t w = 0; w < words_; ++w) {
-            h ^= s[w] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-            h *= 0xff51afd7ed558ccdull;
-        }
-        h ^= h >> 33;
-        h *= 0xc4ceb9fe1a85ec53ull;
-        h ^= h >> 29;
-        return std::uint32_t(h);
     }
     void grow() {
         std::vector<std::uint64_t> table(table_.size() * 2, kEmpty);
