@@ -12,6 +12,7 @@
 #include "pddl/grounder.h"
 #include "pddl/parser.h"
 #include "pddl/plan_io.h"
+#include "pddl/search.h"
 #include "pddl/validator.h"
 #include "pddl/writer.h"
 
@@ -48,6 +49,18 @@ inline void fuzzPddlOne(const std::uint8_t* data, std::size_t size) {
         if (task) {
             for (auto f : task->init)
                 if (f < 0 || std::size_t(f) >= task->facts.size()) std::abort();
+        }
+        GroundOptions compiled;
+        compiled.compileFreeParameters = true;
+        auto small = ground(domain, *p.value, core::Deadline(0.5), compiled);
+        if (small) {
+            // Free parameters resolve along any applicable prefix; here, the first action.
+            for (const auto& a : small->actions)
+                for (const auto& fp : a.freeParameters)
+                    for (const auto& [fact, object] : fp.choices)
+                        if (fact < 0 || std::size_t(fact) >= small->facts.size() || object.empty())
+                            std::abort();
+            if (!small->actions.empty()) (void)planSteps(*small, {0});
         }
         (void)validatePlan(domain, *p.value, {});
     };
