@@ -34,7 +34,9 @@ constexpr double kPi = std::numbers::pi;
 /// wrist of a side grasp need it.
 constexpr double kPlaceClearance = 0.11;
 constexpr double kPlaceEdgeMargin = 0.04; ///< sampled spots stay this far inside the edges
-constexpr int kPlaceCandidates = 8;       ///< free spots compared per place-position sample
+constexpr int kPlaceCandidates = 8;
+constexpr double kPlaceSpread = 0.25; ///< preferred distance between placed items (m)       ///<
+                                      ///< free spots compared per place-position sample
 constexpr double kStandOff = 0.45;
 constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
                                    ///< ///< edge to base centre when reaching over it (m)
@@ -773,7 +775,14 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
         auto open = m.nearestOpenEdge(*sid, surf, local->position.x(), local->position.y());
         const double reach =
             open ? open->edgeGap : 1.0 + std::hypot(local->position.x(), local->position.y());
-        const double score = reach + rng.uniform(0.0, 0.04);
+        // Spread out: a neighbour closer than kPlaceSpread lies where the forearm passes
+        // when this spot (or the neighbour) is reached from the same edge.
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& v : reserved)
+            if (std::abs(v.z - p.position.z()) < 0.1)
+                nearest = std::min(nearest, std::hypot(v.x - p.position.x(), v.y - p.position.y()));
+        const double crowding = std::max(0.0, kPlaceSpread - nearest);
+        const double score = reach + crowding + rng.uniform(0.0, 0.04);
         if (score < bestScore) {
             bestScore = score;
             best = ArmPosInfo{
