@@ -102,7 +102,7 @@ void SolverChart::paintEvent(QPaintEvent*) {
         p.drawLine(QPointF(area.left(), y), QPointF(area.right(), y));
         p.setPen(palette().text().color());
         p.drawText(QRectF(0, y - 8, 40, 16), Qt::AlignRight | Qt::AlignVCenter,
-                   v < 0.1 ? QString::number(v * 1000, 'f', 0) + QStringLiteral(" ms")
+                   v < 0.1 ? QString::number(v * 1000, 'g', 3) + QStringLiteral(" ms")
                            : QString::number(v, 'g', 3) + QStringLiteral(" s"));
     }
     const int n = int(seconds_.size());
@@ -154,6 +154,28 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     budget_->setFormat(tr("elapsed"));
     v->addWidget(budget_);
 
+    // The animation controls sit under the status, so they stay visible however small the
+    // dock is; below them the live plan and facts, then the timeline beside its chart.
+    auto* anim = new QHBoxLayout;
+    playButton_ = new QPushButton(tr("Play"));
+    playButton_->setObjectName(QStringLiteral("playButton"));
+    stepButton_ = new QPushButton(tr("Next action"));
+    stepButton_->setObjectName(QStringLiteral("stepButton"));
+    slider_ = new QSlider(Qt::Horizontal);
+    slider_->setObjectName(QStringLiteral("timeSlider"));
+    slider_->setRange(0, kSliderSteps);
+    speed_ = new QComboBox;
+    for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0})
+        speed_->addItem(QStringLiteral("%1×").arg(s), s);
+    speed_->setCurrentIndex(3);
+    timeLabel_ = new QLabel(QStringLiteral("0.0 / 0.0 s"));
+    anim->addWidget(playButton_);
+    anim->addWidget(stepButton_);
+    anim->addWidget(slider_, 1);
+    anim->addWidget(speed_);
+    anim->addWidget(timeLabel_);
+    v->addLayout(anim);
+
     auto* split = new QSplitter(Qt::Vertical);
     auto* live = new QWidget;
     auto* lg = new QGridLayout(live);
@@ -178,31 +200,22 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     connect(timeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         showTimelineRow(item ? timeline_->indexOfTopLevelItem(item) : -1);
     });
-    split->addWidget(timeline_);
     chart_ = new SolverChart;
-    split->addWidget(chart_);
-    split->setSizes({90, 110, 90});
+    auto* history = new QSplitter(Qt::Horizontal);
+    history->addWidget(timeline_);
+    history->addWidget(chart_);
+    history->setStretchFactor(0, 3);
+    history->setStretchFactor(1, 2);
+    split->addWidget(history);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 3);
+    // The panes share the height by their stretch, not by the lists' tall size hints.
+    for (QWidget* w : {static_cast<QWidget*>(plan_), static_cast<QWidget*>(facts_),
+                       static_cast<QWidget*>(timeline_), static_cast<QWidget*>(chart_)}) {
+        w->setMinimumHeight(40);
+        w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    }
     v->addWidget(split, 1);
-
-    auto* anim = new QHBoxLayout;
-    playButton_ = new QPushButton(tr("Play"));
-    playButton_->setObjectName(QStringLiteral("playButton"));
-    stepButton_ = new QPushButton(tr("Next action"));
-    stepButton_->setObjectName(QStringLiteral("stepButton"));
-    slider_ = new QSlider(Qt::Horizontal);
-    slider_->setObjectName(QStringLiteral("timeSlider"));
-    slider_->setRange(0, kSliderSteps);
-    speed_ = new QComboBox;
-    for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0})
-        speed_->addItem(QStringLiteral("%1×").arg(s), s);
-    speed_->setCurrentIndex(3);
-    timeLabel_ = new QLabel(QStringLiteral("0.0 / 0.0 s"));
-    anim->addWidget(playButton_);
-    anim->addWidget(stepButton_);
-    anim->addWidget(slider_, 1);
-    anim->addWidget(speed_);
-    anim->addWidget(timeLabel_);
-    v->addLayout(anim);
     for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
                        static_cast<QWidget*>(slider_)})
         w->setEnabled(false);

@@ -206,12 +206,42 @@ Eigen::VectorXd applyRecord(const tamp::ExecutionRecord& record, const robot::Ro
     return q;
 }
 
+} // namespace
+
 double recordEnd(const tamp::ExecutionRecord& record) {
     double end = 0.0;
     for (const auto& a : record.trajectories)
         end = std::max(end, a.endTime);
     return end;
 }
+
+render::DrawData worldDrawData(const world::WorldDocument& doc, const robot::RobotModel* model,
+                               const tamp::ExecutionRecord* record, double t, double aspect,
+                               const WorldRenderOptions& options, int* unknownItems) {
+    world::Scene scene = doc.scene;
+    render::DrawData overlay;
+    Eigen::VectorXd q;
+    int unknown = 0;
+    if (record && model) {
+        q = applyRecord(*record, *model, scene, doc.robot, t, overlay, &unknown);
+    } else if (model) {
+        q = render::startConfiguration(*model, doc.robot);
+    }
+    if (unknownItems) *unknownItems = unknown;
+    render::SceneDrawOptions sceneOptions;
+    sceneOptions.labelItems = options.labels;
+    render::DrawData data;
+    render::addScene(data, scene, sceneOptions);
+    if (options.withRobot && model) render::addRobot(data, *model, q);
+    data.polylines = std::move(overlay.polylines);
+    data.arrows = std::move(overlay.arrows);
+    data.lighting.shadows = options.shadows;
+    data.grid.visible = options.grid;
+    render::setView(data.camera, options.view, render::framingPoints(data), aspect);
+    return data;
+}
+
+namespace {
 
 int run(const ParsedArgs& args) {
     const std::string worldPath = args.positional.at(0);
@@ -271,31 +301,21 @@ int run(const ParsedArgs& args) {
         model = std::move(*m);
     }
 
-    world::Scene scene = doc->scene;
-    render::DrawData overlay;
-    Eigen::VectorXd q;
-    if (record) {
-        int unknown = 0;
-        q = applyRecord(*record, *model, scene, doc->robot, *time, overlay, &unknown);
-        if (unknown > 0)
-            std::fprintf(stderr,
-                         "tamp render: warning: %d attachment event%s name items %s does not have "
-                         "(was the record made for another world?)\n",
-                         unknown, unknown == 1 ? "" : "s", worldPath.c_str());
-    } else if (model) {
-        q = render::startConfiguration(*model, doc->robot);
-    }
-
-    render::SceneDrawOptions sceneOptions;
-    sceneOptions.labelItems = args.has("labels");
-    render::DrawData data;
-    render::addScene(data, scene, sceneOptions);
-    if (withRobot) render::addRobot(data, *model, q);
-    data.polylines = std::move(overlay.polylines);
-    data.arrows = std::move(overlay.arrows);
-    data.lighting.shadows = !args.has("no-shadows");
-    data.grid.visible = !args.has("no-grid");
-    render::setView(data.camera, *view, render::framingPoints(data), double(width) / height);
+    WorldRenderOptions renderOptions;
+    renderOptions.withRobot = withRobot;
+    renderOptions.labels = args.has("labels");
+    renderOptions.shadows = !args.has("no-shadows");
+    renderOptions.grid = !args.has("no-grid");
+    renderOptions.view = *view;
+    int unknown = 0;
+    const render::DrawData data =
+        worldDrawData(*doc, model.get(), record ? &*record : nullptr, *time, double(width) / height,
+                      renderOptions, &unknown);
+    if (unknown > 0)
+        std::fprintf(stderr,
+                     "tamp render: warning: %d attachment event%s name items %s does not have "
+                     "(was the record made for another world?)\n",
+                     unknown, unknown == 1 ? "" : "s", worldPath.c_str());
 
     auto context = render::OffscreenContext::create(width, height);
     if (!context) {

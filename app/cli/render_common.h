@@ -7,10 +7,43 @@
 #include <string>
 #include <utility>
 
+#if defined(TS_RENDER_HAS_SCENE)
+#include "render/camera.h"
+#include "render/draw_data.h"
+#include "robot/robot_model.h"
+#include "tamp/execution_record.h"
+#include "world/world_file.h"
+#endif
+
 namespace ts::cli {
 
 /// "1280x720" → (1280, 720); nullopt (after printing why) when malformed or out of range.
 [[nodiscard]] std::optional<std::pair<int, int>> parseImageSize(const std::string& command,
                                                                 const std::string& text);
+
+#if defined(TS_RENDER_HAS_SCENE)
+/// What `tamp render` draws besides the scene.
+struct WorldRenderOptions {
+    bool withRobot = true;
+    bool labels = false; ///< a name label above every item
+    bool shadows = true;
+    bool grid = true;
+    render::NamedView view = render::NamedView::Iso;
+};
+
+/// End time of a record's last trajectory (s).
+[[nodiscard]] double recordEnd(const tamp::ExecutionRecord& record);
+
+/// The world as `tamp render` shows it: at the start, or (with a record and the robot model)
+/// at time t of the recorded run: robot configuration, items where they were (resting or in
+/// the gripper), the run's base path and the block facts learned by t. The camera is fitted
+/// to the result from options.view at `aspect`. `unknownItems` counts attachment events
+/// naming items the world lacks.
+[[nodiscard]] render::DrawData worldDrawData(const world::WorldDocument& doc,
+                                             const robot::RobotModel* model,
+                                             const tamp::ExecutionRecord* record, double t,
+                                             double aspect, const WorldRenderOptions& options = {},
+                                             int* unknownItems = nullptr);
+#endif
 
 } // namespace ts::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tamp-studio: the desktop editor and planner.
 //   tamp-studio [WORLD] [--screenshot FILE.png [--size WxH]] [--version] [--help]
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -140,9 +141,13 @@ int main(int argc, char** argv) {
     window.resize(width, height);
     window.show();
     if (plan) {
-        // The planning dock in front so the timeline is visible.
-        if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("dockPlanning")))
+        // The planning dock in front and tall enough that the timeline, the solver chart and
+        // the animation controls show without scrolling.
+        if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("dockPlanning"))) {
             dock->raise();
+            QApplication::processEvents();
+            window.resizeDocks({dock}, {std::max(360, height * 11 / 20)}, Qt::Vertical);
+        }
         QTimer::singleShot(0, &window, [&window] { window.planningPanel()->plan(); });
     }
     if (!shot) return QApplication::exec();
