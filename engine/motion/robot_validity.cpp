@@ -231,7 +231,15 @@ void RobotValidity::detach() {
 void RobotValidity::place(std::span<const double> q) {
     for (std::size_t k = 0; k < planned_.size(); ++k)
         q_[planned_[k]] = q[k];
-    robot::forwardKinematics(*model_, kin_, q_);
+    // Only the frames the planned joints move; the rest is up to date since
+    // setFixedConfiguration / the last full pass.
+    if (movedFrames_.empty()) {
+        movedFrames_.assign(std::size_t(model_->linkCount()), 0);
+        for (int f = 0; f < model_->linkCount(); ++f)
+            for (int i : planned_)
+                if (model_->moves(i, f)) movedFrames_[std::size_t(f)] = 1;
+    }
+    robot::forwardKinematics(*model_, kin_, q_, movedFrames_);
     placeObjects(false);
 }
 

@@ -106,6 +106,7 @@ private:
     std::vector<collision::ObjectId> blacklist_;
     std::size_t allowedSelf_ = 0;
     std::size_t skippedMeshes_ = 0;
+    std::vector<char> movedFrames_; // [link]: moved by a planned joint
 };
 
 } // namespace ts::motion

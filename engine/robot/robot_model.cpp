@@ -362,6 +362,16 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data,
     }
 }
 
+void forwardKinematics(const RobotModel& model, KinematicsData& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& q, std::span<const char> frames) {
+    const auto& steps = model.steps();
+    const double* qd = q.data();
+    auto& T = data.world_T_frame;
+    T[0].setIdentity();
+    for (std::size_t i = 1; i < steps.size(); ++i)
+        if (frames[i]) step(steps[i], qd, T[std::size_t(steps[i].parent)], T[i]);
+}
+
 void pointJacobian(const RobotModel& model, const KinematicsData& data, FrameId frame,
                    const Eigen::Vector3d& world_p, Eigen::Ref<Eigen::MatrixXd> J) {
     J.setZero();

@@ -182,6 +182,12 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data,
 void frameJacobian(const RobotModel& model, const KinematicsData& data, FrameId frame,
                    Eigen::Ref<Eigen::MatrixXd> J);
 
+/// Updates only the frames f with frames[f] != 0 (linkCount() entries); the others keep
+/// their values from an earlier call, so the set must contain every frame below one it
+/// contains that a changed joint moves (e.g. all frames moved by the planned joints).
+void forwardKinematics(const RobotModel& model, KinematicsData& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& q, std::span<const char> frames);
+
 /// Linear velocity Jacobian (3 x nq) of a point rigidly attached to `frame`, given in world
 /// coordinates at the current configuration.
 void pointJacobian(const RobotModel& model, const KinematicsData& data, FrameId frame,

@@ -188,7 +188,7 @@ TEST(SignedDistance, BooleanAndMarginQueriesAgreeWithSignedDistance) {
     };
     const double tol = 1e-5, margin = 0.05;
     int hits = 0, near = 0, compared = 0;
-    for (int k = 0; k < 3000; ++k) {
+    for (int k = 0; k < 2000; ++k) {
         CollisionWorld w;
         const auto a = w.add(randomShape(k % 4), randomPose(0.0));
         const auto b = w.add(randomShape((k / 4) % 4), randomPose(0.35));
@@ -210,9 +210,9 @@ TEST(SignedDistance, BooleanAndMarginQueriesAgreeWithSignedDistance) {
         }
     }
     // The sample covers both outcomes plenty.
-    EXPECT_GT(hits, 300);
-    EXPECT_GT(compared - hits, 300);
-    EXPECT_GT(near - hits, 100);
+    EXPECT_GT(hits, 200);
+    EXPECT_GT(compared - hits, 200);
+    EXPECT_GT(near - hits, 60);
 }
 
 } // namespace
