@@ -119,14 +119,15 @@ struct GeometricBackend::Impl {
     // --- robot in the collision world (ik::RobotCollision) --------------------------------
     void placeRobot(const Eigen::VectorXd& config) { rc->setConfiguration(config); }
 
-    /// Robot (and held item) in collision with the scene at `config`, ignoring `ignored`.
+    /// Robot (and held item) in collision with the scene at `config`, ignoring `ignored`, or
+    /// with itself.
     bool robotCollides(const Eigen::VectorXd& config, const std::vector<world::EntityId>& ignored) {
         rc->setConfiguration(config);
         std::vector<collision::ObjectId> ignore;
         for (auto e : ignored)
             for (auto o : sc->objectsOf(e))
                 ignore.push_back(o);
-        return rc->sceneCollision(ignore);
+        return rc->sceneCollision(ignore) || rc->selfCollision();
     }
 
     // --- trajectories --------------------------------------------------------------------
@@ -462,11 +463,9 @@ GeometricBackend::create(const world::WorldDocument& document, robot::RobotModel
         impl->pddlOf[world::toIndex(e.id)] = n;
     });
     impl->sc = std::make_unique<collision::SceneCollision>(impl->scene, impl->cw);
-    // Self-collision is left out: the default checked pairs report contacts in the
-    // bundled carrying configurations (nested torso links, wrist links), which would make
-    // every IK solution fail; arm-versus-world collisions are what the inference needs.
+    // Self-collision on, with the model's checked link pairs (robot module).
     ik::RobotCollisionOptions rco;
-    rco.selfCollision = false;
+    rco.selfCollision = true;
     impl->rc = std::make_unique<ik::RobotCollision>(model, impl->cw, rco);
     Eigen::VectorXd q = model->neutral();
     std::string armPose = document.robot.armPose.empty()
