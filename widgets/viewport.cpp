@@ -12,6 +12,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLWidget>
 #include <QPainter>
+#include <QRubberBand>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
@@ -504,6 +505,13 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
                 // Dragging an unselected entity selects it and moves it.
                 doc_->setSelection({h});
                 beginDrag(pressPos_, h);
+            } else if (h == 0 || h == render::kFloorPickId) {
+                drag_ = Drag::Band;
+                if (!band_) band_ = new QRubberBand(QRubberBand::Rectangle, this);
+                band_->raise();
+                band_->setGeometry(QRect(pressPos_, pos).normalized());
+                band_->show();
+                return;
             } else {
                 drag_ = Drag::Orbit;
             }
@@ -512,10 +520,38 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
         }
         if (drag_ == Drag::Orbit) return;
         [[fallthrough]];
+    case Drag::Band:
+        if (band_) band_->setGeometry(QRect(pressPos_, pos).normalized());
+        return;
     case Drag::Move:
     case Drag::Axis:
     case Drag::Yaw: dragTo(pos); return;
     }
+}
+
+std::optional<QPointF> Viewport::toWidget(const Eigen::Vector3d& world) const {
+    const Eigen::Vector4d clip =
+        camera_.projection(aspect()) * camera_.view() * world.homogeneous();
+    if (clip.w() <= 1e-9) return std::nullopt; // behind the camera
+    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+    return QPointF((ndc.x() * 0.5 + 0.5) * width(), (1.0 - (ndc.y() * 0.5 + 0.5)) * height());
+}
+
+void Viewport::selectInBand(const QRect& band, bool additive) {
+    QVector<Id> ids = additive ? doc_->selection() : QVector<Id>{};
+    auto take = [&](Id id, const Eigen::Vector3d& centre) {
+        const auto px = toWidget(centre);
+        if (px && band.contains(px->toPoint()) && !ids.contains(id)) ids.push_back(id);
+    };
+    const world::Scene& scene = doc_->scene();
+    scene.forEach([&](const world::Entity& e) {
+        const geometry::Aabb b = scene.worldAabb(e.id);
+        if (!b.empty()) take(toId(e.id), b.centre());
+    });
+    const auto& r = doc_->world().robot;
+    take(kRobotId, Eigen::Vector3d(r.x, r.y, 0.5));
+    doc_->setSelection(ids);
+    emit message(tr("%n selected", nullptr, int(ids.size())));
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
@@ -526,6 +562,12 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
         endDrag();
         drag_ = Drag::None;
         refresh();
+        return;
+    }
+    if (was == Drag::Band) {
+        if (band_) band_->hide();
+        selectInBand(QRect(pressPos_, event->position().toPoint()).normalized(),
+                     pressMods_ & (Qt::ControlModifier | Qt::ShiftModifier));
         return;
     }
     if (was != Drag::Pending || event->button() != Qt::LeftButton) return;

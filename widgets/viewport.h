@@ -6,7 +6,9 @@
 // remote sessions), through the engine's OSMesa context into an image painted by Qt.
 // Set TS_VIEWPORT=software or =gl to force one.
 //
-// Mouse: left click selects (Ctrl/Shift: add/toggle), left drag on a selected entity moves
+// Mouse: left click selects (Ctrl/Shift: add/toggle), left drag from empty space or the floor
+// draws a rubber band that selects every entity whose centre is inside (Ctrl/Shift: adds),
+// left drag on a selected entity moves
 // it over the floor or onto support surfaces (snap: it lands on the top and the surface's
 // owner becomes its reference), gizmo handles constrain to an axis or rotate about z;
 // right drag orbits, middle drag (or Shift+right) pans, the wheel zooms.
@@ -28,6 +30,7 @@
 #include "world_draw.h"
 
 class QOpenGLWidget;
+class QRubberBand;
 class QUndoCommand;
 
 namespace ts::render {
@@ -112,6 +115,8 @@ private:
     void endDrag();
     void pushDragCommand(QUndoCommand* cmd);
     void nudge(const Eigen::Vector3d& delta, double dYaw);
+    void selectInBand(const QRect& band, bool additive);
+    [[nodiscard]] std::optional<QPointF> toWidget(const Eigen::Vector3d& world) const;
     [[nodiscard]] render::Ray ray(const QPoint& pos) const;
     [[nodiscard]] std::optional<Eigen::Vector3d> gizmoCentre() const;
     [[nodiscard]] double gizmoSize() const;
@@ -138,7 +143,7 @@ private:
     QString backendError_;
 
     // Mouse interaction.
-    enum class Drag { None, Pending, Orbit, Pan, Move, Axis, Yaw };
+    enum class Drag { None, Pending, Orbit, Pan, Move, Axis, Yaw, Band };
     Drag drag_ = Drag::None;
     QPoint pressPos_, lastPos_;
     Qt::KeyboardModifiers pressMods_;
@@ -162,6 +167,7 @@ private:
     int dragSerial_ = 1 << 20;
     int nudgeSerial_ = 1 << 24;
     QElapsedTimer lastNudge_;
+    QRubberBand* band_ = nullptr;
     QTimer hoverTimer_;
     QPoint hoverPos_;
 };

@@ -330,6 +330,41 @@ private slots:
         QVERIFY(floor->floor);
     }
 
+    void rubberBandSelects() {
+        Document doc;
+        doc.reset(smallWorld(), {});
+        Viewport view(&doc);
+        view.resize(320, 240);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.fitToScene();
+        if (!view.renderingAvailable()) QSKIP("no renderer on this machine");
+        const Id ball = idOf(doc, "ball"), box = idOf(doc, "box");
+        auto band = [&](QPoint from, QPoint to, Qt::KeyboardModifiers mods) {
+            QVERIFY(!view.pickAt(from).has_value() || view.pickAt(from)->entityId == 0 ||
+                    view.pickAt(from)->floor);
+            QTest::mousePress(&view, Qt::LeftButton, mods, from);
+            QTest::mouseMove(&view, (from + to) / 2);
+            QTest::mouseMove(&view, to);
+            QTest::mouseRelease(&view, Qt::LeftButton, mods, to);
+        };
+        // A band around the ball alone selects it.
+        const QPoint b =
+            project(view.camera(), doc.scene().worldAabb(toEntityId(ball)).centre(), 320, 240);
+        band(b - QPoint(14, 14), b + QPoint(14, 14), Qt::NoModifier);
+        QCOMPARE(doc.selection(), QVector<Id>{ball});
+        // Ctrl adds a band around the box.
+        const QPoint x =
+            project(view.camera(), doc.scene().worldAabb(toEntityId(box)).centre(), 320, 240);
+        band(x + QPoint(10, -14), x - QPoint(10, -14), Qt::ControlModifier);
+        QVERIFY(doc.selection().contains(ball));
+        QVERIFY(doc.selection().contains(box));
+        // The whole view selects every entity and the robot; undo history is untouched.
+        band(QPoint(1, 1), QPoint(318, 238), Qt::NoModifier);
+        QCOMPARE(doc.selection().size(), qsizetype(doc.scene().size() + 1));
+        QCOMPARE(doc.undoStack()->count(), 0);
+    }
+
     void clickToGoalOnTabletop() {
         MainWindow window;
         QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
@@ -454,6 +489,11 @@ private slots:
         MainWindow window;
         QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
         Document* doc = window.document();
+        // The goal as the user sets it: clear, click the cylinder, click table-2.
+        doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
+        window.goalsPanel()->handleClick(idOf(*doc, "cylinder1"), Qt::NoModifier);
+        window.goalsPanel()->handleClick(idOf(*doc, "table-2"), Qt::NoModifier);
+        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cylinder1 table-2)"});
         const std::string before = xmlOf(*doc);
         PlanningPanel* panel = window.planningPanel();
         QSignalSpy done(panel->controller(), &PlanningController::finished);
