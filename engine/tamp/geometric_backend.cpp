@@ -594,23 +594,32 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
         const world::Entity* se = m.scene.find(*ref);
         std::optional<Impl::Reach> best;
         if (se) {
+            // The surface the position lies on: the highest one below it (shelf boards).
+            const world::SupportSurface* on = nullptr;
+            Vector3d onLocal = Vector3d::Zero();
             for (const auto& surf : se->surfaces) {
                 auto world_T_surface = m.scene.surfacePose(*ref, surf.name);
                 if (!world_T_surface) continue;
                 Vector3d l = world_T_surface->isometry().inverse() *
                              Vector3d(r.position.x, r.position.y, r.position.z);
-                if (std::abs(l.z()) > 0.1 || std::abs(l.x()) > 0.5 * surf.sizeX + 0.01 ||
+                if (l.z() < -0.01 || l.z() > 0.6 || std::abs(l.x()) > 0.5 * surf.sizeX + 0.01 ||
                     std::abs(l.y()) > 0.5 * surf.sizeY + 0.01)
                     continue;
-                best = m.nearestOpenEdge(*ref, surf, l.x(), l.y());
+                if (on && l.z() >= onLocal.z()) continue;
+                on = &surf;
+                onLocal = l;
+            }
+            if (on) {
+                best = m.nearestOpenEdge(*ref, *on, onLocal.x(), onLocal.y());
                 // The position may have been sampled for an item of another height: rest
                 // this one's footprint on the surface.
-                if (const world::Entity* ie = m.scene.find(*item)) {
-                    Vector3d w = world_T_surface->isometry() *
-                                 Vector3d(l.x(), l.y(), world::footprintOf(*ie).originHeight);
+                auto world_T_surface = m.scene.surfacePose(*ref, on->name);
+                if (const world::Entity* ie = m.scene.find(*item); ie && world_T_surface) {
+                    Vector3d w =
+                        world_T_surface->isometry() *
+                        Vector3d(onLocal.x(), onLocal.y(), world::footprintOf(*ie).originHeight);
                     spot.z = w.z();
                 }
-                break;
             }
         }
         if (best && std::hypot(a0.x(), a0.y()) > 0.3) {
