@@ -5,7 +5,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
+#include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -363,6 +366,55 @@ private slots:
         band(QPoint(1, 1), QPoint(318, 238), Qt::NoModifier);
         QCOMPARE(doc.selection().size(), qsizetype(doc.scene().size() + 1));
         QCOMPARE(doc.undoStack()->count(), 0);
+    }
+
+    void nudgesHoverStatusAndRecentFiles() {
+        MainWindow window(nullptr, false);
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        window.resize(1100, 760);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        Document* doc = window.document();
+        Viewport* view = window.viewport();
+        view->setNamedView(render::NamedView::Top);
+        const Id cube = idOf(*doc, "cube1");
+        doc->setSelection({cube});
+        view->setFocus();
+        const geometry::Pose start = doc->scene().globalPose(toEntityId(cube));
+        // Top view: Right is +x on screen and in the world; a burst of nudges is one step.
+        const int steps = doc->undoStack()->count();
+        QTest::keyClick(view, Qt::Key_Right);
+        QTest::keyClick(view, Qt::Key_Right);
+        QTest::keyClick(view, Qt::Key_Up, Qt::ShiftModifier);
+        const geometry::Pose moved = doc->scene().globalPose(toEntityId(cube));
+        const Eigen::Vector3d d = moved.position - start.position;
+        QVERIFY2(std::abs(std::abs(d.x()) - 0.02) < 1e-9 &&
+                     std::abs(std::abs(d.y()) - 0.1) < 1e-9 && std::abs(d.z()) < 1e-12,
+                 qPrintable(QStringLiteral("%1 %2 %3").arg(d.x()).arg(d.y()).arg(d.z())));
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        QTest::keyClick(view, Qt::Key_BracketLeft);
+        const double dyaw =
+            std::remainder(doc->scene().globalPose(toEntityId(cube)).yaw() - start.yaw(), 2 * M_PI);
+        QVERIFY(std::abs(dyaw - M_PI / 12) < 1e-9);
+        doc->undoStack()->undo();
+        QVERIFY((doc->scene().globalPose(toEntityId(cube)).position - start.position).norm() <
+                1e-12);
+        // Hovering the cube names it in the status bar with the world point under the cursor.
+        const Eigen::Vector3d c = doc->scene().worldAabb(toEntityId(cube)).centre();
+        QTest::mouseMove(view, project(view->camera(), c, view->width(), view->height()));
+        auto* hover = window.findChild<QLabel*>(QStringLiteral("hoverLabel"));
+        auto* cursor = window.findChild<QLabel*>(QStringLiteral("cursorLabel"));
+        QVERIFY(hover && cursor);
+        QTRY_VERIFY_WITH_TIMEOUT(hover->text().contains(QStringLiteral("cube1")), 3000);
+        QVERIFY2(cursor->text().startsWith(QStringLiteral("x ")), qPrintable(cursor->text()));
+        // The opened file is the first recent file, in QSettings and in the menu.
+        const QString path = QFileInfo(source("worlds/tabletop.xml")).absoluteFilePath();
+        QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().value(0), path);
+        auto* recent = window.findChild<QMenu*>(QStringLiteral("menuRecent"));
+        QVERIFY(recent && !recent->actions().isEmpty());
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
     }
 
     void clickToGoalOnTabletop() {
