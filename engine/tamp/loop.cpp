@@ -66,7 +66,9 @@ std::string planText(const std::vector<std::string>& plan) {
 namespace {
 
 constexpr std::size_t kSpareFreePositions = 3;
-constexpr double kPlannerCallSeconds = 6.0; ///< cap of one task-planner call (s)
+/// Cap of one task-planner call: the larger of these seconds and this share of the budget.
+constexpr double kPlannerCallSeconds = 6.0;
+constexpr double kPlannerCallShare = 0.02;
 
 class Loop {
 public:
@@ -422,9 +424,10 @@ private:
             // One call is capped: a search that cannot find a plan explores the whole
             // (large) state space, while a new pose or forgotten block fact usually opens
             // a quick plan. A capped call counts as "no plan".
-            po.timeoutSeconds = options_.timeoutSeconds > 0
-                                    ? std::min(remaining(), kPlannerCallSeconds)
-                                    : kPlannerCallSeconds;
+            const double cap =
+                std::max(kPlannerCallSeconds, kPlannerCallShare * options_.timeoutSeconds);
+            po.timeoutSeconds =
+                options_.timeoutSeconds > 0 ? std::min(remaining(), cap) : kPlannerCallSeconds;
             po.cancel = options_.cancel;
             PlanOutcome plan = planner_.plan(domain_, current().problemText, po);
             record_.totals.solver += plan.seconds;
