@@ -38,6 +38,7 @@ constexpr int kPlaceCandidates = 8;
 constexpr double kPlaceSpread = 0.25; ///< preferred distance between placed items (m)       ///<
                                       ///< free spots compared per place-position sample
 constexpr double kStandOff = 0.45;
+constexpr int kArmPlanRetries = 2; ///< RRTConnect queries repeated after a timeout
 constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
                                    ///< ///< edge to base centre when reaching over it (m)
 
@@ -189,6 +190,16 @@ struct GeometricBackend::Impl {
         r.cancel = stop.token();
         r.smoothingTimeLimit = 0.2;
         motion::ArmPlan plan = planner.plan(r);
+        // A narrow passage (reaching between close items) can take RRTConnect longer than
+        // one query: retry with a fresh seed and twice the time before the thesis's
+        // "no RRT solution: unsolvable".
+        for (int retry = 0; retry < kArmPlanRetries &&
+                            plan.status == motion::ArmPlanStatus::Timeout && !stop.stop();
+             ++retry) {
+            r.timeLimit *= 2;
+            r.seed = rrtRng.next() + rrtCounter++;
+            plan = planner.plan(r);
+        }
         out.times.armPlanning += sw.seconds();
         placeRobot(q);
         if (!plan.solved()) {
