@@ -240,8 +240,10 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
 
     nodeCost_.assign(std::size_t(nodes_), kInfiniteCost);
     nodeSupport_.assign(std::size_t(nodes_), -1);
-    remaining_.assign(ops_.size(), 0);
-    opPreCost_.assign(ops_.size(), 0);
+    opStateInit_.resize(ops_.size());
+    for (std::size_t o = 0; o < ops_.size(); ++o)
+        opStateInit_[o] = {0, ops_[o].preCount};
+    opState_ = opStateInit_;
     opMark_.assign(ops_.size(), 0);
     actionMark_.assign(task.actions.size(), 0);
     nodeMark_.assign(std::size_t(nodes_), 0);
@@ -300,9 +302,7 @@ template <bool kMax>
 std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAtGoal) {
     if (!goalNodes_.empty() && goalNodes_.front() < 0) return kInfiniteCost; // empty clause
     std::fill(nodeCost_.begin(), nodeCost_.end(), kInfiniteCost);
-    std::fill(opPreCost_.begin(), opPreCost_.end(), 0);
-    for (std::size_t o = 0; o < ops_.size(); ++o)
-        remaining_[o] = ops_[o].preCount;
+    std::copy(opStateInit_.begin(), opStateInit_.end(), opState_.begin());
     heap_.clear();
     for (std::size_t b = 0; b < buckets_.size(); ++b)
         buckets_[b].clear();
@@ -323,7 +323,7 @@ std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAt
 
     auto fire = [&](std::int32_t o) {
         const Op& op = ops_[std::size_t(o)];
-        std::int64_t c = opPreCost_[std::size_t(o)] + op.cost;
+        std::int64_t c = opState_[std::size_t(o)].preCost + op.cost;
         for (std::int32_t i = 0; i < op.addCount; ++i) {
             FactId f = opAdd_[std::size_t(op.addBegin + i)];
             if (c < nodeCost_[std::size_t(f)]) {
@@ -345,11 +345,12 @@ std::int64_t RelaxedExploration::explore(const std::uint64_t* state, bool stopAt
         for (std::int32_t k = nodeOpsBegin_[std::size_t(n)]; k < nodeOpsBegin_[std::size_t(n) + 1];
              ++k) {
             std::int32_t o = nodeOps_[std::size_t(k)];
+            OpState& st = opState_[std::size_t(o)];
             if constexpr (kMax)
-                opPreCost_[std::size_t(o)] = std::max(opPreCost_[std::size_t(o)], c);
+                st.preCost = std::max(st.preCost, c);
             else
-                opPreCost_[std::size_t(o)] += c;
-            if (--remaining_[std::size_t(o)] == 0) fire(o);
+                st.preCost += c;
+            if (--st.remaining == 0) fire(o);
         }
         return false;
     };

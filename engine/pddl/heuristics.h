@@ -92,8 +92,11 @@ private:
     // Per evaluation.
     std::vector<std::int64_t> nodeCost_;
     std::vector<std::int32_t> nodeSupport_; ///< fact: op; clause: fact
-    std::vector<std::int32_t> remaining_;
-    std::vector<std::int64_t> opPreCost_;
+    struct OpState {
+        std::int64_t preCost;   ///< sum (h_add) or max (h_max) of the reached preconditions
+        std::int32_t remaining; ///< preconditions not reached yet
+    };
+    std::vector<OpState> opState_, opStateInit_; ///< one cache line holds both counters
     std::vector<std::pair<FactId, ActionId>> choices_;
     std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
     std::vector<std::vector<std::int32_t>> buckets_; ///< monotone bucket queue, small costs
