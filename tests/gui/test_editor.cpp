@@ -2,6 +2,8 @@
 // Editor tests: undo commands, file round trip, autosave recovery, dirty-close prompt, bad
 // files, viewport golden image and picking, click-to-goal, planning in the worker, cancel,
 // exports and "apply result".
+#include <QAction>
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -9,6 +11,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QMenu>
+#include <QMimeData>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -27,6 +30,7 @@
 #include "planning.h"
 #include "planning_panel.h"
 #include "render/image.h"
+#include "scene_tree.h"
 #include "tamp/task_planner.h"
 #include "viewport.h"
 #include "world/furniture.h"
@@ -415,6 +419,75 @@ private slots:
         window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
             return QMessageBox::Discard;
         });
+    }
+
+    void templatesMeshImportDropRevertReparent() {
+        MainWindow window(nullptr, false);
+        QStringList errors;
+        window.setErrorHandler([&](const QString&, const QString& m) { errors << m; });
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Yes;
+        });
+        QVERIFY(window.newFromTemplate(QStringLiteral("library")));
+        QVERIFY(window.document()->scene().size() > 10);
+        QVERIFY(window.worldPath().isEmpty());
+        QTemporaryDir dir;
+        // A mesh import adds an item; an unreadable one shows the importer's message.
+        const QString stl = dir.filePath(QStringLiteral("wedge.stl"));
+        {
+            QFile f(stl);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("solid w\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.05 0 0\n"
+                    "vertex 0 0.05 0\nendloop\nendfacet\nfacet normal 0 -1 0\nouter loop\n"
+                    "vertex 0 0 0\nvertex 0.05 0 0\nvertex 0 0 0.05\nendloop\nendfacet\n"
+                    "endsolid w\n");
+        }
+        const std::size_t n = window.document()->scene().size();
+        const Id mesh = window.importMesh(stl);
+        QVERIFY2(mesh != 0, qPrintable(errors.join(QLatin1Char('\n'))));
+        QCOMPARE(window.document()->scene().size(), n + 1);
+        QVERIFY(window.document()->scene().find("wedge") != nullptr);
+        const QString junk = dir.filePath(QStringLiteral("junk.stl"));
+        {
+            QFile f(junk);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("not a mesh");
+        }
+        QCOMPARE(window.importMesh(junk), Id(0));
+        QVERIFY(!errors.isEmpty() && errors.back().contains(QStringLiteral("junk.stl")));
+        QCOMPARE(window.document()->scene().size(), n + 1);
+        // Change of reference from the scene tree keeps the world pose; undo restores it.
+        const Id table = idOf(*window.document(), "table-2");
+        const geometry::Pose before = window.document()->scene().globalPose(toEntityId(mesh));
+        emit window.sceneTree()->reparentRequested(mesh, table);
+        QCOMPARE(window.document()->scene().find("wedge")->parent, toEntityId(table));
+        QVERIFY((window.document()->scene().globalPose(toEntityId(mesh)).position - before.position)
+                    .norm() < 1e-9);
+        // Dropping a world file opens it (after the unsaved-changes question).
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
+        auto* mime = new QMimeData;
+        mime->setUrls({QUrl::fromLocalFile(source("worlds/tabletop.xml"))});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, mime, Qt::LeftButton, {});
+        QApplication::sendEvent(&window, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, mime, Qt::LeftButton, {});
+        QApplication::sendEvent(&window, &drop);
+        QVERIFY(window.worldPath().endsWith(QStringLiteral("tabletop.xml")));
+        delete mime;
+        // Revert discards the edits since the file was opened.
+        const std::string opened = xmlOf(*window.document());
+        window.addPrimitive(Primitive::Sphere);
+        QVERIFY(window.document()->isModified());
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Yes;
+        });
+        auto* revert = window.findChild<QAction*>(QStringLiteral("actionRevert"));
+        QVERIFY(revert && revert->isEnabled());
+        revert->trigger();
+        QCOMPARE(xmlOf(*window.document()), opened);
+        QVERIFY(!window.document()->isModified());
     }
 
     void clickToGoalOnTabletop() {
