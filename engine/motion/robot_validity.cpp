@@ -81,6 +81,23 @@ RobotValidity::create(robot::RobotModelPtr model, collision::CollisionWorld& wor
 
 void RobotValidity::computeAllowedSelfCollisions(const RobotValidityOptions& options) {
     const auto& m = *model_;
+    if (!m.selfCollisionPairs().empty()) {
+        // The model states its checked pairs (TIAGo: tiago.md section 5), the same set the
+        // IK's RobotCollision uses: every other robot pair is allowed.
+        const auto& checked = m.selfCollisionPairs();
+        for (std::size_t i = 0; i < objects_.size(); ++i)
+            for (std::size_t j = i + 1; j < objects_.size(); ++j) {
+                const int a = std::min(objects_[i].link, objects_[j].link);
+                const int b = std::max(objects_[i].link, objects_[j].link);
+                if (!std::binary_search(checked.begin(), checked.end(), std::pair(a, b))) {
+                    world_->allowCollision(objects_[i].id, objects_[j].id);
+                    ++allowedSelf_;
+                }
+            }
+        robot::forwardKinematics(m, kin_, q_);
+        placeObjects(true);
+        return;
+    }
     // Adjacent or rigidly joined links.
     for (std::size_t i = 0; i < objects_.size(); ++i)
         for (std::size_t j = i + 1; j < objects_.size(); ++j) {

@@ -8,7 +8,9 @@
 // itself, and an attached (grasped) object against the scene and the robot, with a per-query
 // blacklist (thesis 6.1.1: the grasped object is blacklisted against the gripper tips).
 //
-// Self-collision pairs are allowed the way MoveIt's setup assistant does it: links joined by
+// Self-collision: when the model lists its checked pairs (RobotModel::selfCollisionPairs,
+// TIAGo's from tiago.md section 5) exactly those are checked. Otherwise pairs are allowed
+// the way MoveIt's setup assistant does it: links joined by
 // a joint (or rigidly through fixed joints), pairs in contact at the neutral configuration or
 // at one of the model's named configurations (collision-free on the real robot, so a contact
 // there means two approximating primitives overlap), and pairs in contact in nearly every
