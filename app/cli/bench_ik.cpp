@@ -153,6 +153,9 @@ core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model,
     ik::IkOptions fast;
     fast.mode = ik::IkMode::WholeBody;
     fast.timeBudget = 0.02;
+    // The budget, not the attempt count, bounds the fast solve: hard targets in a shelf
+    // compartment need more collision-aware attempts than the default 12.
+    fast.collisionAttempts = 40;
     ik::IkOptions slow = fast;
     slow.timeBudget = 0.4;
     slow.collisionAttempts = 60;
@@ -217,9 +220,9 @@ core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model,
             if (r.ok()) ++out.solvedOfFeasible;
         }
         if (!r.ok() && feasible && std::getenv("TS_BENCH_VERBOSE")) {
-            std::fprintf(stderr, "whole-body miss %d (%s %s): %s\n", k,
+            std::fprintf(stderr, "whole-body miss %d (%s %s): %s, %d attempts, %.1f ms\n", k,
                          scene.find(s.owner)->name.c_str(), s.surface->name.c_str(),
-                         r.describe(&robotCollision).c_str());
+                         r.describe(&robotCollision).c_str(), r.attempts, dt * 1e3);
             robot::KinematicsData kin(*model);
             robot::forwardKinematics(*model, kin, r.q);
             std::vector<ik::LinkContact> contacts;
