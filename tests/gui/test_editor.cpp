@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -488,6 +489,33 @@ private slots:
         revert->trigger();
         QCOMPARE(xmlOf(*window.document()), opened);
         QVERIFY(!window.document()->isModified());
+    }
+
+    void propertiesEditPoseInParentAndWorldFrames() {
+        MainWindow window(nullptr, false);
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        Document* doc = window.document();
+        const Id cube = idOf(*doc, "cube1");
+        doc->setSelection({cube});
+        auto* worldX = window.findChild<QDoubleSpinBox*>(QStringLiteral("world_x"));
+        auto* localX = window.findChild<QDoubleSpinBox*>(QStringLiteral("local_x"));
+        auto* localY = window.findChild<QDoubleSpinBox*>(QStringLiteral("local_y"));
+        QVERIFY(worldX && localX && localY);
+        // table-1's top frame is at x = 1 m, y = 0 (the cube rests on it).
+        worldX->setValue(1.2);
+        QVERIFY(std::abs(doc->scene().globalPose(toEntityId(cube)).position.x() - 1.2) < 1e-9);
+        QVERIFY(std::abs(doc->scene().find(toEntityId(cube))->local.position.x() - 0.2) < 1e-9);
+        QVERIFY(std::abs(localX->value() - 0.2) < 1e-9); // the other frame follows
+        localY->setValue(0.05);
+        QVERIFY(std::abs(doc->scene().globalPose(toEntityId(cube)).position.y() - 0.05) < 1e-9);
+        QCOMPARE(doc->scene().find(toEntityId(cube))->parent, *doc->scene().idOf("table-1"));
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QVERIFY(std::abs(doc->scene().find(toEntityId(cube))->local.position.x() + 0.15) < 1e-9);
+        QVERIFY(std::abs(doc->scene().find(toEntityId(cube))->local.position.y() - 0.12) < 1e-9);
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
     }
 
     void clickToGoalOnTabletop() {
