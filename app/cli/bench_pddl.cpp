@@ -416,6 +416,8 @@ CommandSpec benchPddlCommand() {
         "Runs the planners over every problem of the suite (one folder per domain with "
         "domain.pddl, or domain_<problem>.pddl per problem), validates every plan with the "
         "lifted validator, and prints a table and a summary next to REFERENCE.md's figures. "
+        "Problems are grounded with state-determined free parameters compiled away "
+        "(GroundOptions::compileFreeParameters); plans are validated as resolved steps. "
         "--thesis-library N and --thesis-hampered run generated thesis problems instead; "
         "--speed measures h_FF evaluations per second and blind A* expansions per second.";
     spec.minPositional = 0;
