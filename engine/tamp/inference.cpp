@@ -86,7 +86,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         // the base pose being unsuitable for this support.
     case FailureKind::IkCollidesWithReference: {
         if (!pick && failure.kind == FailureKind::IkCollidesWithReference &&
-            memory.placeRetries < kMaxPlaceRetries) {
+            memory.placeRetries < kMaxPlaceReferenceRetries) {
             // IK with base: the whole-body IK chooses the base itself, so a spot it can only
             // reach through the furniture is a bad spot, whatever the start pose; try
             // another one on the same surface first, as Table 2 does for "no IK".
@@ -95,7 +95,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             inf.samples.push_back({SampleRequest::Kind::PlacePosition, ref, obj});
             inf.reason = "placing " + obj + " at " + pos + " collides with " + ref +
                          "; trying another position (" + std::to_string(memory.placeRetries + 1) +
-                         "/" + std::to_string(kMaxPlaceRetries) + ")";
+                         "/" + std::to_string(kMaxPlaceReferenceRetries) + ")";
             return inf;
         }
         if (failure.kind == FailureKind::IkCollidesWithReference) {
@@ -172,8 +172,13 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             if (!roomiest.empty())
                 addUnique(inf.samples, {SampleRequest::Kind::PlacePosition, roomiest, x});
         }
-        if (!pick && !inf.learned.empty())
+        if (!pick && !inf.learned.empty()) {
             addUnique(inf.samples, {SampleRequest::Kind::PlacePosition, ref, obj});
+            // The spot itself is crowded: whichever item the planner brings there next,
+            // the arm meets the same neighbours. Retire it (the block facts alone only
+            // rule out this item there, and the planner would try the next item).
+            inf.learned.push_back(Atom{"free_pos", {ref, pos}, false});
+        }
         if (inf.doubleBlocking) {
             if (memory.doubleBlocks + 1 >= kMaxDoubleBlocks) {
                 inf.clearBlocks = true;

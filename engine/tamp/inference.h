@@ -14,7 +14,7 @@
 //   IK kMaxPlaceRetries times: (not (base_close_to ref base)) and a new base pose near ref.
 //   An item that found no IK from kMaxNoIkBases different base poses is unreachable, and
 //   so is one whose IK hit the reference from kMaxReferenceBases base poses. Placing: a
-//   reference hit first tries up to kMaxPlaceRetries other spots (the base is the IK's
+//   reference hit first tries up to kMaxPlaceReferenceRetries other spots (the base is the IK's
 //   choice with IK with base, so the spot is the problem).
 // - place finds no IK: a new place position on the same surface, retried without
 //   replanning, up to kMaxPlaceRetries times.
@@ -43,6 +43,9 @@ inline constexpr int kMaxDoubleBlocks = 3;
 /// IK with base: the whole-body IK places the base itself, so when it hits the reference
 /// furniture from this many start poses the item cannot be reached without it.
 inline constexpr int kMaxReferenceBases = 8;
+/// Placing into the furniture: other spots tried before a new base pose (the whole-body IK
+/// seeded from a sampled base pose often succeeds where its own seeds did not).
+inline constexpr int kMaxPlaceReferenceRetries = 3;
 
 struct SampleRequest {
     enum class Kind { BasePose, PlacePosition };

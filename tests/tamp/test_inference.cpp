@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "mock_backend.h"
 #include "tamp/inference.h"
 #include "tamp/loop.h"
@@ -68,6 +70,21 @@ TEST(Inference, PickHittingTheReferenceFromManyBasePosesIsUnsolvable) {
     EXPECT_NE(inf.reason.find("collides with table-1"), std::string::npos) << inf.reason;
 }
 
+TEST(Inference, PlaceCollidingWithItemsLearnsBlocksAndRetiresTheSpot) {
+    auto s = hampered();
+    auto inf = inferFromFailure(kPlaceC, {FailureKind::IkCollidesWithItems, "", {"far"}}, s, {});
+    EXPECT_EQ(inf.verdict, Verdict::Replan);
+    ASSERT_EQ(inf.learned.size(), 2u);
+    EXPECT_EQ(inf.learned[0].toString(), "(block far c far_pos p0)");
+    EXPECT_EQ(inf.learned[1].toString(), "(not (free_pos table-2 p0))");
+    // A new position for the blocker (on its support and the least occupied other one),
+    // one for the held item.
+    EXPECT_EQ(inf.samples.size(), 3u);
+    EXPECT_NE(std::find(inf.samples.begin(), inf.samples.end(),
+                        SampleRequest{SampleRequest::Kind::PlacePosition, "table-2", "c"}),
+              inf.samples.end());
+}
+
 TEST(Inference, PlaceHittingTheReferenceTriesOtherSpotsFirst) {
     auto s = hampered();
     InferenceMemory m;
@@ -108,17 +125,6 @@ TEST(Inference, NoIkFromManyBasePosesIsUnsolvable) {
     auto inf = inferFromFailure(kPickC, {FailureKind::NoIk, "out of reach", {}}, s, m);
     EXPECT_EQ(inf.verdict, Verdict::Unsolvable);
     EXPECT_NE(inf.reason.find("no IK solution to grasp c"), std::string::npos) << inf.reason;
-}
-
-TEST(Inference, PlaceCollidingWithItemsBlocksBothWays) {
-    auto s = hampered();
-    ActionCall place{"place", {"c", "table-2", "robot", "p0", "up_pos", "ik_base"}};
-    auto inf = inferFromFailure(place, {FailureKind::IkCollidesWithItems, "", {"far"}}, s, {});
-    ASSERT_EQ(inf.learned.size(), 1u);
-    EXPECT_EQ(inf.learned[0].toString(), "(block far c far_pos p0)");
-    // A new position for the blocker (on its support and the least occupied other one),
-    // one for the held item.
-    EXPECT_EQ(inf.samples.size(), 3u);
 }
 
 TEST(Inference, MoveBaseWithoutPathFalsifiesBasePath) {
