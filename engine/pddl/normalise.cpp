@@ -180,6 +180,31 @@ private:
         return true;
     }
 
+    /// True when every value the predicate can take at `position` (initially, or added by
+    /// any action) lies in `domain` (sorted): then the parameter's type never excludes the
+    /// instance that holds.
+    static bool coversValues(const LTask& t, const std::vector<std::int32_t>& domain,
+                             std::int32_t pred, std::int32_t position) {
+        auto in = [&](std::int32_t o) {
+            return std::binary_search(domain.begin(), domain.end(), o);
+        };
+        for (const auto& [p, args] : t.init)
+            if (p == pred && !in(args[std::size_t(position)])) return false;
+        for (const auto& a : t.actions)
+            for (const auto& eff : a.effects)
+                for (const auto& l : eff.adds) {
+                    if (l.predicate != pred) continue;
+                    const LTerm& term = l.args[std::size_t(position)];
+                    if (!term.isVar) {
+                        if (!in(term.index)) return false;
+                        continue;
+                    }
+                    for (std::int32_t o : a.slotDomain[std::size_t(term.index)])
+                        if (!in(o)) return false;
+                }
+        return true;
+    }
+
     void compileFreeParameters(LTask& t) {
         // Found on the unchanged task (the invariant check reads every action), applied after.
         std::map<std::pair<std::int32_t, std::int32_t>, bool> invariant;
@@ -239,6 +264,8 @@ private:
                 if (it == invariant.end())
                     it = invariant.emplace(key, countInvariant(t, atom.predicate, position)).first;
                 if (!it->second) continue;
+                if (!coversValues(t, a.slotDomain[std::size_t(slot)], atom.predicate, position))
+                    continue;
                 LFreeParameter fp;
                 fp.slot = slot;
                 fp.variable = d_.actions[std::size_t(a.source)].params[std::size_t(slot)].name;

@@ -350,6 +350,23 @@ TEST(PddlGrounder, FreeParameterNeedsTheCountInvariant) {
     auto t3 = ground(*d2, *p3, core::Deadline{}, compiled());
     ASSERT_TRUE(t3.has_value());
     EXPECT_EQ(t3->actions.size(), 9u);
+
+    // ?from typed narrower than the values (at ?x) takes: the type would exclude the
+    // instance that holds, so ?from stays a parameter.
+    auto d4 = parseDomain(R"((define (domain typed) (:requirements :typing)
+  (:types room hall)
+  (:predicates (at ?x - object) (seen ?x - object))
+  (:action go :parameters (?from - room ?to - object) :precondition (at ?from)
+    :effect (and (not (at ?from)) (at ?to) (seen ?to)))))",
+                          "typed");
+    ASSERT_TRUE(d4.has_value()) << d4.error().format();
+    auto p4 = parseProblem("(define (problem t) (:domain typed) (:objects r - room h - hall)"
+                           " (:init (at h)) (:goal (seen r)))",
+                           "p", *d4);
+    ASSERT_TRUE(p4.has_value()) << p4.error().format();
+    auto t4 = ground(*d4, *p4, core::Deadline{}, compiled());
+    ASSERT_FALSE(t4.has_value()); // from the hall, nothing moves: unsolvable either way
+    EXPECT_EQ(t4.error().code, core::ErrorCode::Unsolvable);
 }
 
 // ---- caldera-style disjunctions ----------------------------------------------------------
