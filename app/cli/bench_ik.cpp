@@ -153,9 +153,6 @@ core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model,
     ik::IkOptions fast;
     fast.mode = ik::IkMode::WholeBody;
     fast.timeBudget = 0.02;
-    // The budget, not the attempt count, bounds the fast solve: hard targets in a shelf
-    // compartment need more collision-aware attempts than the default 12.
-    fast.collisionAttempts = 40;
     ik::IkOptions slow = fast;
     slow.timeBudget = 0.4;
     slow.collisionAttempts = 60;

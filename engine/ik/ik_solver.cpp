@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
-#include <optional>
 #include <set>
 
 #include <nlopt.h>
@@ -139,10 +138,7 @@ struct IkSolver::Impl {
     }
 
     // --- Levenberg-Marquardt (Sugihara 2011: lambda = E + small bias) ------------------
-    // `projection` (n x n, optional): steps are confined to its range (the null space of
-    // the contact gradients that must not shrink), so a polish keeps clear of obstacles.
-    bool levenbergMarquardt(Eigen::VectorXd& full, int maxIterations, double& finalEnergy,
-                            const Eigen::MatrixXd* projection = nullptr) {
+    bool levenbergMarquardt(Eigen::VectorXd& full, int maxIterations, double& finalEnergy) {
         const int n = int(active.size());
         Eigen::Matrix<double, 6, 1> e, en;
         Eigen::MatrixXd Ja(6, n), H(n, n);
@@ -162,13 +158,11 @@ struct IkSolver::Impl {
             robot::frameJacobian(model, kin, frame, J);
             for (int k = 0; k < n; ++k)
                 Ja.col(k) = J.col(active[std::size_t(k)]);
-            if (projection) Ja = Ja * *projection;
             const double lambda = E + 1e-9;
             H.noalias() = Ja.transpose() * w.asDiagonal() * Ja;
             H.diagonal().array() += lambda;
             g.noalias() = Ja.transpose() * (w.asDiagonal() * e);
             dq = H.ldlt().solve(g);
-            if (projection) dq = *projection * dq;
             trial = full;
             for (int k = 0; k < n; ++k)
                 trial[active[std::size_t(k)]] += dq[k];
@@ -659,45 +653,21 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         for (int round = 0; round < options_.penaltyRounds && !deadline.stop(); ++round) {
             linearise();
             if (!s.slsqp(x, relevant, gradients, alpha, true, 150)) break;
-            // The SQP point trades pose error for clearance; the polish that reaches the
-            // pose tolerance moves only in the null space of the gradients of the pairs
-            // closer than d_safe, so it does not push the links back into the obstacles.
-            queryContacts(x, dsafe + options_.contactMargin);
-            const CollisionSummary atX = summarise();
-            linearise();
-            std::vector<std::size_t> near;
-            for (std::size_t k = 0; k < relevant.size(); ++k)
-                if (relevant[k].distance < dsafe) near.push_back(k);
-            const auto n = Eigen::Index(active_.size());
-            std::optional<Eigen::MatrixXd> projection;
-            if (!near.empty() && Eigen::Index(near.size()) < n - 1) {
-                Eigen::MatrixXd G(Eigen::Index(near.size()), n);
-                for (std::size_t r = 0; r < near.size(); ++r)
-                    G.row(Eigen::Index(r)) = gradients[near[r]].transpose();
-                const Eigen::MatrixXd GGt =
-                    G * G.transpose() + 1e-9 * Eigen::MatrixXd::Identity(G.rows(), G.rows());
-                projection = Eigen::MatrixXd::Identity(n, n) - G.transpose() * GGt.ldlt().solve(G);
-            }
             double Ex = 0;
             Eigen::VectorXd polished = x;
-            bool posed =
-                s.levenbergMarquardt(polished, 20, Ex, projection ? &*projection : nullptr);
-            if (!posed && projection) {
-                polished = x;
-                posed = s.levenbergMarquardt(polished, 10, Ex);
-            }
+            const bool posed = s.levenbergMarquardt(polished, 10, Ex);
+            queryContacts(posed ? polished : x, dsafe + options_.contactMargin);
+            CollisionSummary now = summarise();
             if (posed) {
-                const std::vector<LinkContact> keepRelevant = relevant;
-                queryContacts(polished, dsafe + options_.contactMargin);
-                const CollisionSummary now = summarise();
                 if (now.free()) return finish(IkStatus::Success, polished);
                 if (better(now, *bestSummary)) {
                     bestSummary = now;
                     bestCollidingQ = polished;
                 }
-                relevant = keepRelevant; // the next round linearises at x
+                queryContacts(x, dsafe + options_.contactMargin);
+                now = summarise();
             }
-            if (atX.violation > 1e-6) alpha *= options_.penaltyGrowth;
+            if (now.violation > 1e-6) alpha *= options_.penaltyGrowth;
         }
         if (collisionAttempts >= options_.collisionAttempts) break;
     }
