@@ -37,7 +37,11 @@ public:
             return out;
         }
         core::Deadline deadline(options.timeoutSeconds, options.cancel);
-        auto task = pddl::ground(*domain_, *problem, deadline);
+        // The domain's pick and place name the arm's current position only to delete it:
+        // compiling such state-determined parameters away grounds ~80x fewer actions.
+        pddl::GroundOptions go;
+        go.compileFreeParameters = true;
+        auto task = pddl::ground(*domain_, *problem, deadline, go);
         if (!task) {
             out.seconds = sw.seconds();
             switch (task.error().code) {
@@ -69,8 +73,8 @@ public:
         case pddl::SearchStatus::MemoryLimit: out.status = PlanStatus::Timeout; return out;
         case pddl::SearchStatus::Cancelled: out.status = PlanStatus::Cancelled; return out;
         }
-        for (pddl::ActionId id : r.plan) {
-            auto call = parseActionCall(task->actions[static_cast<std::size_t>(id)].name);
+        for (const std::string& step : r.steps) {
+            auto call = parseActionCall(step);
             if (!call) {
                 out.status = PlanStatus::Failed;
                 out.error = call.error();
