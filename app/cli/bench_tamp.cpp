@@ -147,7 +147,7 @@ CommandSpec benchTampCommand() {
     spec.minPositional = 0;
     spec.maxPositional = 0;
     spec.options = {{"json", "", "print one JSON object with the figures"},
-                    {"world", "NAME", "bundled world name or path (repeatable)", true},
+                    {"world", "NAME", "bundled world name or path", true},
                     {"seeds", "N", "seeds per world (default 20)"},
                     {"timeout", "S", "time budget per run (default 120)"}};
 #ifdef TS_CLI_HAVE_TAMP
