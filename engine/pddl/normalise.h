@@ -106,7 +106,7 @@ struct NormaliseOptions {
     /// Compiles parameters that are functionally determined by the state (TIAGo's
     /// ?curr_arm_pos of pick/place/move_arm) out of the action: one ground action instead of
     /// one per value. Ground actions then carry GroundAction::freeParameters and their names
-    /// a "?variable" placeholder; planSteps() (search.h) resolves it along a plan.
+    /// a "?variable" slot; planSteps() (search.h) resolves it along a plan.
     bool compileFreeParameters = false;
 };
 

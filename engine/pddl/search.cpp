@@ -648,7 +648,7 @@ std::vector<std::string> planSteps(const GroundTask& task, const std::vector<Act
         if (action.freeParameters.empty()) {
             steps.push_back(action.name);
         } else {
-            // "(name arg0 arg1 ...)": replace the free arguments' placeholders.
+            // "(name arg0 arg1 ...)": fill in the free arguments' ?variable slots.
             std::vector<std::string> tokens;
             std::string inner = action.name.substr(1, action.name.size() - 2);
             std::size_t i = 0;

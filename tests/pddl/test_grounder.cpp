@@ -272,7 +272,7 @@ TEST(PddlGrounder, FreeParametersCompileAndPlansStayValidAndOptimal) {
         for (const auto& a : small->actions) {
             if (a.freeParameters.empty()) continue;
             ++withFree;
-            // The placeholder stays in the name; the choices are the arm pose facts.
+            // The ?variable slot stays in the name; the choices are the arm pose facts.
             EXPECT_NE(a.name.find(" ?"), std::string::npos) << a.name;
             for (const auto& fp : a.freeParameters)
                 for (const auto& [fact, object] : fp.choices)
