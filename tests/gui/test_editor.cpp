@@ -770,21 +770,23 @@ private slots:
     }
 
     void cancelOfHardGeometricProblemIsQuick() {
-        // hampered.xml keeps the real loop busy for over a minute (IK, arm and base paths,
-        // replanning). Cancel at a few moments of the run; the loop must return within
-        // 100 ms of the request (the bound), measured from the steady-clock stamps the
-        // controller takes when cancel() is called and when solve() returns on the worker.
+        // library.xml with seed 7 keeps the real loop busy for about 30 s (IK, arm and base
+        // paths, 60 rounds of replanning: its first plan packs table-2 too tightly). Cancel at
+        // a few moments of the run; the loop must return within 100 ms of the request (the
+        // issue's bound), measured from the steady-clock stamps the controller takes when
+        // cancel() is called and when solve() returns on the worker.
         if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
-        auto w = world::loadWorld(source("worlds/hampered.xml").toStdString());
+        auto w = world::loadWorld(source("worlds/library.xml").toStdString());
         QVERIFY(w.has_value());
         QVERIFY(!w->goals.empty());
+        w->planner.seed = 7;
         PlanningController controller;
         for (int delayMs : {400, 1500}) {
             QSignalSpy done(&controller, &PlanningController::finished);
             QString why;
-            QVERIFY2(controller.start(*w, QStringLiteral("hampered"), &why), qPrintable(why));
+            QVERIFY2(controller.start(*w, QStringLiteral("library"), &why), qPrintable(why));
             QTest::qWait(delayMs);
-            if (!controller.running()) QSKIP("hampered.xml finished before the cancel");
+            if (!controller.running()) QSKIP("library.xml (seed 7) finished before the cancel");
             controller.cancel();
             QVERIFY(done.wait(10000));
             const double latency = controller.lastCancelLatencyMs();
