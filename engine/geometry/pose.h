@@ -51,7 +51,9 @@ struct Pose {
     [[nodiscard]] Eigen::Vector3d rotate(const Eigen::Vector3d& v) const { return orientation * v; }
     [[nodiscard]] Pose operator*(const Pose& b) const {
         Eigen::Quaterniond q = orientation * b.orientation;
-        q.normalize();
+        // Renormalise only when rounding has drifted: a product with an exact unit (e.g. the
+        // identity) then stays bit-identical, so save -> load -> save is a fixed point.
+        if (std::abs(q.squaredNorm() - 1.0) > 1e-12) q.normalize();
         return {orientation * b.position + position, q};
     }
 
