@@ -84,27 +84,15 @@ int run(const ParsedArgs& args) {
     const render::DrawData data =
         render::fromWorld(*doc, model->get(), render::NamedView::Iso, double(width) / height);
 
-    auto context = render::OffscreenContext::create(width, height);
-    if (!context) {
-        std::fprintf(stderr, "tamp bench render: cannot create the off-screen OpenGL context: %s\n",
-                     context.error().format().c_str());
-        return kExitInternal;
-    }
-    render::RenderOptions options;
-    options.samples = int(*samples);
-    auto renderer = render::Renderer::create(render::OffscreenContext::loader(), options);
-    if (!renderer) {
-        std::fprintf(stderr, "tamp bench render: cannot set up the renderer: %s\n",
-                     renderer.error().format().c_str());
-        return kExitInternal;
-    }
-    render::Renderer& r = **renderer;
+    auto target = makeOffscreenRenderer("bench render", width, height, int(*samples));
+    if (!target) return kExitInternal;
+    render::Renderer& r = *target->renderer;
     const core::CancelToken cancel = interruptToken();
 
     // The first frame uploads the meshes; it is reported on its own.
     core::Stopwatch clock;
     r.render(data, {width, height, 0});
-    std::size_t checksum = (*context)->readImage().pixels.size();
+    std::size_t checksum = target->context->readImage().pixels.size();
     const double firstMs = 1000.0 * clock.seconds();
 
     std::vector<double> frameMs;
@@ -112,7 +100,7 @@ int run(const ParsedArgs& args) {
         if (cancel.cancelled()) return kExitCancelled;
         clock.restart();
         r.render(data, {width, height, 0});
-        const render::Image image = (*context)->readImage();
+        const render::Image image = target->context->readImage();
         frameMs.push_back(1000.0 * clock.seconds());
         checksum += image.pixels[(image.pixels.size() / 2) & ~std::size_t{3}];
     }
@@ -135,7 +123,7 @@ int run(const ParsedArgs& args) {
     const double med = median(frameMs), p90 = percentile(frameMs, 0.9);
     const double minMs = frameMs.front(), maxMs = frameMs.back();
     const double pickMed = median(pickMs);
-    const std::string gl = (*context)->description();
+    const std::string gl = target->context->description();
 
     if (json) {
         std::printf("{\"bench\":\"render\",\"world\":\"%s\",\"width\":%d,\"height\":%d,"

@@ -208,6 +208,25 @@ Eigen::VectorXd applyRecord(const tamp::ExecutionRecord& record, const robot::Ro
 
 } // namespace
 
+std::optional<OffscreenRenderer> makeOffscreenRenderer(const std::string& command, int width,
+                                                       int height, int samples) {
+    auto context = render::OffscreenContext::create(width, height);
+    if (!context) {
+        std::fprintf(stderr, "tamp %s: cannot create the off-screen OpenGL context: %s\n",
+                     command.c_str(), context.error().format().c_str());
+        return std::nullopt;
+    }
+    render::RenderOptions options;
+    options.samples = samples;
+    auto renderer = render::Renderer::create(render::OffscreenContext::loader(), options);
+    if (!renderer) {
+        std::fprintf(stderr, "tamp %s: cannot set up the renderer: %s\n", command.c_str(),
+                     renderer.error().format().c_str());
+        return std::nullopt;
+    }
+    return OffscreenRenderer{std::move(*context), std::move(*renderer)};
+}
+
 double recordEnd(const tamp::ExecutionRecord& record) {
     double end = 0.0;
     for (const auto& a : record.trajectories)
@@ -317,23 +336,11 @@ int run(const ParsedArgs& args) {
                      "(was the record made for another world?)\n",
                      unknown, unknown == 1 ? "" : "s", worldPath.c_str());
 
-    auto context = render::OffscreenContext::create(width, height);
-    if (!context) {
-        std::fprintf(stderr, "tamp render: cannot create the off-screen OpenGL context: %s\n",
-                     context.error().format().c_str());
-        return kExitInternal;
-    }
-    render::RenderOptions options;
-    options.samples = int(*samples);
-    auto renderer = render::Renderer::create(render::OffscreenContext::loader(), options);
-    if (!renderer) {
-        std::fprintf(stderr, "tamp render: cannot set up the renderer: %s\n",
-                     renderer.error().format().c_str());
-        return kExitInternal;
-    }
+    auto target = makeOffscreenRenderer("render", width, height, int(*samples));
+    if (!target) return kExitInternal;
     const core::Stopwatch clock;
-    (*renderer)->render(data, {width, height, 0});
-    const render::Image image = (*context)->readImage();
+    target->renderer->render(data, {width, height, 0});
+    const render::Image image = target->context->readImage();
     const double ms = 1000.0 * clock.seconds();
     if (auto st = render::writePng(image, *out); !st) return reportError(kCommand, st.error());
     std::printf("wrote %s (%dx%d, %.0f ms)\n", out->c_str(), width, height, ms);

@@ -8,8 +8,12 @@
 #include <utility>
 
 #if defined(TS_RENDER_HAS_SCENE)
+#include <memory>
+
 #include "render/camera.h"
 #include "render/draw_data.h"
+#include "render/offscreen_context.h"
+#include "render/renderer.h"
 #include "robot/robot_model.h"
 #include "tamp/execution_record.h"
 #include "world/world_file.h"
@@ -30,6 +34,16 @@ struct WorldRenderOptions {
     bool grid = true;
     render::NamedView view = render::NamedView::Iso;
 };
+
+/// An OSMesa context and a renderer on it (members in that order, so the renderer goes first).
+struct OffscreenRenderer {
+    std::unique_ptr<render::OffscreenContext> context;
+    std::unique_ptr<render::Renderer> renderer;
+};
+
+/// Creates both; nullopt after printing why ("tamp <command>: cannot ...").
+[[nodiscard]] std::optional<OffscreenRenderer>
+makeOffscreenRenderer(const std::string& command, int width, int height, int samples);
 
 /// End time of a record's last trajectory (s).
 [[nodiscard]] double recordEnd(const tamp::ExecutionRecord& record);
