@@ -52,6 +52,9 @@ struct ActionFailure {
     FailureKind kind = FailureKind::NoIk;
     std::string reason;                      ///< one sentence for the user
     std::vector<std::string> collidingItems; ///< PDDL names, for IkCollidesWithItems
+    /// The world is not as it was before the action (the item is in the gripper or already
+    /// released): the symbolic state no longer matches, so the loop cannot try again.
+    bool worldChanged = false;
 };
 
 /// Seconds spent per motion subsystem (accumulated into the loop's totals).

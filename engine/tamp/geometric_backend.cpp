@@ -34,13 +34,12 @@ constexpr double kPi = std::numbers::pi;
 /// wrist of a side grasp need it.
 constexpr double kPlaceClearance = 0.11;
 constexpr double kPlaceEdgeMargin = 0.04; ///< sampled spots stay this far inside the edges
-constexpr int kPlaceCandidates = 8;
-constexpr double kPlaceSpread = 0.25; ///< preferred distance between placed items (m)       ///<
-                                      ///< free spots compared per place-position sample
-constexpr double kStandOff = 0.45;
-constexpr int kArmPlanRetries = 2; ///< RRTConnect queries repeated after a timeout
+constexpr int kPlaceCandidates = 8;       ///< free spots compared per place-position sample
+constexpr double kPlaceEdgeBand = 0.08;   ///< depth of the band along the edges (m)
+constexpr double kPlaceSpread = 0.25;     ///< preferred distance between placed items (m)
+constexpr double kStandOff = 0.45;        ///< edge to base centre when reaching over it (m)
+constexpr int kArmPlanRetries = 2;        ///< RRTConnect queries repeated after a timeout
 constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
-                                   ///< ///< edge to base centre when reaching over it (m)
 
 } // namespace
 
@@ -443,8 +442,10 @@ struct GeometricBackend::Impl {
                                          double& clock) {
         auto why = planArm(carryConfigs(), ignored, stop, out, clock);
         if (why)
-            return ActionFailure{
-                FailureKind::NoArmPath, "no carrying configuration is reachable: " + *why, {}};
+            return ActionFailure{FailureKind::NoArmPath,
+                                 "no carrying configuration is reachable: " + *why,
+                                 {},
+                                 true};
         return std::nullopt;
     }
 };
@@ -780,7 +781,12 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
     for (int attempt = 0; attempt < 30 && found < kPlaceCandidates; ++attempt) {
         const world::SupportSurface& surf = s->surfaces[std::size_t(rng.below(s->surfaces.size()))];
         world::SurfaceRef ref{*sid, surf.name};
-        auto local = world::sampleFreeSpot(rng, m.scene, ref, fp, so);
+        // Every other candidate comes from the band along the edges: on a crowded surface
+        // uniform samples rarely land in the gaps between the items already lining the
+        // edges, and a spot deeper inside is reached over them.
+        world::SampleOptions band = so;
+        band.edgeBand = attempt % 2 == 0 ? kPlaceEdgeBand : 0.0;
+        auto local = world::sampleFreeSpot(rng, m.scene, ref, fp, band);
         if (!local) continue;
         auto world_T_surface = m.scene.surfacePose(*sid, surf.name);
         if (!world_T_surface) continue;

@@ -79,8 +79,29 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
     const std::string& base = call.arg(5);
 
     switch (failure.kind) {
-    case FailureKind::NoArmPath:
-        return unsolvable("no arm path for " + call.toString() + " (" + failure.reason + ")");
+    case FailureKind::NoArmPath: {
+        if (failure.worldChanged)
+            return unsolvable("no arm path for " + call.toString() + " (" + failure.reason + ")");
+        if (!pick && memory.placeRetries < kMaxPlaceReferenceRetries) {
+            Inference inf;
+            inf.verdict = Verdict::RetryPlace;
+            inf.samples.push_back({SampleRequest::Kind::PlacePosition, ref, obj});
+            inf.reason = "no arm path to place " + obj + " at " + pos +
+                         "; trying another position (" + std::to_string(memory.placeRetries + 1) +
+                         "/" + std::to_string(kMaxPlaceReferenceRetries) + ")";
+            return inf;
+        }
+        auto it = memory.armPathBases.find(obj);
+        int tried = it == memory.armPathBases.end() ? 0 : it->second;
+        if (tried + 1 >= kMaxArmPathBases)
+            return unsolvable("no arm path for " + call.toString() + " from " +
+                              std::to_string(tried + 1) + " base poses (" + failure.reason + ")");
+        Inference inf;
+        moveBaseAway(inf, ref, base);
+        inf.reason = std::string("no arm path to ") + (pick ? "pick " : "place ") + obj +
+                     " from base pose " + base + " (" + failure.reason + ")";
+        return inf;
+    }
     case FailureKind::NoBasePath:
         // Whole-body IK asked the base to move and the base planner refused: treat it as
         // the base pose being unsuitable for this support.

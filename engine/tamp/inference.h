@@ -20,7 +20,12 @@
 //   replanning, up to kMaxPlaceRetries times.
 // - move_base finds no path: (not (base_path from to)) and a new base pose near the
 //   target's furniture.
-// - RRT (arm path) fails, or move_arm fails: unsolvable, with the reason.
+// - pick/place, RRT finds no arm path to the target (nothing has moved yet): placing tries
+//   up to kMaxPlaceReferenceRetries other spots first; then (not (base_close_to ref base))
+//   and a new base pose near ref, and after kMaxArmPathBases base poses the item is
+//   unreachable.
+// - RRT fails after the world changed (retreating with the item), or move_arm fails:
+//   unsolvable, with the reason.
 // - Double blocking (the new (block X Y ..) while (block Y X ..) holds at the same
 //   positions): the thesis clears every block fact and restarts. Here the mutual fact is
 //   not added, the current base pose is ruled out for that support and a new one sampled,
@@ -46,6 +51,8 @@ inline constexpr int kMaxReferenceBases = 8;
 /// Placing into the furniture: other spots tried before a new base pose (the whole-body IK
 /// seeded from a sampled base pose often succeeds where its own seeds did not).
 inline constexpr int kMaxPlaceReferenceRetries = 3;
+/// Base poses from which RRT found no arm path to an item before it counts as unreachable.
+inline constexpr int kMaxArmPathBases = 4;
 
 struct SampleRequest {
     enum class Kind { BasePose, PlacePosition };
@@ -76,6 +83,7 @@ struct InferenceMemory {
     int placeRetries = 0;                      ///< for the current place action
     std::map<std::string, int> noIkBases;      ///< item → base poses that gave no IK
     std::map<std::string, int> referenceBases; ///< item → base poses whose IK hit the reference
+    std::map<std::string, int> armPathBases;   ///< item → base poses with no arm path to it
     int doubleBlocks = 0;
 };
 

@@ -333,6 +333,8 @@ private:
             if (out.failure.kind == FailureKind::IkCollidesWithReference &&
                 inf.verdict == Verdict::Replan)
                 ++memory_.referenceBases[call.arg(0)];
+            if (out.failure.kind == FailureKind::NoArmPath && inf.verdict == Verdict::Replan)
+                ++memory_.armPathBases[call.arg(0)];
             if (inf.doubleBlocking) ++memory_.doubleBlocks;
             if (inf.clearBlocks) memory_.doubleBlocks = 0;
             if (inf.verdict == Verdict::RetryPlace) {

@@ -157,8 +157,19 @@ std::optional<geometry::Pose> sampleFreeSpot(core::Rng& rng, const Scene& scene,
             if (!options.randomYaw) return std::nullopt;
             continue;
         }
-        const double x = rng.uniform(-limX + hx, limX - hx);
-        const double y = rng.uniform(-limY + hy, limY - hy);
+        double x = rng.uniform(-limX + hx, limX - hx);
+        double y = rng.uniform(-limY + hy, limY - hy);
+        if (options.edgeBand > 0.0) {
+            // A point of the band: an edge by length, a depth into the surface within the band.
+            const double ax = limX - hx, ay = limY - hy;
+            const double depth = rng.uniform(0.0, options.edgeBand);
+            const double side = rng.uniform(0.0, 2.0 * (ax + ay));
+            const double sign = side < ax + ay ? 1.0 : -1.0;
+            if (std::fmod(side, ax + ay) < ax)
+                y = sign * std::max(0.0, ay - depth); // along an x-extent edge (±y side)
+            else
+                x = sign * std::max(0.0, ax - depth); // along a y-extent edge (±x side)
+        }
         const double g = fp.clearance;
         const bool blocked = std::ranges::any_of(obstacles, [&](const Rect& r) {
             return x + hx + g > r.x0 && x - hx - g < r.x1 && y + hy + g > r.y0 && y - hy - g < r.y1;

@@ -57,6 +57,10 @@ struct SampleOptions {
     bool randomYaw = true;
     double edgeMargin = 0.02; ///< keep the footprint this far inside the surface edges (m)
     EntityId ignore{};        ///< an entity not counted as an obstacle (the item being placed)
+    /// > 0: only spots whose footprint comes within this distance of the margin line (a band
+    /// along the edges, where a robot standing at the edge reaches without passing over other
+    /// items); the edge is chosen with probability proportional to its length.
+    double edgeBand = 0.0;
 };
 
 /// A pose in the surface frame (x, y, z = footprint.originHeight, a yaw about the surface

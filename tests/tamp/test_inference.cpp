@@ -138,15 +138,49 @@ TEST(Inference, MoveBaseWithoutPathFalsifiesBasePath) {
     EXPECT_EQ(inf.samples[0].support, "table-2");
 }
 
-TEST(Inference, ArmPathFailureIsUnsolvable) {
+TEST(Inference, ArmPathFailureAfterTheWorldChangedIsUnsolvable) {
     auto s = hampered();
     auto inf =
-        inferFromFailure(kPickC, {FailureKind::NoArmPath, "RRTConnect timed out", {}}, s, {});
+        inferFromFailure(kPickC, {FailureKind::NoArmPath, "RRTConnect timed out", {}, true}, s, {});
     EXPECT_EQ(inf.verdict, Verdict::Unsolvable);
     EXPECT_NE(inf.reason.find("RRTConnect"), std::string::npos);
     auto arm = inferFromFailure({"move_arm", {"up_pos", "up_pos"}},
                                 {FailureKind::NoArmPath, "", {}}, s, {});
     EXPECT_EQ(arm.verdict, Verdict::Unsolvable);
+}
+
+TEST(Inference, ArmPathFailureBeforeAnythingMovedTriesAnotherBaseUpToTheLimit) {
+    auto s = hampered();
+    const ActionFailure noPath{FailureKind::NoArmPath, "RRTConnect timed out", {}};
+    InferenceMemory memory;
+    for (int k = 0; k + 1 < kMaxArmPathBases; ++k) {
+        auto inf = inferFromFailure(kPickC, noPath, s, memory);
+        ASSERT_EQ(inf.verdict, Verdict::Replan) << k;
+        ASSERT_EQ(inf.learned.size(), 1u);
+        EXPECT_FALSE(inf.learned[0].positive);
+        EXPECT_EQ(inf.learned[0].predicate, "base_close_to");
+        ASSERT_EQ(inf.samples.size(), 1u);
+        EXPECT_EQ(inf.samples[0].kind, SampleRequest::Kind::BasePose);
+        ++memory.armPathBases["c"];
+    }
+    auto last = inferFromFailure(kPickC, noPath, s, memory);
+    EXPECT_EQ(last.verdict, Verdict::Unsolvable);
+    EXPECT_NE(last.reason.find("base poses"), std::string::npos) << last.reason;
+}
+
+TEST(Inference, ArmPathFailureWhilePlacingTriesAnotherSpotFirst) {
+    auto s = hampered();
+    auto inf = inferFromFailure(kPlaceC, {FailureKind::NoArmPath, "no path", {}}, s, {});
+    EXPECT_EQ(inf.verdict, Verdict::RetryPlace);
+    ASSERT_EQ(inf.samples.size(), 1u);
+    EXPECT_EQ(inf.samples[0].kind, SampleRequest::Kind::PlacePosition);
+    EXPECT_EQ(inf.samples[0].support, "table-2");
+    InferenceMemory spent;
+    spent.placeRetries = kMaxPlaceReferenceRetries;
+    auto after = inferFromFailure(kPlaceC, {FailureKind::NoArmPath, "no path", {}}, s, spent);
+    EXPECT_EQ(after.verdict, Verdict::Replan);
+    ASSERT_EQ(after.learned.size(), 1u);
+    EXPECT_EQ(after.learned[0].toString(), "(not (base_close_to table-2 ik_base))");
 }
 
 TEST(Inference, DoubleBlockingMovesTheBaseInsteadOfLearningTheMutualFact) {

@@ -226,9 +226,32 @@ TEST(Loop, BasePathFailureIsLearned) {
         << facts[1];
 }
 
-TEST(Loop, ArmPathFailureEndsUnsolvableWithTheReason) {
+TEST(Loop, ArmPathFailureBeforeAnythingMovedIsRetriedFromAnotherBase) {
     auto b = hamperedWorld();
     b.script.push_back({"pick", "c", {FailureKind::NoArmPath, "RRTConnect found no path", {}}});
+    BruteForcePlanner p;
+    auto r = run(b, p, goalC());
+    ASSERT_EQ(r.result.status, SolveStatus::Solved) << r.result.message;
+    auto facts = learned(r.events);
+    ASSERT_FALSE(facts.empty());
+    EXPECT_EQ(facts[0].rfind("(not (base_close_to table-1 ", 0), 0u) << facts[0];
+    EXPECT_EQ(b.supportOf["c"], "table-2");
+}
+
+TEST(Loop, ArmPathFailureFromEveryBaseEndsUnsolvable) {
+    auto b = hamperedWorld();
+    b.script.push_back(
+        {"pick", "c", {FailureKind::NoArmPath, "RRTConnect found no path", {}}, 100});
+    BruteForcePlanner p;
+    auto r = run(b, p, goalC());
+    EXPECT_EQ(r.result.status, SolveStatus::Unsolvable);
+    EXPECT_NE(r.result.message.find("base poses"), std::string::npos) << r.result.message;
+}
+
+TEST(Loop, ArmPathFailureAfterTheWorldChangedEndsUnsolvableWithTheReason) {
+    auto b = hamperedWorld();
+    b.script.push_back(
+        {"pick", "c", {FailureKind::NoArmPath, "RRTConnect found no path", {}, true}});
     BruteForcePlanner p;
     auto r = run(b, p, goalC());
     EXPECT_EQ(r.result.status, SolveStatus::Unsolvable);

@@ -116,6 +116,38 @@ TEST_F(Fixture, SampleFillsThenFails) {
             EXPECT_GT((placed[i] - placed[j]).head<2>().norm(), 0.1 - 1e-9);
 }
 
+TEST_F(Fixture, EdgeBandSpotsLieAlongEveryEdgeAndStayFree) {
+    // Table top 0.8 x 0.6, margin 0.02, 5 cm discs (no yaw dependence): a spot's centre lies
+    // within 0.06 m of the line 0.02 + 0.025 inside an edge, and edges are hit by length.
+    core::Rng rng(11);
+    const SurfaceRef top{table, "top"};
+    Footprint disc;
+    disc.radius = 0.025;
+    SampleOptions opt;
+    opt.edgeBand = 0.06;
+    const double ax = 0.4 - 0.02 - 0.025, ay = 0.3 - 0.02 - 0.025;
+    int nearXEdge = 0, nearYEdge = 0, n = 0;
+    for (int i = 0; i < 400; ++i) {
+        const auto p = sampleFreeSpot(rng, s, top, disc, opt);
+        ASSERT_TRUE(p);
+        const double x = p->position.x(), y = p->position.y();
+        EXPECT_LE(std::abs(x), ax + 1e-9);
+        EXPECT_LE(std::abs(y), ay + 1e-9);
+        const double depth = std::min(ax - std::abs(x), ay - std::abs(y));
+        EXPECT_LE(depth, 0.06 + 1e-9) << x << " " << y;
+        // cube1 at (0.1, 0.1) is 5 cm wide; clearance 0.01.
+        const bool overlap =
+            std::abs(x - 0.1) < 0.025 + 0.025 + 0.01 && std::abs(y - 0.1) < 0.05 + 0.01;
+        EXPECT_FALSE(overlap);
+        nearXEdge += ax - std::abs(x) <= 0.06 + 1e-9;
+        nearYEdge += ay - std::abs(y) <= 0.06 + 1e-9;
+        ++n;
+    }
+    // The +-y edges are 2 * 0.355 long, the +-x edges 2 * 0.255: about 58 % and 42 %.
+    EXPECT_GT(nearYEdge, n * 45 / 100);
+    EXPECT_GT(nearXEdge, n * 30 / 100);
+}
+
 TEST(Support, ShelfBoardClearance) {
     Scene s;
     ShelfParams sp;
