@@ -13,6 +13,7 @@ set(TS_PDDL_SOURCES
   plan_io.cpp
   search.cpp
   search_space.cpp
+  state_registry.cpp
   heuristics.cpp
   split_disjunctions.cpp)
 ts_add_module(pddl SOURCES ${TS_PDDL_SOURCES} DEPS ts::core)

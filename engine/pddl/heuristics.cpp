@@ -247,6 +247,8 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
     opMark_.assign(ops_.size(), 0);
     actionMark_.assign(task.actions.size(), 0);
     nodeMark_.assign(std::size_t(nodes_), 0);
+    availMark_.assign(std::size_t(facts_), 0);
+    availAt_.assign(std::size_t(facts_), 0);
     isGoalNode_.assign(std::size_t(nodes_), 0);
     resetGoal();
 }
@@ -407,11 +409,19 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
         std::fill(opMark_.begin(), opMark_.end(), 0);
         std::fill(actionMark_.begin(), actionMark_.end(), 0);
         std::fill(nodeMark_.begin(), nodeMark_.end(), 0);
+        std::fill(availMark_.begin(), availMark_.end(), 0);
         epoch_ = 1;
     }
     // Subgoals are processed from the most expensive down (FF's layer-by-layer order), and
-    // every fact an already selected action adds counts as achieved, so one pick that also
-    // adds "(not (free arm))" is not joined by a second action just for that fact.
+    // a fact an already selected action adds counts as achieved, so one pick that also
+    // adds "(not (free arm))" is not joined by a second action just for that fact. As in
+    // FF's layers, it counts only for a subgoal costlier than that action's preconditions:
+    // otherwise two moves into neighbouring cells would each support the other and the
+    // relaxed plan would lose its connection to the state (visitall).
+    auto available = [&](std::int32_t f, std::int64_t need) {
+        if (nodeCost_[std::size_t(f)] == 0 && nodeSupport_[std::size_t(f)] < 0) return true;
+        return availMark_[std::size_t(f)] == epoch_ && availAt_[std::size_t(f)] < need;
+    };
     std::int64_t h = 0;
     heap_.clear();
     auto pending = [&](std::int32_t n) {
@@ -431,7 +441,7 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
             bool achieved = false;
             for (std::int32_t k = clauseFactsBegin_[std::size_t(n - facts_)];
                  k < clauseFactsBegin_[std::size_t(n - facts_) + 1] && !achieved; ++k)
-                achieved = nodeMark_[std::size_t(clauseFacts_[std::size_t(k)])] == epoch_;
+                achieved = available(clauseFacts_[std::size_t(k)], nodeCost_[std::size_t(n)]);
             if (!achieved) {
                 pending(support);
                 std::push_heap(heap_.begin(), heap_.end());
@@ -439,6 +449,7 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
             continue;
         }
         if (support < 0) continue; // true in the state
+        if (available(n, nodeCost_[std::size_t(n)])) continue;
         if (opMark_[std::size_t(support)] == epoch_) continue;
         opMark_[std::size_t(support)] = epoch_;
         const Op& op = ops_[std::size_t(support)];
@@ -450,7 +461,12 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
         }
         for (std::int32_t i = 0; i < op.addCount; ++i) {
             FactId f = opAdd_[std::size_t(op.addBegin + i)];
-            if (nodeCost_[std::size_t(f)] < kInfiniteCost) nodeMark_[std::size_t(f)] = epoch_;
+            if (nodeCost_[std::size_t(f)] >= kInfiniteCost) continue;
+            const std::int64_t at = opState_[std::size_t(support)].preCost;
+            if (availMark_[std::size_t(f)] != epoch_ || at < availAt_[std::size_t(f)]) {
+                availMark_[std::size_t(f)] = epoch_;
+                availAt_[std::size_t(f)] = at;
+            }
         }
         for (std::int32_t i = 0; i < op.preCount; ++i) {
             std::int32_t p = opPre_[std::size_t(op.preBegin + i)];
@@ -477,8 +493,10 @@ ActionId RelaxedExploration::supportingAction(const Op& op) const {
 LmCut::LmCut(const GroundTask& original) {
     GroundTask task = splitDisjunctions(original);
     facts_ = std::int32_t(task.facts.size());
+    origFacts_ = std::int32_t(original.facts.size());
     origWords_ = std::int32_t(wordsFor(original.facts.size()));
     baseCost_.resize(task.actions.size());
+    std::vector<std::pair<std::int32_t, std::int32_t>> actionOps;
     for (std::size_t a = 0; a < task.actions.size(); ++a) {
         const GroundAction& action = task.actions[a];
         baseCost_[a] = task.unitCost ? 1 : action.cost;
@@ -486,9 +504,17 @@ LmCut::LmCut(const GroundTask& original) {
             if (adds.empty()) return;
             std::sort(pre.begin(), pre.end());
             pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-            ops_.push_back(Op{std::int32_t(a), std::int32_t(opPre_.size()),
-                              std::int32_t(pre.size()), std::int32_t(opAdd_.size()),
-                              std::int32_t(adds.size())});
+            // An operator without preconditions needs the artificial fact, true in every
+            // state, so that every operator has a supporter.
+            if (pre.empty()) pre.push_back(facts_);
+            Op op{};
+            op.preBegin = std::int32_t(opPre_.size());
+            op.preCount = std::int32_t(pre.size());
+            op.addBegin = std::int32_t(opAdd_.size());
+            op.addCount = std::int32_t(adds.size());
+            op.action = std::int32_t(a);
+            actionOps.emplace_back(std::int32_t(a), std::int32_t(ops_.size()));
+            ops_.push_back(op);
             opPre_.insert(opPre_.end(), pre.begin(), pre.end());
             opAdd_.insert(opAdd_.end(), adds.begin(), adds.end());
         };
@@ -503,172 +529,217 @@ LmCut::LmCut(const GroundTask& original) {
         }
     }
     goal_ = task.goal;
+    goalImpossible_ = !task.goalClauses.empty(); // cannot happen after splitting
+    const std::size_t nodes = std::size_t(facts_) + 1;
     std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
-    for (std::size_t o = 0; o < ops_.size(); ++o) {
-        if (ops_[o].preCount == 0) zeroPreOps_.push_back(std::int32_t(o));
+    for (std::size_t o = 0; o < ops_.size(); ++o)
         for (std::int32_t i = 0; i < ops_[o].preCount; ++i)
             pairs.emplace_back(opPre_[std::size_t(ops_[o].preBegin + i)], std::int32_t(o));
-    }
-    buildCsr(std::size_t(facts_), pairs, factOpsBegin_, factOps_);
+    buildCsr(nodes, pairs, factOpsBegin_, factOps_);
     pairs.clear();
     for (std::size_t o = 0; o < ops_.size(); ++o)
         for (std::int32_t i = 0; i < ops_[o].addCount; ++i)
             pairs.emplace_back(opAdd_[std::size_t(ops_[o].addBegin + i)], std::int32_t(o));
-    buildCsr(std::size_t(facts_), pairs, achieversBegin_, achievers_);
-    if (!task.goalClauses.empty()) goal_.push_back(-1); // cannot happen after splitting
-    factCost_.assign(std::size_t(facts_), kInfiniteCost);
-    remaining_.assign(ops_.size(), 0);
-    opPreCost_.assign(ops_.size(), 0);
-    designated_.assign(ops_.size(), -1);
-    inGoalZone_.assign(std::size_t(facts_), 0);
-    reached_.assign(std::size_t(facts_), 0);
+    buildCsr(nodes, pairs, achieversBegin_, achievers_);
+    buildCsr(baseCost_.size(), actionOps, actionOpsBegin_, actionOps_);
+    factCost_.assign(nodes, kInfiniteCost);
+    zone_.assign(nodes, 0);
+    before_.assign(nodes, 0);
     actionInCut_.assign(baseCost_.size(), 0);
 }
 
-void LmCut::hmax(const std::uint64_t* state) {
-    std::fill(factCost_.begin(), factCost_.end(), kInfiniteCost);
-    std::fill(opPreCost_.begin(), opPreCost_.end(), 0);
-    for (std::size_t o = 0; o < ops_.size(); ++o)
-        remaining_[o] = ops_[o].preCount;
-    heap_.clear();
-    forEachBit(state, std::size_t(origWords_), [&](std::int32_t f) {
-        if (f >= facts_) return;
-        factCost_[std::size_t(f)] = 0;
-        heap_.emplace_back(0, f);
-    });
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
-    auto fire = [&](std::int32_t o) {
-        const Op& op = ops_[std::size_t(o)];
-        std::int64_t c = opPreCost_[std::size_t(o)] + cost_[std::size_t(op.action)];
-        for (std::int32_t i = 0; i < op.addCount; ++i) {
-            FactId f = opAdd_[std::size_t(op.addBegin + i)];
-            if (c < factCost_[std::size_t(f)]) {
-                factCost_[std::size_t(f)] = c;
-                heap_.emplace_back(c, f);
-                std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-            }
+void LmCut::Queue::push(std::int64_t cost, std::int32_t fact) {
+    ++count_;
+    if (cost >= kBucketLimit) {
+        heap_.emplace_back(cost, fact);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        return;
+    }
+    const auto c = std::size_t(cost);
+    if (c >= buckets_.size()) buckets_.resize(c + 1);
+    buckets_[c].push_back(fact);
+    cursor_ = std::min(cursor_, c);
+}
+
+bool LmCut::Queue::pop(std::int64_t& cost, std::int32_t& fact) {
+    if (count_ == 0) {
+        cursor_ = kNoCursor;
+        return false;
+    }
+    --count_;
+    for (; cursor_ < buckets_.size(); ++cursor_) {
+        auto& bucket = buckets_[cursor_];
+        if (!bucket.empty()) {
+            cost = std::int64_t(cursor_);
+            fact = bucket.back();
+            bucket.pop_back();
+            return true;
         }
-    };
-    for (std::int32_t o : zeroPreOps_)
-        fire(o);
-    while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-        auto [c, f] = heap_.back();
-        heap_.pop_back();
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    cost = heap_.back().first;
+    fact = heap_.back().second;
+    heap_.pop_back();
+    return true;
+}
+
+void LmCut::firstExploration(const std::uint64_t* state) {
+    std::fill(factCost_.begin(), factCost_.end(), kInfiniteCost);
+    for (Op& op : ops_) {
+        op.remaining = op.preCount;
+        op.supporter = -1;
+        op.cost = baseCost_[std::size_t(op.action)];
+    }
+    forEachBit(state, std::size_t(origWords_), [&](std::int32_t f) {
+        if (f < origFacts_) enqueueIfCheaper(f, 0);
+    });
+    enqueueIfCheaper(facts_, 0);
+    std::int64_t c;
+    std::int32_t f;
+    while (queue_.pop(c, f)) {
         if (c > factCost_[std::size_t(f)]) continue;
         for (std::int32_t k = factOpsBegin_[std::size_t(f)]; k < factOpsBegin_[std::size_t(f) + 1];
              ++k) {
-            std::int32_t o = factOps_[std::size_t(k)];
-            opPreCost_[std::size_t(o)] = std::max(opPreCost_[std::size_t(o)], c);
-            if (--remaining_[std::size_t(o)] == 0) fire(o);
+            Op& op = ops_[std::size_t(factOps_[std::size_t(k)])];
+            if (--op.remaining != 0) continue;
+            // The last precondition reached is a costliest one.
+            op.supporter = f;
+            op.supporterCost = c;
+            const std::int64_t target = c + op.cost;
+            for (std::int32_t i = 0; i < op.addCount; ++i)
+                enqueueIfCheaper(opAdd_[std::size_t(op.addBegin + i)], target);
         }
     }
 }
 
-std::int64_t LmCut::evaluate(const std::uint64_t* state) {
-    cost_ = baseCost_;
-    std::int64_t h = 0;
-    // The goal acts as an operator of cost 0 whose designated precondition is the costliest
-    // goal fact.
-    auto goalCost = [&](std::int32_t& designatedGoal) {
-        std::int64_t c = -1;
-        designatedGoal = -1;
-        for (FactId g : goal_) {
-            if (g < 0) return kInfiniteCost;
-            if (factCost_[std::size_t(g)] > c) {
-                c = factCost_[std::size_t(g)];
-                designatedGoal = g;
-            }
-        }
-        return std::max<std::int64_t>(c, 0);
-    };
-    hmax(state);
-    std::int32_t goalDesignated = -1;
-    std::int64_t gc = goalCost(goalDesignated);
-    if (gc >= kInfiniteCost) return kInfiniteCost;
-
-    while (gc > 0) {
-        for (std::size_t o = 0; o < ops_.size(); ++o) {
-            designated_[o] = -1;
-            if (remaining_[o] != 0) continue;
-            const Op& op = ops_[o];
+// After the cut's costs dropped (the cut operators' effects are queued): h_max only ever
+// decreases, so a Dijkstra from the cheaper facts, re-choosing the supporter of an operator
+// whose supporter got cheaper, restores it.
+void LmCut::incrementalExploration() {
+    std::int64_t c;
+    std::int32_t f;
+    while (queue_.pop(c, f)) {
+        if (c > factCost_[std::size_t(f)]) continue;
+        for (std::int32_t k = factOpsBegin_[std::size_t(f)]; k < factOpsBegin_[std::size_t(f) + 1];
+             ++k) {
+            Op& op = ops_[std::size_t(factOps_[std::size_t(k)])];
+            if (op.supporter != f || op.supporterCost <= c) continue;
+            const std::int64_t old = op.supporterCost;
             std::int64_t best = -1;
             for (std::int32_t i = 0; i < op.preCount; ++i) {
-                FactId f = opPre_[std::size_t(op.preBegin + i)];
-                if (factCost_[std::size_t(f)] > best) {
-                    best = factCost_[std::size_t(f)];
-                    designated_[o] = f;
+                const FactId p = opPre_[std::size_t(op.preBegin + i)];
+                if (factCost_[std::size_t(p)] > best) {
+                    best = factCost_[std::size_t(p)];
+                    op.supporter = p;
                 }
             }
+            op.supporterCost = best;
+            if (best == old) continue;
+            const std::int64_t target = best + op.cost;
+            for (std::int32_t i = 0; i < op.addCount; ++i)
+                enqueueIfCheaper(opAdd_[std::size_t(op.addBegin + i)], target);
         }
-        // Goal zone: facts from which the goal is reached over zero-cost justification edges.
-        std::fill(inGoalZone_.begin(), inGoalZone_.end(), 0);
-        queue_.clear();
-        inGoalZone_[std::size_t(goalDesignated)] = 1;
-        queue_.push_back(goalDesignated);
-        for (std::size_t qi = 0; qi < queue_.size(); ++qi) {
-            FactId g = queue_[qi];
+    }
+}
+
+// The goal acts as an operator of cost 0 whose supporter is the costliest goal fact.
+std::int64_t LmCut::goalCost(FactId& designated) const {
+    designated = -1;
+    if (goalImpossible_) return kInfiniteCost;
+    std::int64_t c = 0;
+    for (FactId g : goal_)
+        if (designated < 0 || factCost_[std::size_t(g)] > c) {
+            c = factCost_[std::size_t(g)];
+            designated = g;
+        }
+    return c;
+}
+
+std::int64_t LmCut::evaluate(const std::uint64_t* state) {
+    lastLandmarks_ = 0;
+    firstExploration(state);
+    FactId goal = -1;
+    std::int64_t gc = goalCost(goal);
+    if (gc >= kInfiniteCost) return kInfiniteCost;
+    std::int64_t h = 0;
+    while (gc > 0) {
+        if (++round_ == 0) {
+            std::fill(zone_.begin(), zone_.end(), 0);
+            std::fill(before_.begin(), before_.end(), 0);
+            std::fill(actionInCut_.begin(), actionInCut_.end(), 0);
+            round_ = 1;
+        }
+        // Goal zone: facts from which the goal is reached over zero-cost supporter edges.
+        stack_.clear();
+        zone_[std::size_t(goal)] = round_;
+        stack_.push_back(goal);
+        while (!stack_.empty()) {
+            const FactId g = stack_.back();
+            stack_.pop_back();
             for (std::int32_t k = achieversBegin_[std::size_t(g)];
                  k < achieversBegin_[std::size_t(g) + 1]; ++k) {
-                std::int32_t o = achievers_[std::size_t(k)];
-                std::int32_t d = designated_[std::size_t(o)];
-                if (d < 0 || inGoalZone_[std::size_t(d)]) continue;
-                if (cost_[std::size_t(ops_[std::size_t(o)].action)] != 0) continue;
-                inGoalZone_[std::size_t(d)] = 1;
-                queue_.push_back(d);
+                const Op& op = ops_[std::size_t(achievers_[std::size_t(k)])];
+                if (op.cost != 0 || op.supporter < 0) continue;
+                if (zone_[std::size_t(op.supporter)] == round_) continue;
+                zone_[std::size_t(op.supporter)] = round_;
+                stack_.push_back(op.supporter);
             }
         }
-        // Forward from the state: the cut is every op whose designated precondition is
-        // reached without entering the goal zone and which adds a goal-zone fact.
-        std::fill(reached_.begin(), reached_.end(), 0);
-        queue_.clear();
-        cut_.clear();
-        if (++epoch_ == 0) {
-            std::fill(actionInCut_.begin(), actionInCut_.end(), 0);
-            epoch_ = 1;
-        }
-        auto expandOp = [&](std::int32_t o) {
-            const Op& op = ops_[std::size_t(o)];
-            bool inCut = false;
-            for (std::int32_t i = 0; i < op.addCount; ++i) {
-                FactId a = opAdd_[std::size_t(op.addBegin + i)];
-                if (inGoalZone_[std::size_t(a)]) {
-                    inCut = true;
-                } else if (!reached_[std::size_t(a)]) {
-                    reached_[std::size_t(a)] = 1;
-                    queue_.push_back(a);
-                }
-            }
-            if (inCut && actionInCut_[std::size_t(op.action)] != epoch_) {
-                actionInCut_[std::size_t(op.action)] = epoch_;
-                cut_.push_back(op.action);
-            }
+        // Forward from the state over supporter edges without entering the goal zone: the
+        // operators that would enter it form the cut.
+        cutActions_.clear();
+        auto reach = [&](FactId f) {
+            if (before_[std::size_t(f)] == round_) return;
+            before_[std::size_t(f)] = round_;
+            stack_.push_back(f);
         };
         forEachBit(state, std::size_t(origWords_), [&](std::int32_t f) {
-            if (f < facts_ && !reached_[std::size_t(f)]) {
-                reached_[std::size_t(f)] = 1;
-                queue_.push_back(f);
-            }
+            if (f < origFacts_) reach(f);
         });
-        for (std::int32_t o : zeroPreOps_)
-            expandOp(o);
-        for (std::size_t qi = 0; qi < queue_.size(); ++qi) {
-            FactId f = queue_[qi];
+        reach(facts_);
+        while (!stack_.empty()) {
+            const FactId f = stack_.back();
+            stack_.pop_back();
             for (std::int32_t k = factOpsBegin_[std::size_t(f)];
                  k < factOpsBegin_[std::size_t(f) + 1]; ++k) {
-                std::int32_t o = factOps_[std::size_t(k)];
-                if (designated_[std::size_t(o)] == f) expandOp(o);
+                const Op& op = ops_[std::size_t(factOps_[std::size_t(k)])];
+                if (op.supporter != f) continue;
+                bool entersZone = false;
+                for (std::int32_t i = 0; i < op.addCount && !entersZone; ++i)
+                    entersZone = zone_[std::size_t(opAdd_[std::size_t(op.addBegin + i)])] == round_;
+                if (entersZone) {
+                    if (actionInCut_[std::size_t(op.action)] != round_) {
+                        actionInCut_[std::size_t(op.action)] = round_;
+                        cutActions_.push_back(op.action);
+                    }
+                    continue;
+                }
+                for (std::int32_t i = 0; i < op.addCount; ++i)
+                    reach(opAdd_[std::size_t(op.addBegin + i)]);
             }
         }
-        if (cut_.empty()) break; // cannot happen with h_max(goal) > 0
+        if (cutActions_.empty()) break; // cannot happen with h_max(goal) > 0
         std::int64_t c = kInfiniteCost;
-        for (std::int32_t a : cut_)
-            c = std::min(c, cost_[std::size_t(a)]);
+        for (std::int32_t a : cutActions_)
+            c = std::min(
+                c,
+                ops_[std::size_t(actionOps_[std::size_t(actionOpsBegin_[std::size_t(a)])])].cost);
+        if (c <= 0) break; // cannot happen: zero-cost achievers lead into the goal zone
         h += c;
-        for (std::int32_t a : cut_)
-            cost_[std::size_t(a)] -= c;
-        hmax(state);
-        gc = goalCost(goalDesignated);
+        ++lastLandmarks_;
+        // Every operator of a cut action gets cheaper (effects share the action's cost).
+        for (std::int32_t a : cutActions_)
+            for (std::int32_t k = actionOpsBegin_[std::size_t(a)];
+                 k < actionOpsBegin_[std::size_t(a) + 1]; ++k) {
+                Op& op = ops_[std::size_t(actionOps_[std::size_t(k)])];
+                op.cost -= c;
+                if (op.supporter < 0) continue;
+                const std::int64_t target = op.supporterCost + op.cost;
+                for (std::int32_t i = 0; i < op.addCount; ++i)
+                    enqueueIfCheaper(opAdd_[std::size_t(op.addBegin + i)], target);
+            }
+        incrementalExploration();
+        gc = goalCost(goal);
     }
     return h;
 }

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "pddl/task.h"
@@ -103,44 +104,75 @@ private:
     std::size_t bucketCursor_ = 0, bucketHead_ = 0, bucketCount_ = 0;
     bool useHeap_ = false;
     std::vector<std::uint32_t> opMark_, actionMark_, nodeMark_;
+    std::vector<std::uint32_t> availMark_; ///< h_FF: fact added by a selected action ...
+    std::vector<std::int64_t> availAt_;    ///< ... whose preconditions cost this much
     std::uint32_t epoch_ = 0;
     std::vector<std::int32_t> stack_;
 };
 
 /// LM-cut (Helmert & Domshlak 2009) on the STRIPS-with-conditional-effects task
-/// splitDisjunctions(task); admissible for the original task's action costs.
+/// splitDisjunctions(task); admissible for the original task's action costs. As in Fast
+/// Downward: one full h_max exploration per state (bucket queue, every operator remembers its
+/// h_max supporter), then per landmark only the goal zone, the cut and an incremental h_max
+/// update from the operators whose cost the cut lowered.
 class LmCut {
 public:
     explicit LmCut(const GroundTask& task);
     /// h^LM-cut of a packed state of the original task (kInfiniteCost on a dead end).
     [[nodiscard]] std::int64_t evaluate(const std::uint64_t* state);
+    /// Landmarks (cuts) found by the last evaluate().
+    [[nodiscard]] std::size_t lastLandmarks() const { return lastLandmarks_; }
 
 private:
     struct Op {
-        std::int32_t action; ///< action of the split task (cost shared by its effects)
         std::int32_t preBegin, preCount, addBegin, addCount;
+        std::int32_t action;    ///< action of the split task (cost shared by its effects)
+        std::int32_t remaining; ///< preconditions not reached yet
+        std::int32_t supporter; ///< h_max supporter (a costliest precondition), -1: unreached
+        std::int32_t pad = 0;
+        std::int64_t cost;          ///< the action's current (cut-reduced) cost
+        std::int64_t supporterCost; ///< h_max of the supporter
     };
-    void hmax(const std::uint64_t* state);
+    /// Dijkstra queue of (cost, fact): buckets for costs below a bound, a heap above.
+    class Queue {
+    public:
+        void push(std::int64_t cost, std::int32_t fact);
+        bool pop(std::int64_t& cost, std::int32_t& fact);
 
-    std::int32_t facts_ = 0; ///< of the split task; its first facts are the original ones
-    std::int32_t origWords_ = 0;
+    private:
+        static constexpr std::int64_t kBucketLimit = 1 << 14;
+        static constexpr std::size_t kNoCursor = ~std::size_t(0);
+        std::vector<std::vector<std::int32_t>> buckets_;
+        std::size_t cursor_ = kNoCursor, count_ = 0;
+        std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
+    };
+    void firstExploration(const std::uint64_t* state);
+    void incrementalExploration();
+    void enqueueIfCheaper(FactId f, std::int64_t cost) {
+        if (cost < factCost_[std::size_t(f)]) {
+            factCost_[std::size_t(f)] = cost;
+            queue_.push(cost, f);
+        }
+    }
+    [[nodiscard]] std::int64_t goalCost(FactId& designated) const;
+
+    std::int32_t facts_ = 0; ///< of the split task; fact facts_ is the artificial "true" fact
+    std::int32_t origFacts_ = 0, origWords_ = 0;
     std::vector<Op> ops_;
     std::vector<FactId> opPre_, opAdd_;
     std::vector<std::int32_t> factOpsBegin_, factOps_;     ///< CSR: fact -> ops needing it
     std::vector<std::int32_t> achieversBegin_, achievers_; ///< CSR: fact -> ops adding it
-    std::vector<std::int32_t> zeroPreOps_;
+    std::vector<std::int32_t> actionOpsBegin_, actionOps_; ///< CSR: action -> its ops
     std::vector<FactId> goal_;
-    std::vector<std::int64_t> baseCost_, cost_;
+    bool goalImpossible_ = false;
+    std::vector<std::int64_t> baseCost_; ///< per split action
 
-    std::vector<std::int64_t> factCost_;
-    std::vector<std::int32_t> remaining_;
-    std::vector<std::int64_t> opPreCost_;
-    std::vector<std::int32_t> designated_; ///< per op: its costliest precondition (-1: none)
-    std::vector<std::pair<std::int64_t, std::int32_t>> heap_;
-    std::vector<char> inGoalZone_, reached_;
-    std::vector<std::uint32_t> actionInCut_;
-    std::uint32_t epoch_ = 0;
-    std::vector<std::int32_t> queue_, cut_;
+    std::vector<std::int64_t> factCost_; ///< h_max under the current costs
+    Queue queue_;
+    std::vector<std::uint32_t> zone_, before_, actionInCut_; ///< round stamps
+    std::uint32_t round_ = 0;
+    std::vector<std::int32_t> stack_, cutActions_;
+    std::size_t lastLandmarks_ = 0;
 };
 
 } // namespace ts::pddl

@@ -431,6 +431,54 @@ Outcome greedySearch(const SearchSpace& space, FFEvaluator& ff, const SearchOpti
     return {SearchStatus::Unsolvable, {}};
 }
 
+// LIFO stacks of state ids in blocks of one page from a shared pool: a block freed by one
+// stack is reused by the next, so an open list whose f layers fill and drain in turn keeps
+// recycling the same memory instead of growing and copying vectors.
+class BlockStacks {
+public:
+    using Stack = std::int32_t; ///< the top block, -1 when empty
+    static constexpr Stack kEmpty = -1;
+
+    void push(Stack& stack, StateId e) {
+        if (stack == kEmpty || pool_[std::size_t(stack)].used == kBlock) {
+            std::int32_t b;
+            if (!free_.empty()) {
+                b = free_.back();
+                free_.pop_back();
+            } else {
+                b = std::int32_t(pool_.size());
+                pool_.append();
+            }
+            Block& block = pool_[std::size_t(b)];
+            block.prev = stack;
+            block.used = 0;
+            stack = b;
+        }
+        Block& block = pool_[std::size_t(stack)];
+        block.items[block.used++] = e;
+    }
+    StateId pop(Stack& stack) {
+        Block& block = pool_[std::size_t(stack)];
+        const StateId e = block.items[--block.used];
+        if (block.used == 0) {
+            free_.push_back(stack);
+            stack = block.prev;
+        }
+        return e;
+    }
+    [[nodiscard]] std::size_t bytes() const { return pool_.bytes() + free_.capacity() * 4; }
+
+private:
+    static constexpr std::uint32_t kBlock = 1022;
+    struct Block {
+        std::int32_t prev;
+        std::uint32_t used;
+        StateId items[kBlock];
+    };
+    ChunkedArray<Block, 6> pool_;
+    std::vector<std::int32_t> free_;
+};
+
 // The A* open list. Keys are (f, h), lower first; among equal keys the last pushed comes
 // first (depth-first tie-breaking, deterministic). With small integer keys entries live in
 // buckets indexed by f and h (no comparisons, no allocation once warm); otherwise a binary
@@ -450,8 +498,8 @@ public:
             const auto fi = std::size_t(f), hi = std::size_t(h);
             if (fi >= byF_.size()) byF_.resize(fi + 1);
             auto& row = byF_[fi];
-            if (hi >= row.size()) row.resize(hi + 1);
-            row[hi].push_back(e);
+            if (hi >= row.size()) row.resize(hi + 1, BlockStacks::kEmpty);
+            stacks_.push(row[hi], e);
             if (fi < minF_) minF_ = fi;
             return;
         }
@@ -462,12 +510,12 @@ public:
     /// Removes and returns the first entry and its f (the open list must not be empty).
     Entry pop(std::int64_t& f) {
         --size_;
-        std::vector<Entry>* bucket = nullptr;
+        BlockStacks::Stack* bucket = nullptr;
         std::size_t bucketH = 0;
         for (; minF_ < byF_.size(); ++minF_) {
             auto& row = byF_[minF_];
             for (std::size_t h = 0; h < row.size(); ++h)
-                if (!row[h].empty()) {
+                if (row[h] != BlockStacks::kEmpty) {
                     bucket = &row[h];
                     bucketH = h;
                     break;
@@ -481,10 +529,8 @@ public:
                        (top.f == std::int64_t(minF_) && top.h < std::int64_t(bucketH));
         }
         if (!fromHeap) {
-            Entry e = bucket->back();
-            bucket->pop_back();
             f = std::int64_t(minF_);
-            return e;
+            return stacks_.pop(*bucket);
         }
         std::pop_heap(heap_.begin(), heap_.end(), later);
         f = heap_.back().f;
@@ -494,10 +540,9 @@ public:
     }
 
     [[nodiscard]] std::size_t bytes() const {
-        std::size_t b = heap_.capacity() * sizeof(HeapEntry);
+        std::size_t b = heap_.capacity() * sizeof(HeapEntry) + stacks_.bytes();
         for (const auto& row : byF_)
-            for (const auto& bucket : row)
-                b += bucket.capacity() * sizeof(Entry);
+            b += row.capacity() * sizeof(BlockStacks::Stack);
         return b;
     }
 
@@ -514,7 +559,8 @@ private:
         return a.seq < b.seq; // the last pushed first
     }
     bool buckets_;
-    std::vector<std::vector<std::vector<Entry>>> byF_;
+    std::vector<std::vector<BlockStacks::Stack>> byF_;
+    BlockStacks stacks_;
     std::size_t minF_ = 0;
     std::vector<HeapEntry> heap_;
     std::uint64_t seq_ = 0;
@@ -537,52 +583,64 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
     };
     const std::uint32_t mask = lmcut ? 0 : (hmax ? 7 : 1023);
 
+    const bool blind = !lmcut && !hmax;
+    // Blind search with one cost for every action expands states in order of g, so a state
+    // seen before already has g <= g(parent) + cost: duplicates never need their record.
+    bool breadthFirst = blind;
+    for (std::size_t a = 0; a < space.task().actions.size() && breadthFirst; ++a)
+        breadthFirst = space.cost(ActionId(a)) == space.cost(0);
     AStarOpen open(true);
     StateRegistry registry(space.words());
-    struct Info {
-        std::int64_t g;
-        std::int64_t h; ///< kInfiniteCost: dead end
+    // Per state, in chunks that never move: parent and creating action; g unless
+    // breadth-first (there g = f); h unless blind (kInfiniteCost marks a dead end). An
+    // open-list entry is stale when the state was reached more cheaply after it was pushed
+    // (f - h > g); a state is pushed once per g value, so no closed flag is needed.
+    struct Link {
         StateId parent;
         ActionId via;
-        bool closed;
     };
-
-    std::vector<Info> info;
-    info.reserve(std::size_t(1) << 16);
+    ChunkedArray<Link> link;
+    ChunkedArray<std::int64_t> gOf, hOf;
+    auto hAt = [&](StateId s) -> std::int64_t { return blind ? 0 : hOf[s]; };
     std::vector<ActionId> applicable;
+    auto memory = [&] {
+        return registry.bytes() + link.bytes() + gOf.bytes() + hOf.bytes() + open.bytes();
+    };
 
     std::vector<std::uint64_t> init = space.initialState();
     registry.insert(init.data());
     std::int64_t h0 = heuristic(init.data());
     ++stats.evaluated;
-    info.push_back({0, h0, kNoState, -1, false});
+    link.push_back({kNoState, -1});
+    if (!breadthFirst) gOf.push_back(0);
+    if (!blind) hOf.push_back(h0);
     if (h0 >= kInfiniteCost || h0 >= bound) return {SearchStatus::Unsolvable, {}};
-    // Successors of one expansion are generated first and inserted after, so that the hash
-    // table's cache misses overlap (prefetch).
+    // Successors of one expansion are generated first and inserted after, so that the cache
+    // misses of the hash table, and then of the states and records it points to, overlap
+    // (prefetch).
     const std::size_t words = space.words();
     std::vector<std::uint64_t> succs;
     std::vector<std::uint32_t> hashes;
     open.push(h0, h0, 0);
     auto trace = [&](StateId goal) {
         std::vector<ActionId> plan;
-        for (StateId s = goal; info[s].parent != kNoState; s = info[s].parent)
-            plan.push_back(info[s].via);
+        for (StateId s = goal; link[s].parent != kNoState; s = link[s].parent)
+            plan.push_back(link[s].via);
         std::reverse(plan.begin(), plan.end());
         return plan;
     };
+    std::size_t bytes = memory();
+    std::uint32_t pops = 0;
     while (!open.empty()) {
-        std::size_t bytes = registry.bytes() + info.capacity() * sizeof(Info) + open.size() * 16;
+        if ((++pops & 1023) == 0) bytes = memory();
         if (limits.stop(bytes, mask, "A*")) {
-            limits.note(registry.bytes() + info.capacity() * sizeof(Info) + open.bytes());
+            limits.note(memory());
             return {limits.reason(), {}};
         }
         std::int64_t f = 0;
         const StateId id = open.pop(f);
-        Info& cur = info[id];
-        // An entry is stale when the state was reached more cheaply since it was pushed.
-        if (cur.closed || f - cur.h > cur.g) continue;
-        cur.closed = true;
-        const std::int64_t g = cur.g;
+        const std::int64_t g = breadthFirst ? f : gOf[id];
+        if (f - hAt(id) > g) continue;
         const std::uint64_t* state = registry.state(id);
         if (space.isGoal(state)) return {SearchStatus::Solved, trace(id)};
         ++stats.expanded;
@@ -597,6 +655,12 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
             registry.prefetch(hashes[k]);
         }
         for (std::size_t k = 0; k < applicable.size(); ++k) {
+            const StateId guess = registry.guess(hashes[k]);
+            if (guess == kNoState) continue;
+            registry.prefetchState(guess);
+            if (!breadthFirst) __builtin_prefetch(&gOf[guess]);
+        }
+        for (std::size_t k = 0; k < applicable.size(); ++k) {
             const ActionId a = applicable[k];
             std::int64_t gs = g + space.cost(a);
             auto [s, fresh] = registry.insert(succs.data() + k * words, hashes[k]);
@@ -604,16 +668,18 @@ Outcome astar(const SearchSpace& space, const SearchOptions& options, std::int64
             if (fresh) {
                 hs = heuristic(registry.state(s));
                 ++stats.evaluated;
-                info.push_back({gs, hs, id, a, false});
+                link.push_back({id, a});
+                if (!breadthFirst) gOf.push_back(gs);
+                if (!blind) hOf.push_back(hs);
                 if (mask == 0 && limits.stop(bytes, 0, "A*")) return {limits.reason(), {}};
             } else {
-                Info& old = info[s];
-                if (gs >= old.g || old.h >= kInfiniteCost) continue;
-                old.g = gs;
-                old.parent = id;
-                old.via = a;
-                old.closed = false;
-                hs = old.h;
+                if (breadthFirst) continue;
+                std::int64_t& old = gOf[s];
+                if (gs >= old) continue;
+                hs = hAt(s);
+                if (hs >= kInfiniteCost) continue;
+                old = gs;
+                link[s] = {id, a};
             }
             if (hs >= kInfiniteCost || gs + hs >= bound) continue;
             open.push(gs + hs, hs, s);

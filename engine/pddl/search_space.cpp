@@ -2,6 +2,7 @@
 #include "pddl/search_space.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <string>
 
@@ -11,15 +12,28 @@ namespace ts::pddl {
 
 SearchSpace::SearchSpace(const GroundTask& task)
     : task_(task), words_(wordsFor(task.facts.size())) {
-    cost_.resize(task.actions.size());
+    const std::size_t n = task.actions.size();
+    cost_.resize(n);
+    hasClauses_.assign(n, 0);
+    conditional_.assign(n, 0);
+    effectBegin_.assign(n + 1, 0);
+    delEnd_.assign(n, 0);
     std::vector<ActionId> order;
-    for (std::size_t a = 0; a < task.actions.size(); ++a) {
-        cost_[a] = task.unitCost ? 1 : task.actions[a].cost;
-        const auto& clauses = task.actions[a].clauses;
+    for (std::size_t a = 0; a < n; ++a) {
+        const GroundAction& action = task.actions[a];
+        cost_[a] = task.unitCost ? 1 : action.cost;
+        hasClauses_[a] = action.clauses.empty() ? 0 : 1;
+        conditional_[a] = action.effects.empty() ? 0 : 1;
+        effectBegin_[a] = std::int32_t(effectFacts_.size());
+        effectFacts_.insert(effectFacts_.end(), action.del.begin(), action.del.end());
+        delEnd_[a] = std::int32_t(effectFacts_.size());
+        effectFacts_.insert(effectFacts_.end(), action.add.begin(), action.add.end());
+        const auto& clauses = action.clauses;
         bool impossible =
             std::any_of(clauses.begin(), clauses.end(), [](const auto& c) { return c.empty(); });
         if (!impossible) order.push_back(ActionId(a));
     }
+    effectBegin_[n] = std::int32_t(effectFacts_.size());
     std::stable_sort(order.begin(), order.end(), [&](ActionId x, ActionId y) {
         return task.actions[std::size_t(x)].pre < task.actions[std::size_t(y)].pre;
     });
@@ -55,8 +69,41 @@ std::int32_t SearchSpace::build(std::vector<ActionId>& order, std::size_t lo, st
     node.immediateEnd = immediateEnd;
     node.childBegin = std::int32_t(children_.size());
     children_.insert(children_.end(), kids.begin(), kids.end());
-    nodes_[std::size_t(index)].childEnd = std::int32_t(children_.size());
+    node.childEnd = std::int32_t(children_.size());
+    // Children come in increasing fact order; a switch keeps that order.
+    constexpr std::size_t kSwitchFrom = 6;
+    if (kids.size() >= kSwitchFrom) {
+        const FactId base = kids.front().first, last = kids.back().first;
+        if (std::size_t(last - base) <= 16 * kids.size() + 64) {
+            node.switchBegin = std::int32_t(switch_.size());
+            for (const auto& [f, child] : kids) {
+                const auto w = std::int32_t(f >> 6);
+                if (switch_.size() == std::size_t(node.switchBegin) || switch_.back().first != w)
+                    switch_.emplace_back(w, 0);
+                switch_.back().second |= 1ull << (f & 63);
+            }
+            node.switchEnd = std::int32_t(switch_.size());
+            node.lookupBegin = std::int32_t(childOf_.size());
+            node.lookupBase = base;
+            childOf_.resize(childOf_.size() + std::size_t(last - base) + 1, -1);
+            for (const auto& [f, child] : kids)
+                childOf_[std::size_t(node.lookupBegin + (f - base))] = child;
+        }
+    }
     return index;
+}
+
+bool SearchSpace::clausesHold(const std::uint64_t* state, ActionId a) const {
+    for (const auto& clause : task_.actions[std::size_t(a)].clauses) {
+        bool any = false;
+        for (FactId f : clause)
+            if (test(state, f)) {
+                any = true;
+                break;
+            }
+        if (!any) return false;
+    }
+    return true;
 }
 
 void SearchSpace::collect(std::int32_t index, const std::uint64_t* state,
@@ -64,21 +111,20 @@ void SearchSpace::collect(std::int32_t index, const std::uint64_t* state,
     const Node& node = nodes_[std::size_t(index)];
     for (std::int32_t k = node.immediateBegin; k < node.immediateEnd; ++k) {
         ActionId a = immediate_[std::size_t(k)];
-        const auto& clauses = task_.actions[std::size_t(a)].clauses;
-        bool ok = true;
-        for (const auto& clause : clauses) {
-            bool any = false;
-            for (FactId f : clause)
-                if (test(state, f)) {
-                    any = true;
-                    break;
-                }
-            if (!any) {
-                ok = false;
-                break;
+        if (!hasClauses_[std::size_t(a)] || clausesHold(state, a)) out.push_back(a);
+    }
+    if (node.switchEnd > node.switchBegin) {
+        for (std::int32_t k = node.switchBegin; k < node.switchEnd; ++k) {
+            const auto [w, mask] = switch_[std::size_t(k)];
+            std::uint64_t bits = state[std::size_t(w)] & mask;
+            while (bits) {
+                const FactId f = FactId(w * 64 + std::countr_zero(bits));
+                bits &= bits - 1;
+                collect(childOf_[std::size_t(node.lookupBegin + (f - node.lookupBase))], state,
+                        out);
             }
         }
-        if (ok) out.push_back(a);
+        return;
     }
     for (std::int32_t k = node.childBegin; k < node.childEnd; ++k) {
         const auto& [f, child] = children_[std::size_t(k)];
@@ -102,17 +148,19 @@ bool SearchSpace::isApplicable(const std::uint64_t* state, ActionId a) const {
 }
 
 void SearchSpace::apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const {
-    const GroundAction& action = task_.actions[std::size_t(a)];
     std::memcpy(out, state, words_ * 8);
     auto clear = [&](FactId f) { out[std::size_t(f) >> 6] &= ~(1ull << (f & 63)); };
     auto set = [&](FactId f) { out[std::size_t(f) >> 6] |= 1ull << (f & 63); };
-    if (action.effects.empty()) {
-        for (FactId f : action.del)
-            clear(f);
-        for (FactId f : action.add)
-            set(f);
+    const auto ai = std::size_t(a);
+    if (!conditional_[ai]) {
+        const FactId* facts = effectFacts_.data();
+        for (std::int32_t k = effectBegin_[ai]; k < delEnd_[ai]; ++k)
+            clear(facts[k]);
+        for (std::int32_t k = delEnd_[ai]; k < effectBegin_[ai + 1]; ++k)
+            set(facts[k]);
         return;
     }
+    const GroundAction& action = task_.actions[ai];
     // Conditions are evaluated in the state before the action; deletes before adds.
     std::uint64_t firedSmall = 0;
     std::vector<char> firedLarge;

@@ -37,13 +37,22 @@ public:
     }
 
 private:
+    /// A trie node: the actions whose preconditions end here, and children by next
+    /// precondition fact. A node with many children (typically one per value of a state
+    /// variable, "(at truck1 ?l)") finds the true ones from the state's words under a mask
+    /// instead of testing each: the decision-tree switch of Fast Downward's successor
+    /// generator without needing the variables.
     struct Node {
-        std::int32_t immediateBegin, immediateEnd; ///< into immediate_
-        std::int32_t childBegin, childEnd;         ///< into children_
+        std::int32_t immediateBegin, immediateEnd;   ///< into immediate_
+        std::int32_t childBegin, childEnd;           ///< into children_
+        std::int32_t switchBegin = 0, switchEnd = 0; ///< into switch_: (word, mask) pairs
+        std::int32_t lookupBegin = 0;                ///< into childOf_, indexed by fact - base
+        FactId lookupBase = 0;
     };
     std::int32_t build(std::vector<ActionId>& order, std::size_t lo, std::size_t hi,
                        std::size_t depth);
     void collect(std::int32_t node, const std::uint64_t* state, std::vector<ActionId>& out) const;
+    [[nodiscard]] bool clausesHold(const std::uint64_t* state, ActionId a) const;
 
     const GroundTask& task_;
     std::size_t words_;
@@ -51,6 +60,15 @@ private:
     std::vector<Node> nodes_;
     std::vector<ActionId> immediate_;
     std::vector<std::pair<FactId, std::int32_t>> children_;
+    std::vector<std::pair<std::int32_t, std::uint64_t>> switch_;
+    std::vector<std::int32_t> childOf_;
+    std::vector<char> hasClauses_;
+    /// Unconditional effects in one array (actions without conditional effects are applied
+    /// from here): per action [effectBegin_[a], delEnd_[a]) deletes, then adds up to
+    /// effectBegin_[a + 1].
+    std::vector<std::int32_t> effectBegin_, delEnd_;
+    std::vector<FactId> effectFacts_;
+    std::vector<char> conditional_;
     std::vector<std::uint64_t> goalMask_;
 };
 

@@ -3,10 +3,12 @@
 
 // Packed search states: one bit per fact, stored contiguously; an open-addressing hash set
 // maps a state to its dense id (0, 1, 2, ... in insertion order, so ids are deterministic).
+// Large searches touch hundreds of MB at random; the storage here comes from page-aligned
+// blocks backed by transparent huge pages where the kernel offers them (madvise), which
+// removes most TLB misses of the hash table and the per-state arrays.
 
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -15,21 +17,92 @@ namespace ts::pddl {
 using StateId = std::uint32_t;
 inline constexpr StateId kNoState = 0xffffffffu;
 
+/// Zero-filled memory; blocks of a few MB and more are mapped from the operating system and
+/// marked for huge pages.
+class PageBuffer {
+public:
+    PageBuffer() = default;
+    explicit PageBuffer(std::size_t bytes);
+    PageBuffer(const PageBuffer&) = delete;
+    PageBuffer& operator=(const PageBuffer&) = delete;
+    PageBuffer(PageBuffer&& other) noexcept { swap(other); }
+    PageBuffer& operator=(PageBuffer&& other) noexcept {
+        PageBuffer gone(std::move(other));
+        swap(gone);
+        return *this;
+    }
+    ~PageBuffer();
+
+    [[nodiscard]] void* data() const { return data_; }
+    [[nodiscard]] std::size_t bytes() const { return bytes_; }
+
+private:
+    void swap(PageBuffer& other) noexcept {
+        std::swap(data_, other.data_);
+        std::swap(bytes_, other.bytes_);
+        std::swap(mapped_, other.mapped_);
+    }
+    void* data_ = nullptr;
+    std::size_t bytes_ = 0;
+    bool mapped_ = false;
+};
+
+/// An array that grows in fixed-size chunks (never moved, so references stay valid and
+/// growth copies nothing); the chunks come from geometrically growing PageBuffers.
+template <class T, unsigned kChunkBits = 14> class ChunkedArray {
+public:
+    [[nodiscard]] std::size_t size() const { return size_; }
+    [[nodiscard]] T& operator[](std::size_t i) { return chunks_[i >> kChunkBits][i & kMask]; }
+    [[nodiscard]] const T& operator[](std::size_t i) const {
+        return chunks_[i >> kChunkBits][i & kMask];
+    }
+    void push_back(const T& value) { append() = value; }
+    /// Adds an element (zero-filled memory, T must be trivial) and returns it.
+    T& append() {
+        if ((size_ >> kChunkBits) == chunks_.size()) addChunk();
+        T& slot = chunks_[size_ >> kChunkBits][size_ & kMask];
+        ++size_;
+        return slot;
+    }
+    /// Bytes reserved.
+    [[nodiscard]] std::size_t bytes() const { return reserved_; }
+
+private:
+    static constexpr std::size_t kChunk = std::size_t(1) << kChunkBits;
+    static constexpr std::size_t kMask = kChunk - 1;
+    void addChunk() {
+        const std::size_t bytes = kChunk * sizeof(T);
+        if (used_ + bytes > (blocks_.empty() ? 0 : blocks_.back().bytes())) {
+            // Blocks double up to 64 MB: small arrays stay small, large ones get huge pages.
+            std::size_t next = blocks_.empty()
+                                   ? bytes
+                                   : std::min<std::size_t>(blocks_.back().bytes() * 2, 64u << 20);
+            if (next < bytes) next = bytes;
+            blocks_.emplace_back(next);
+            reserved_ += next;
+            used_ = 0;
+        }
+        chunks_.push_back(reinterpret_cast<T*>(static_cast<char*>(blocks_.back().data()) + used_));
+        used_ += bytes;
+    }
+    std::vector<PageBuffer> blocks_;
+    std::vector<T*> chunks_;
+    std::size_t size_ = 0, used_ = 0, reserved_ = 0;
+};
+
 class StateRegistry {
 public:
-    explicit StateRegistry(std::size_t words) : words_(words) { table_.assign(1024, kEmpty); }
+    explicit StateRegistry(std::size_t words) : words_(words) { allocateTable(1024); }
 
     [[nodiscard]] std::size_t words() const { return words_; }
     [[nodiscard]] std::size_t size() const { return size_; }
     /// Stays valid while the registry lives: states are stored in fixed-size chunks, never
     /// moved.
     [[nodiscard]] const std::uint64_t* state(StateId id) const {
-        return chunks_[id >> kChunkBits].get() + std::size_t(id & kChunkMask) * words_;
+        return chunks_[id >> kChunkBits] + std::size_t(id & kChunkMask) * words_;
     }
     /// Bytes held by the registry (states and table).
-    [[nodiscard]] std::size_t bytes() const {
-        return chunks_.size() * (std::size_t(1) << kChunkBits) * words_ * 8 + table_.capacity() * 8;
-    }
+    [[nodiscard]] std::size_t bytes() const { return stateBytes_ + (mask_ + 1) * 4; }
 
     /// Returns the id of the state and whether it was new.
     std::pair<StateId, bool> insert(const std::uint64_t* s) { return insert(s, hash(s)); }
@@ -47,42 +120,47 @@ public:
         h ^= h >> 29;
         return std::uint32_t(h);
     }
-    void prefetch(std::uint32_t h) const {
-        __builtin_prefetch(table_.data() + (h & (table_.size() - 1)));
+    void prefetch(std::uint32_t h) const { __builtin_prefetch(table_ + (h & mask_)); }
+    /// The id stored first in the hash's probe sequence with a matching hash tag, if any (a
+    /// cheap guess of the state's id, for prefetching what the caller keeps per state).
+    [[nodiscard]] StateId guess(std::uint32_t h) const {
+        const std::uint32_t entry = table_[h & mask_];
+        if (entry == 0 || (entry & ~idMask_) != (h & ~idMask_)) return kNoState;
+        return (entry & idMask_) - 1;
     }
+    void prefetchState(StateId id) const { __builtin_prefetch(state(id)); }
 
     /// insert() with the state's hash already computed.
     std::pair<StateId, bool> insert(const std::uint64_t* s, std::uint32_t h) {
-        const std::uint64_t tag = std::uint64_t(h) << 32;
-        std::size_t mask = table_.size() - 1;
-        std::size_t i = h & mask;
-        while (table_[i] != kEmpty) {
-            // An entry is (hash << 32 | id): most mismatches are decided without the state.
-            const std::uint64_t entry = table_[i];
-            if ((entry & kHashMask) == tag && equal(state(StateId(entry)), s))
-                return {StateId(entry), false};
-            i = (i + 1) & mask;
+        // An entry is 0 when empty, else id + 1 in the low bits (as many as the table has
+        // slots) under the hash's remaining high bits as a tag: most mismatches are decided
+        // without the state.
+        const std::uint32_t tag = h & ~idMask_;
+        std::size_t i = h & mask_;
+        while (table_[i] != 0) {
+            const std::uint32_t entry = table_[i];
+            if ((entry & ~idMask_) == tag) {
+                const StateId id = (entry & idMask_) - 1;
+                if (equal(state(id), s)) return {id, false};
+            }
+            i = (i + 1) & mask_;
         }
         const auto id = StateId(size_);
-        if (chunks_.size() <= (id >> kChunkBits))
-            chunks_.emplace_back(new std::uint64_t[(std::size_t(1) << kChunkBits) * words_]);
-        std::memcpy(chunks_[id >> kChunkBits].get() + std::size_t(id & kChunkMask) * words_, s,
+        if (chunks_.size() <= (id >> kChunkBits)) addChunk();
+        std::memcpy(chunks_[id >> kChunkBits] + std::size_t(id & kChunkMask) * words_, s,
                     words_ * 8);
         ++size_;
-        table_[i] = tag | id;
-        if (size_ * 2 > table_.size()) grow();
+        table_[i] = tag | (id + 1);
+        if (size_ * 2 > mask_ + 1) grow();
         return {id, true};
     }
 
     void clear() {
         size_ = 0;
-        if (chunks_.size() > 1) chunks_.resize(1);
-        std::fill(table_.begin(), table_.end(), kEmpty);
+        std::memset(table_, 0, (mask_ + 1) * 4);
     }
 
 private:
-    static constexpr std::uint64_t kEmpty = ~0ull;
-    static constexpr std::uint64_t kHashMask = 0xffffffff00000000ull;
     static constexpr unsigned kChunkBits = 12;
     static constexpr StateId kChunkMask = (StateId(1) << kChunkBits) - 1;
 
@@ -91,23 +169,19 @@ private:
             if (a[w] != b[w]) return false;
         return true;
     }
-    void grow() {
-        std::vector<std::uint64_t> table(table_.size() * 2, kEmpty);
-        std::size_t mask = table.size() - 1;
-        for (std::uint64_t entry : table_) {
-            if (entry == kEmpty) continue;
-            std::size_t i = (entry >> 32) & mask;
-            while (table[i] != kEmpty)
-                i = (i + 1) & mask;
-            table[i] = entry;
-        }
-        table_ = std::move(table);
-    }
+    void allocateTable(std::size_t entries);
+    void grow();
+    void addChunk();
 
     std::size_t words_;
     std::size_t size_ = 0;
-    std::vector<std::unique_ptr<std::uint64_t[]>> chunks_;
-    std::vector<std::uint64_t> table_;
+    std::vector<std::uint64_t*> chunks_;
+    std::vector<PageBuffer> blocks_; ///< chunk storage, doubling up to 64 MB
+    std::size_t blockUsed_ = 0, stateBytes_ = 0;
+    PageBuffer tableBuffer_;
+    std::uint32_t* table_ = nullptr;
+    std::size_t mask_ = 0;
+    std::uint32_t idMask_ = 0; ///< the low bits of an entry that hold id + 1
 };
 
 } // namespace ts::pddl

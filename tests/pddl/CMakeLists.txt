@@ -18,4 +18,5 @@ if(TARGET tamp)
 endif()
 
 # Searches and heuristics on hand-built ground tasks (the planner contract test).
-ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp DEPS ts::pddl)
+ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp test_search_space.cpp
+  DEPS ts::pddl)
