@@ -262,6 +262,11 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
     } else if (planner == "auto") {
         o.planner = pddl::PlannerKind::Auto;
         o.optimal = true;
+    } else if (planner == "lama") {
+        o.planner = pddl::PlannerKind::Lama;
+    } else if (planner == "ff-gbfs") {
+        o.planner = pddl::PlannerKind::FF;
+        o.lamaFallback = false;
     } else {
         o.planner = pddl::PlannerKind::FF;
     }
@@ -411,7 +416,7 @@ CommandSpec benchPddlCommand() {
     spec.name = "pddl";
     spec.summary = "task planners over a PDDL suite";
     spec.usage =
-        "tamp bench pddl [--suite DIR] [--timeout S] [--planner ff|astar|auto|all] [--json]";
+        "tamp bench pddl [--suite DIR] [--timeout S] [--planner ff|astar|auto|lama|all] [--json]";
     spec.description =
         "Runs the planners over every problem of the suite (one folder per domain with "
         "domain.pddl, or domain_<problem>.pddl per problem), validates every plan with the "
@@ -426,7 +431,9 @@ CommandSpec benchPddlCommand() {
         {"suite", "DIR", "benchmark folder (default: the shared benchmarks)"},
         {"timeout", "S", "seconds per problem, grounding included (default 10)"},
         {"memory", "MB", "memory limit of the search per problem (default 4096)"},
-        {"planner", "NAME", "ff (default), astar (LM-cut), auto (FF then A*), astar-blind, all"},
+        {"planner", "NAME",
+         "ff (default), astar (LM-cut), auto (FF then A*), lama (lazy search with h_FF and "
+         "landmarks, no EHC), ff-gbfs (FF with the h_FF greedy fallback), astar-blind, all"},
         {"domain", "NAME", "only this domain folder", true},
         {"thesis-library", "N", "generated library problem with N cubes", true},
         {"thesis-hampered", "", "the generated 25-cube hampered problem"},
@@ -444,7 +451,7 @@ CommandSpec benchPddlCommand() {
         if (plannerArg == "all")
             planners = {"ff", "astar"};
         else if (plannerArg == "ff" || plannerArg == "astar" || plannerArg == "auto" ||
-                 plannerArg == "astar-blind")
+                 plannerArg == "astar-blind" || plannerArg == "lama" || plannerArg == "ff-gbfs")
             planners = {plannerArg};
         else {
             std::fprintf(stderr, "tamp bench pddl: unknown planner '%s'\n", plannerArg.c_str());

@@ -102,6 +102,7 @@ std::optional<pddl::PlannerKind> plannerFromName(const std::string& name) {
     if (name == "ff") return pddl::PlannerKind::FF;
     if (name == "astar") return pddl::PlannerKind::AStar;
     if (name == "auto") return pddl::PlannerKind::Auto;
+    if (name == "lama") return pddl::PlannerKind::Lama;
     return std::nullopt;
 }
 
@@ -155,7 +156,7 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
     const std::string plannerName = args.valueOr("planner", s.search.optimal ? "auto" : "ff");
     auto planner = plannerFromName(plannerName);
     if (!planner) {
-        reportError("plan", core::badInput("--planner expects ff, astar or auto, got '" +
+        reportError("plan", core::badInput("--planner expects ff, astar, auto or lama, got '" +
                                            plannerName + "'"));
         return std::nullopt;
     }
@@ -201,7 +202,8 @@ std::string statsComments(const PlanSettings& s, const pddl::GroundTask& task,
         o += buf;
         o += '\n';
     };
-    const bool astar = s.search.planner != pddl::PlannerKind::FF;
+    const bool astar =
+        s.search.planner == pddl::PlannerKind::AStar || s.search.planner == pddl::PlannerKind::Auto;
     line("; planner: %s%s%s%s, engine: %s", pddl::toString(s.search.planner), astar ? " (" : "",
          astar ? pddl::toString(s.search.heuristic) : "", astar ? ")" : "",
          r.stats.engine.empty() ? "-" : r.stats.engine.c_str());
@@ -412,13 +414,14 @@ CommandSpec planCommand() {
         "Parses and grounds the domain and problem, searches for a plan, checks it with the "
         "independent validator on the lifted domain, and prints it in IPC format followed by "
         "'; cost = N' and statistics as ';' comment lines. Planners: ff (enforced "
-        "hill-climbing, then greedy best-first search with h_FF), astar (optimal with the "
+        "hill-climbing, then LAMA-style lazy search with h_FF and landmarks), lama (that lazy "
+        "search alone), astar (optimal with the "
         "chosen heuristic), auto (ff, and with --optimal A* bounded by the ff plan's cost). "
         "Exit status 2 when the goal is unreachable, 3 at the time or memory limit.";
     spec.minPositional = 2;
     spec.maxPositional = 2;
     spec.options = {
-        {"planner", "ff|astar|auto", "search (default ff; auto with --optimal)"},
+        {"planner", "ff|astar|auto|lama", "search (default ff; auto with --optimal)"},
         {"heuristic", "lmcut|hmax|blind", "A* heuristic (default lmcut)"},
         {"optimal", "", "prove the plan cost-optimal (A* after FF with --planner auto)"},
         {"timeout", "S", "time limit in seconds for grounding and search (default: none)"},

@@ -15,5 +15,7 @@ set(TS_PDDL_SOURCES
   search_space.cpp
   state_registry.cpp
   heuristics.cpp
-  split_disjunctions.cpp)
+  split_disjunctions.cpp
+  landmarks.cpp
+  lazy_search.cpp)
 ts_add_module(pddl SOURCES ${TS_PDDL_SOURCES} DEPS ts::core)

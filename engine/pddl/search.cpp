@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pddl/heuristics.h"
+#include "pddl/lazy_search.h"
 #include "pddl/search_space.h"
 #include "pddl/state_registry.h"
 
@@ -30,6 +31,7 @@ const char* toString(PlannerKind kind) {
     case PlannerKind::FF: return "ff";
     case PlannerKind::AStar: return "astar";
     case PlannerKind::Auto: return "auto";
+    case PlannerKind::Lama: return "lama";
     }
     return "?";
 }
@@ -698,6 +700,10 @@ Outcome ffStyle(const SearchSpace& space, const SearchOptions& options, SearchLi
             ehc.status = SearchStatus::Unsolvable;
         if (ehc.status != SearchStatus::Unsolvable) return ehc;
     }
+    if (options.lamaFallback) {
+        LazySearchResult lazy = lazySearch(space, options, {}, limits, stats);
+        return {lazy.status, std::move(lazy.plan)};
+    }
     stats.engine = "gbfs";
     return greedySearch(space, ff, options, limits, stats);
 }
@@ -751,6 +757,11 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
     Outcome out;
     switch (options.planner) {
     case PlannerKind::FF: out = ffStyle(space, options, limits, result.stats); break;
+    case PlannerKind::Lama: {
+        LazySearchResult lazy = lazySearch(space, options, {}, limits, result.stats);
+        out = {lazy.status, std::move(lazy.plan)};
+        break;
+    }
     case PlannerKind::AStar:
         result.stats.engine = "astar";
         out = astar(space, options, options.costBound, limits, result.stats);

@@ -7,6 +7,8 @@
 //   best-first search with h_FF and a preferred-operator queue (Hoffmann & Nebel 2001;
 //   thesis section 3.4).
 // - A*: optimal with LM-cut (Helmert & Domshlak 2009), h_max, or blind (h = 0).
+// - Lama: LAMA-style lazy greedy search with h_FF and landmark counting (lazy_search.h),
+//   without enforced hill-climbing; FF-style falls back to it when lamaFallback is set.
 // - Auto: FF-style first; with `optimal`, A* afterwards bounded by the FF plan's cost
 //   (the thesis's FF-then-Fast-Downward strategy).
 // Every search polls the deadline/cancel token at least every few milliseconds, enforces
@@ -24,7 +26,7 @@
 namespace ts::pddl {
 
 enum class SearchStatus { Solved, Unsolvable, Timeout, MemoryLimit, Cancelled };
-enum class PlannerKind { FF, AStar, Auto };
+enum class PlannerKind { FF, AStar, Auto, Lama };
 enum class HeuristicKind { LmCut, HMax, Blind };
 
 [[nodiscard]] const char* toString(SearchStatus status);
@@ -46,6 +48,9 @@ struct SearchOptions {
     /// FF-style: enforced hill-climbing gives up (and greedy search takes over) when one
     /// breadth-first plateau search needs more heuristic evaluations than this; 0: never.
     std::uint64_t ehcPlateauEvaluations = 4000;
+    /// FF-style: when enforced hill-climbing fails, the complete search is LAMA-style lazy
+    /// search (h_FF and h_LM, lazy_search.h) instead of greedy best-first search with h_FF.
+    bool lamaFallback = true;
 };
 
 struct SearchStats {

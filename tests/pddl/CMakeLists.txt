@@ -20,3 +20,6 @@ endif()
 # Searches and heuristics on hand-built ground tasks (the planner contract test).
 ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp test_search_space.cpp
   DEPS ts::pddl)
+
+# Landmarks and the LAMA-style lazy search (the FF-style fallback).
+ts_add_gtest(test_pddl_landmarks SOURCES test_landmarks.cpp test_lazy_search.cpp DEPS ts::pddl)
