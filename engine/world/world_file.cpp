@@ -111,6 +111,12 @@ struct Pending {
     int fileIndex = 0;
 };
 
+struct PendingPin {
+    const XMLElement* el = nullptr;
+    GoalPin pin;
+    bool hasSurface = false;
+};
+
 bool readPose(const Ctx& ctx, const XMLElement* parent, const std::string& name,
               geometry::Pose& pose) {
     NumberReader nr{ctx, name};
@@ -510,6 +516,49 @@ bool checkAtom(std::string_view text, std::vector<std::string>& symbols, std::st
     return true;
 }
 
+// Attributes surface/x/y/yaw on a <goal>: a pinned placement of an attached_to goal.
+void readGoalPin(const Ctx& ctx, const XMLElement* el, const std::string& atom,
+                 std::vector<PendingPin>& pins) {
+    bool any = false;
+    for (const tinyxml2::XMLAttribute* a = el->FirstAttribute(); a; a = a->Next()) {
+        static const std::set<std::string_view> known = {"surface", "x", "y", "yaw"};
+        if (known.contains(a->Name()))
+            any = true;
+        else
+            ctx.warning(el, "", std::string("<goal> attribute '") + a->Name() + "' ignored");
+    }
+    if (!any) return;
+    const auto args = attachedToArgs(atom);
+    if (!args) {
+        ctx.error(el, "",
+                  "goal '" + atom +
+                      "': a pinned placement (surface, x, y, yaw) needs a goal "
+                      "(attached_to ITEM SURFACE-OWNER)");
+        return;
+    }
+    const std::string entity = "goal '" + atom + "'";
+    NumberReader nr{ctx, entity};
+    PendingPin pp;
+    pp.el = el;
+    pp.pin.item = args->first;
+    pp.pin.owner = args->second;
+    const auto x = nr.required(el, "x");
+    const auto y = nr.required(el, "y");
+    pp.pin.yaw = nr.getOr(el, "yaw", 0.0);
+    if (const char* surface = el->Attribute("surface")) {
+        pp.pin.surface = trim(surface);
+        pp.hasSurface = true;
+        if (pp.pin.surface.empty()) {
+            ctx.error(el, entity, "<goal> attribute 'surface' is empty");
+            return;
+        }
+    }
+    if (!nr.ok || !x || !y) return;
+    pp.pin.x = *x;
+    pp.pin.y = *y;
+    pins.push_back(std::move(pp));
+}
+
 // Kahn's algorithm choosing the lowest index among ready nodes: parents before children,
 // otherwise the given order. Returns nodes that are part of (or hang below) a cycle in `stuck`.
 std::vector<std::size_t> orderParentsFirst(const std::vector<std::optional<std::size_t>>& parent,
@@ -582,6 +631,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
 
     MeshCache meshes;
     std::vector<Pending> pending;
+    std::vector<PendingPin> pins;
     bool sawRobot = false, sawPlanner = false;
     for (const XMLElement* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
         const std::string_view tag = el->Name();
@@ -609,12 +659,14 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
             const std::string atom = text ? std::string(trim(text)) : std::string();
             std::vector<std::string> symbols;
             std::string why;
-            if (atom.empty())
+            if (atom.empty()) {
                 ctx.error(el, "", "empty <goal>");
-            else if (!checkAtom(atom, symbols, why))
+            } else if (!checkAtom(atom, symbols, why)) {
                 ctx.error(el, "", "goal '" + atom + "': " + why);
-            else
+            } else {
                 doc.goals.push_back(atom); // names are checked once all entities are known
+                readGoalPin(ctx, el, atom, pins);
+            }
         } else {
             ctx.warning(el, "", "unknown element <" + std::string(tag) + "> ignored");
         }
@@ -732,6 +784,28 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
         for (const auto& s : symbols)
             if (!doc.scene.find(s) && s != "robot" && !s.starts_with('?'))
                 ctx.warning(root, "", "goal '" + g + "' names '" + s + "', which is not an entity");
+    }
+
+    // Pinned placements: names must exist (unlike plain goal symbols) and the pose must fit.
+    for (const PendingPin& pp : pins) {
+        GoalPin pin = pp.pin;
+        const Entity* owner = doc.scene.find(pin.owner);
+        if (owner && !pp.hasSurface && !owner->surfaces.empty())
+            pin.surface = owner->surfaces.front().name;
+        if (std::ranges::any_of(doc.pins, [&](const GoalPin& q) { return q.item == pin.item; })) {
+            ctx.error(pp.el, "",
+                      "goal '(attached_to " + pin.item + " " + pin.owner + ")': " + pin.item +
+                          " already has a pinned placement");
+            continue;
+        }
+        auto pose = pinnedPose(doc.scene, pin);
+        if (!pose) {
+            ctx.error(pp.el, "",
+                      "pinned placement of " + pin.item + " on " + pin.owner + ": " +
+                          pose.error().message);
+            continue;
+        }
+        doc.pins.push_back(std::move(pin));
     }
 
     // Overlapping furniture (a warning: shelves against each other are legitimate when they
@@ -977,8 +1051,21 @@ std::string saveWorldToString(const WorldDocument& doc) {
         if (e.kind != defaultKind && e.kind != EntityKind::Frame)
             child(el, "kind")->SetAttribute("kind", toString(e.kind));
     }
+    std::set<std::size_t> pinWritten;
     for (const auto& g : doc.goals) {
         XMLElement* el = child(root, "goal");
+        if (const auto args = attachedToArgs(g))
+            for (std::size_t i = 0; i < doc.pins.size(); ++i) {
+                const GoalPin& pin = doc.pins[i];
+                if (pin.item != args->first || pin.owner != args->second || pinWritten.contains(i))
+                    continue;
+                pinWritten.insert(i);
+                el->SetAttribute("surface", pin.surface.c_str());
+                setNum(el, "x", pin.x);
+                setNum(el, "y", pin.y);
+                setNum(el, "yaw", pin.yaw);
+                break;
+            }
         el->SetText(g.c_str());
     }
     tinyxml2::XMLPrinter printer;
@@ -988,6 +1075,90 @@ std::string saveWorldToString(const WorldDocument& doc) {
 
 core::Status saveWorld(const WorldDocument& doc, const std::string& path) {
     return core::writeFileAtomic(path, saveWorldToString(doc));
+}
+
+std::optional<std::pair<std::string, std::string>> attachedToArgs(std::string_view atom) {
+    std::vector<std::string> tokens;
+    std::string cur;
+    for (char c : atom) {
+        if (c == '(' || c == ')' || std::isspace(static_cast<unsigned char>(c))) {
+            if (!cur.empty()) tokens.push_back(std::move(cur));
+            cur.clear();
+            if (c == '(' || c == ')') tokens.emplace_back(1, c);
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) tokens.push_back(std::move(cur));
+    if (tokens.size() != 5 || tokens[0] != "(" || tokens[4] != ")") return std::nullopt;
+    std::string predicate = tokens[1];
+    for (char& c : predicate)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (predicate != "attached_to") return std::nullopt;
+    return std::pair{tokens[2], tokens[3]};
+}
+
+core::Result<geometry::Pose> pinnedPose(const Scene& scene, const GoalPin& pin) {
+    auto bad = [](std::string why) { return core::fail(core::badInput(std::move(why))); };
+    if (!std::isfinite(pin.x) || !std::isfinite(pin.y) || !std::isfinite(pin.yaw))
+        return bad("the pose is not finite");
+    const Entity* item = scene.find(pin.item);
+    if (!item) return bad("'" + pin.item + "' is not an entity");
+    const Entity* owner = scene.find(pin.owner);
+    if (!owner) return bad("'" + pin.owner + "' is not an entity");
+    if (item->shapes.empty()) return bad(pin.item + " has no shape to place");
+    if (item->id == owner->id) return bad(pin.item + " cannot rest on itself");
+    if (scene.isAncestor(item->id, owner->id))
+        return bad(pin.owner + " rests on " + pin.item + ": " + pin.item + " cannot go onto it");
+    const SupportSurface* surface = owner->surface(pin.surface);
+    if (!surface) {
+        std::string list;
+        for (const auto& s : owner->surfaces)
+            list += (list.empty() ? "" : ", ") + s.name;
+        return bad(pin.owner + " has no support surface '" + pin.surface + "'" +
+                   (list.empty() ? std::string(" (it has none)") : " (it has: " + list + ")"));
+    }
+    const Footprint fp = footprintOf(*item);
+    const double c = std::abs(std::cos(pin.yaw)), s = std::abs(std::sin(pin.yaw));
+    const double halfX = fp.radius > 0 ? fp.radius : 0.5 * (c * fp.sizeX + s * fp.sizeY);
+    const double halfY = fp.radius > 0 ? fp.radius : 0.5 * (s * fp.sizeX + c * fp.sizeY);
+    constexpr double kSlack = 1e-6;
+    if (std::abs(pin.x) + halfX > 0.5 * surface->sizeX + kSlack ||
+        std::abs(pin.y) + halfY > 0.5 * surface->sizeY + kSlack)
+        return bad(pin.item + " at (" + num(pin.x) + ", " + num(pin.y) +
+                   ") overhangs the edge of " + pin.owner + " (" + pin.surface + ", " +
+                   num(surface->sizeX) + " x " + num(surface->sizeY) + " m)");
+    if (surface->clearance > 0 && fp.height > surface->clearance)
+        return bad(pin.item + " (" + num(fp.height) + " m tall) does not fit below the " +
+                   num(surface->clearance) + " m above " + pin.owner + " (" + pin.surface + ")");
+    const auto world_T_surface = scene.surfacePose(owner->id, pin.surface);
+    if (!world_T_surface) return bad(pin.owner + " has no pose");
+    const geometry::Pose world_T_item =
+        *world_T_surface * geometry::Pose::fromXyzYaw(pin.x, pin.y, restingOffset(*item), pin.yaw);
+    // Bounding boxes at the pin, shrunk a little so resting on the top face is not a touch.
+    std::vector<geometry::Aabb> boxes;
+    for (const auto& sh : item->shapes)
+        boxes.push_back(
+            geometry::shapeAabb(sh.shape, world_T_item * sh.entity_T_shape).inflated(-2e-3));
+    std::string blocker;
+    scene.forEach([&](const Entity& e) {
+        if (!blocker.empty() || e.id == item->id || scene.isAncestor(item->id, e.id)) return;
+        if (e.kind == EntityKind::Frame) return;
+        if (e.kind == EntityKind::Item && e.graspable) return; // the planner moves it
+        const geometry::Pose world_T_e = scene.globalPose(e.id);
+        for (const auto& sh : e.shapes) {
+            const geometry::Aabb b = geometry::shapeAabb(sh.shape, world_T_e * sh.entity_T_shape);
+            for (const auto& box : boxes)
+                if (box.intersects(b)) {
+                    blocker = e.name;
+                    return;
+                }
+        }
+    });
+    if (!blocker.empty())
+        return bad(pin.item + " there would be inside " + blocker +
+                   ", which the robot cannot move");
+    return world_T_item;
 }
 
 std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -39,11 +40,27 @@ struct PlannerSettings {
     friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
 
+/// An exact placement for the goal (attached_to ITEM OWNER): the item's pose in the frame of
+/// one of OWNER's support surfaces (origin at the centre of the top face, z up), upright and
+/// resting on it. Written as attributes of that goal's <goal> element.
+struct GoalPin {
+    std::string item;    ///< entity name
+    std::string owner;   ///< entity name
+    std::string surface; ///< one of owner's support surfaces
+    double x = 0.0;      ///< m, surface frame
+    double y = 0.0;      ///< m, surface frame
+    double yaw = 0.0;    ///< rad about the surface normal
+    friend bool operator==(const GoalPin&, const GoalPin&) = default;
+};
+
 struct WorldDocument {
     std::string name; ///< <world name="...">, optional
     Scene scene;
     RobotStart robot;
     std::vector<std::string> goals; ///< PDDL atoms, e.g. "(attached_to cube1 table-2)"
+    /// Pinned placements, at most one per item, each for an (attached_to item owner) atom of
+    /// `goals` (a pin without its goal is not saved).
+    std::vector<GoalPin> pins;
     PlannerSettings planner;
     /// Non-fatal findings of the loader (unnormalised quaternion, overlapping furniture).
     std::vector<core::Error> warnings;
@@ -82,6 +99,18 @@ loadWorldFromString(std::string_view xml, const std::string& fileName = "<string
 [[nodiscard]] std::string saveWorldToString(const WorldDocument& doc);
 /// Atomic (temporary file in the same folder, then rename).
 [[nodiscard]] core::Status saveWorld(const WorldDocument& doc, const std::string& path);
+
+/// The (ITEM OWNER) of a positive "(attached_to ITEM OWNER)" atom, names as written.
+[[nodiscard]] std::optional<std::pair<std::string, std::string>>
+attachedToArgs(std::string_view atom);
+
+/// The item's world pose at a pin, when the pin is valid in `scene`: item and owner exist,
+/// the item is not the owner (or one of its supports), the surface exists, the footprint
+/// lies on the surface (turned by the yaw) and fits below its clearance, and the item's
+/// bounding boxes at that pose stay clear of every entity the robot cannot move (furniture
+/// and non-graspable objects; graspable items in the way are the planner's to move).
+/// Otherwise bad input saying why.
+[[nodiscard]] core::Result<geometry::Pose> pinnedPose(const Scene& scene, const GoalPin& pin);
 
 /// Semantic checks on a loaded world that are not load errors: items in collision with
 /// each other or furniture (rough, AABB-free exact tests live in collision/), floating items,
