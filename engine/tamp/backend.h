@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/cancel.h"
+#include "core/result.h"
 #include "core/rng.h"
 #include "tamp/symbolic_state.h"
 #include "tamp/trajectory.h"
@@ -28,7 +29,24 @@ struct ItemInfo {
     Vec3 position;        ///< centre, world frame
     double yaw = 0.0;
     Vec3 size; ///< bounding box extents (m), for the sampler's test box
+    /// The turn about the vertical that maps the item's shape onto itself: 2π for none, π
+    /// for a box, π/2 for a square box, 0 for any turn (an upright cylinder, a sphere).
+    double yawPeriod = 2 * 3.14159265358979323846;
 };
+
+/// A pinned placement of an (attached_to item support) goal (world::GoalPin with PDDL
+/// names): the item's centre and heading in the frame of one of the support's surfaces.
+struct PinnedGoal {
+    std::string item;    ///< PDDL name
+    std::string support; ///< PDDL name
+    std::string surface; ///< the support's surface; empty: its first
+    double x = 0.0, y = 0.0, yaw = 0.0;
+    friend bool operator==(const PinnedGoal&, const PinnedGoal&) = default;
+};
+
+/// How close a pinned item must end to its pin (documented in docs/world-format.md).
+inline constexpr double kPinPositionTolerance = 0.01;                          ///< m
+inline constexpr double kPinYawTolerance = 5.0 * 3.14159265358979323846 / 180; ///< rad
 
 struct WorldSnapshot {
     std::vector<ItemInfo> items;
@@ -88,6 +106,9 @@ struct PlaceRequest {
     Vec3 position; ///< target centre of the item, world frame
     double yaw = 0.0;
     double startTime = 0.0;
+    /// A pinned placement: exactly this position and yaw (up to the item's symmetry), not
+    /// a yaw chosen for the approach.
+    bool pinned = false;
 };
 
 struct MoveBaseRequest {
@@ -135,6 +156,14 @@ public:
     /// nullopt when nothing is known.
     virtual std::optional<std::string> provablyUnreachable(const std::string& item,
                                                            const std::string& support) const = 0;
+
+    /// Where a pinned goal puts the item (world frame; `support` set, `pinnedFor` = the
+    /// item), or bad input saying why the pin is refused: unknown names or surface, off the
+    /// surface, inside something the robot cannot move. The default refuses every pin.
+    [[nodiscard]] virtual core::Result<ArmPosInfo> resolvePin(const PinnedGoal& pin) const {
+        return core::fail(
+            core::badInput("this backend cannot place " + pin.item + " at a pinned placement"));
+    }
 
     /// Checks in geometry that the scene is collision-free and every goal atom holds.
     [[nodiscard]] virtual GoalCheck checkGoal(const std::vector<Atom>& goal) const = 0;

@@ -42,6 +42,24 @@ constexpr int kArmPlanRetries = 2; ///< RRTConnect queries repeated after a time
 constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
                                    ///< ///< edge to base centre when reaching over it (m)
 
+/// The turn about the vertical that maps the entity's shape onto itself (ItemInfo::yawPeriod).
+double yawPeriodOf(const world::Entity& e) {
+    if (e.shapes.size() != 1) return 2 * kPi;
+    const auto& s = e.shapes.front();
+    const bool upright =
+        std::abs((s.entity_T_shape.orientation * Vector3d::UnitZ()).z()) > 1.0 - 1e-9;
+    const bool centred = s.entity_T_shape.position.head<2>().norm() < 1e-12;
+    if (!centred) return 2 * kPi;
+    if (std::holds_alternative<geometry::Sphere>(s.shape)) return 0.0;
+    if (!upright) return 2 * kPi;
+    if (std::holds_alternative<geometry::Cylinder>(s.shape) ||
+        std::holds_alternative<geometry::Capsule>(s.shape))
+        return 0.0;
+    if (const auto* b = std::get_if<geometry::Box>(&s.shape))
+        return std::abs(b->size.x() - b->size.y()) < 1e-9 ? kPi / 2 : kPi;
+    return 2 * kPi;
+}
+
 } // namespace
 
 struct GeometricBackend::Impl {
@@ -515,6 +533,7 @@ WorldSnapshot GeometricBackend::snapshot() const {
         it.yaw = pose.yaw();
         Vector3d size = m.scene.worldAabb(e.id).size();
         it.size = {size.x(), size.y(), size.z()};
+        it.yawPeriod = yawPeriodOf(e);
         w.items.push_back(std::move(it));
     });
     return w;
@@ -599,6 +618,19 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
     // holds for any yaw of the item.
     double yaw0 = r.yaw;
     Vec3 spot = r.position;
+    // Quarter turns of yaw0 tried, in order. A pinned placement keeps its yaw up to the
+    // item's symmetry (one that looks the same turned any way keeps the approach's yaw).
+    std::vector<int> turns = {0, 1, 3, 2};
+    bool exactYaw = false;
+    if (r.pinned) {
+        const world::Entity* ie = m.scene.find(*item);
+        const double period = ie ? yawPeriodOf(*ie) : 2 * kPi;
+        if (period > 0) {
+            exactYaw = true;
+            std::erase_if(
+                turns, [&](int k) { return std::abs(std::remainder(k * kPi / 2, period)) > 1e-9; });
+        }
+    }
     {
         Isometry3d held_T_gripper = m.gripper_T_held.inverse();
         Vector3d a0 = held_T_gripper.linear().col(0);
@@ -633,14 +665,14 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
                 }
             }
         }
-        if (best && std::hypot(a0.x(), a0.y()) > 0.3) {
+        if (best && std::hypot(a0.x(), a0.y()) > 0.3 && !exactYaw) {
             const double want =
                 std::atan2(r.position.y - best->stand.y(), r.position.x - best->stand.x());
             yaw0 = want - std::atan2(a0.y(), a0.x());
         }
     }
     std::vector<Isometry3d> targets;
-    for (int k : {0, 1, 3, 2}) {
+    for (int k : turns) {
         Isometry3d world_T_item = Isometry3d::Identity();
         world_T_item.linear() =
             Eigen::AngleAxisd(yaw0 + k * kPi / 2, Vector3d::UnitZ()).toRotationMatrix();
@@ -662,8 +694,7 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
     // Release onto the surface: the item's frame rests at the sampled position.
     clock += 0.5;
     Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
-    constexpr int kTurns[4] = {0, 1, 3, 2};
-    double yaw = yaw0 + double(kTurns[std::min<std::size_t>(ik.candidate, 3)]) * kPi / 2;
+    double yaw = yaw0 + double(turns[std::min(ik.candidate, turns.size() - 1)]) * kPi / 2;
     geometry::Pose rest = geometry::Pose::fromXyzYaw(spot.x, spot.y, spot.z, yaw);
     m.held.reset();
     m.rc->detach();
@@ -805,7 +836,7 @@ std::optional<ArmPosInfo> GeometricBackend::samplePlacePosition(const std::strin
         if (score < bestScore) {
             bestScore = score;
             best = ArmPosInfo{
-                support, {p.position.x(), p.position.y(), p.position.z()}, p.yaw(), true};
+                support, {p.position.x(), p.position.y(), p.position.z()}, p.yaw(), true, ""};
         }
     }
     return best;
@@ -870,6 +901,26 @@ std::optional<std::string> GeometricBackend::provablyUnreachable(const std::stri
     return std::nullopt;
 }
 
+core::Result<ArmPosInfo> GeometricBackend::resolvePin(const PinnedGoal& pin) const {
+    const Impl& m = *impl_;
+    auto iid = m.entity(pin.item);
+    auto sid = m.entity(pin.support);
+    if (!iid) return core::fail(core::badInput("'" + pin.item + "' is not in the world"));
+    if (!sid) return core::fail(core::badInput("'" + pin.support + "' is not in the world"));
+    const world::Entity* ie = m.scene.find(*iid);
+    const world::Entity* se = m.scene.find(*sid);
+    if (!ie || !se) return core::fail(core::badInput("unknown item or support"));
+    world::GoalPin gp{ie->name, se->name, pin.surface, pin.x, pin.y, pin.yaw};
+    if (gp.surface.empty() && !se->surfaces.empty()) gp.surface = se->surfaces.front().name;
+    auto pose = world::pinnedPose(m.scene, gp);
+    if (!pose) return std::unexpected(pose.error());
+    return ArmPosInfo{pin.support,
+                      {pose->position.x(), pose->position.y(), pose->position.z()},
+                      pose->yaw(),
+                      false,
+                      pin.item};
+}
+
 GoalCheck GeometricBackend::checkGoal(const std::vector<Atom>& goal) const {
     const Impl& m = *impl_;
     for (const auto& g : goal) {
@@ -898,6 +949,17 @@ GoalCheck GeometricBackend::checkGoal(const std::vector<Atom>& goal) const {
         return {false, m.nameOf(c.a) + " collides with " + m.nameOf(c.b)};
     }
     return {true, {}};
+}
+
+std::vector<PinnedGoal> pinnedGoals(const world::WorldDocument& document,
+                                    const std::vector<Atom>& goals) {
+    std::vector<PinnedGoal> out;
+    for (const auto& pin : document.pins) {
+        PinnedGoal g{pddlName(pin.item), pddlName(pin.owner), pin.surface, pin.x, pin.y, pin.yaw};
+        const Atom attached{"attached_to", {g.item, g.support}};
+        if (std::ranges::find(goals, attached) != goals.end()) out.push_back(std::move(g));
+    }
+    return out;
 }
 
 } // namespace ts::tamp

@@ -77,6 +77,10 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
     const std::string& ref = call.arg(1);
     const std::string& pos = call.arg(3);
     const std::string& base = call.arg(5);
+    // A pinned spot is the goal itself: never swapped for another spot nor retired.
+    const ArmPosInfo* posInfo = state.armPos(pos);
+    const bool pinned = !pick && posInfo && !posInfo->pinnedFor.empty();
+    const std::string spot = pinned ? " at its pinned placement" : "";
 
     switch (failure.kind) {
     case FailureKind::NoArmPath:
@@ -85,7 +89,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         // Whole-body IK asked the base to move and the base planner refused: treat it as
         // the base pose being unsuitable for this support.
     case FailureKind::IkCollidesWithReference: {
-        if (!pick && failure.kind == FailureKind::IkCollidesWithReference &&
+        if (!pick && !pinned && failure.kind == FailureKind::IkCollidesWithReference &&
             memory.placeRetries < kMaxPlaceReferenceRetries) {
             // IK with base: the whole-body IK chooses the base itself, so a spot it can only
             // reach through the furniture is a bad spot, whatever the start pose; try
@@ -104,7 +108,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             if (tried + 1 >= kMaxReferenceBases)
                 return unsolvable(std::string("every IK solution to ") +
                                   (pick ? "grasp " : "place ") + obj + (pick ? " on " : " onto ") +
-                                  ref + " collides with " + ref + " (from " +
+                                  ref + spot + " collides with " + ref + " (from " +
                                   std::to_string(tried + 1) + " base poses)");
         }
         Inference inf;
@@ -114,7 +118,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         return inf;
     }
     case FailureKind::NoIk: {
-        if (!pick && memory.placeRetries < kMaxPlaceRetries) {
+        if (!pick && !pinned && memory.placeRetries < kMaxPlaceRetries) {
             Inference inf;
             inf.verdict = Verdict::RetryPlace;
             inf.samples.push_back({SampleRequest::Kind::PlacePosition, ref, obj});
@@ -127,11 +131,11 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         int tried = it == memory.noIkBases.end() ? 0 : it->second;
         if (tried + 1 >= kMaxNoIkBases)
             return unsolvable(std::string("no IK solution to ") + (pick ? "grasp " : "place ") +
-                              obj + (pick ? " on " : " onto ") + ref + " from " +
+                              obj + (pick ? " on " : " onto ") + ref + spot + " from " +
                               std::to_string(tried + 1) + " base poses: " + failure.reason);
         Inference inf;
         moveBaseAway(inf, ref, base);
-        inf.reason = std::string("no IK to ") + (pick ? "pick " : "place ") + obj +
+        inf.reason = std::string("no IK to ") + (pick ? "pick " : "place ") + obj + spot +
                      " from base pose " + base;
         return inf;
     }
@@ -177,7 +181,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             // The spot itself is crowded: whichever item the planner brings there next,
             // the arm meets the same neighbours. Retire it (the block facts alone only
             // rule out this item there, and the planner would try the next item).
-            inf.learned.push_back(Atom{"free_pos", {ref, pos}, false});
+            if (!pinned) inf.learned.push_back(Atom{"free_pos", {ref, pos}, false});
         }
         if (inf.doubleBlocking) {
             if (memory.doubleBlocks + 1 >= kMaxDoubleBlocks) {

@@ -18,6 +18,9 @@
 //   choice with IK with base, so the spot is the problem).
 // - place finds no IK: a new place position on the same surface, retried without
 //   replanning, up to kMaxPlaceRetries times.
+// - place at a pinned placement (ArmPosInfo::pinnedFor): the spot is the goal, so it is
+//   never swapped for a sampled one nor retired; no IK or a reference hit moves the base
+//   instead (and ends unsolvable after the same counts), items in the way become block facts.
 // - move_base finds no path: (not (base_path from to)) and a new base pose near the
 //   target's furniture.
 // - RRT (arm path) fails, or move_arm fails: unsolvable, with the reason.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <set>
 
 #include "core/rng.h"
@@ -28,7 +30,8 @@ core::Result<SymbolicState> buildSymbolicState(const WorldSnapshot& world) {
                 core::badInput("item '" + it.name + "' rests on unknown '" + it.reference + "'"));
         std::string pos = it.name + "_pos";
         if (s.hasObject(pos)) pos = s.freshName(it.name + "_pos");
-        if (auto st = s.addArmPos(pos, ArmPosInfo{it.reference, it.position, it.yaw, false}); !st)
+        if (auto st = s.addArmPos(pos, ArmPosInfo{it.reference, it.position, it.yaw, false, ""});
+            !st)
             return std::unexpected(st.error());
         s.set({"attached_to", {it.name, it.reference}}, true);
         s.set({"obj_at", {it.name, pos}}, true);
@@ -61,6 +64,61 @@ std::string planText(const std::vector<std::string>& plan) {
         s += p + "\n";
     s += "; cost = " + std::to_string(plan.size()) + " (unit cost)\n";
     return s;
+}
+
+std::optional<std::string> pinMiss(const ItemInfo& it, const ArmPosInfo& pin) {
+    const double d = std::hypot(it.position.x - pin.position.x, it.position.y - pin.position.y,
+                                it.position.z - pin.position.z);
+    auto fixed = [](double v, int digits) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+        return std::string(buf);
+    };
+    if (d > kPinPositionTolerance)
+        return it.name + " ended " + fixed(d, 3) + " m from its pinned placement (tolerance " +
+               fixed(kPinPositionTolerance, 3) + " m)";
+    if (it.yawPeriod > 0) {
+        const double turn = std::abs(std::remainder(it.yaw - pin.yaw, it.yawPeriod));
+        if (turn > kPinYawTolerance)
+            return it.name + " ended turned " + fixed(turn * 180 / std::numbers::pi, 1) +
+                   " deg from its pinned heading (tolerance " +
+                   fixed(kPinYawTolerance * 180 / std::numbers::pi, 1) + " deg)";
+    }
+    return std::nullopt;
+}
+
+core::Result<std::vector<PinnedPosition>> addPinnedPositions(SymbolicState& state,
+                                                             const WorldSnapshot& world,
+                                                             const std::vector<PinnedGoal>& pins,
+                                                             const Backend& backend,
+                                                             const std::vector<Atom>& goal) {
+    std::vector<PinnedPosition> out;
+    for (const PinnedGoal& pin : pins) {
+        const Atom attached{"attached_to", {pin.item, pin.support}};
+        const std::string what = "the pinned placement of " + pin.item + " on " + pin.support;
+        if (std::ranges::find(goal, attached) == goal.end())
+            return core::fail(core::badInput(what + " has no goal " + attached.toString()));
+        if (std::ranges::any_of(out, [&](const PinnedPosition& p) { return p.item == pin.item; }))
+            return core::fail(core::badInput(pin.item + " has two pinned placements"));
+        auto info = backend.resolvePin(pin);
+        if (!info) return core::fail(core::badInput(what + " is refused: " + info.error().message));
+        info->support = pin.support;
+        info->pinnedFor = pin.item;
+        info->sampled = false;
+        std::string name = "pinned_" + pin.item + "_pos";
+        if (state.hasObject(name)) name = state.freshName(name);
+        if (auto st = state.addArmPos(name, *info); !st) return std::unexpected(st.error());
+        const auto it = std::ranges::find(world.items, pin.item, &ItemInfo::name);
+        const bool there = state.holds(attached) && it != world.items.end() && !pinMiss(*it, *info);
+        if (there) {
+            state.set({"obj_at", {pin.item, state.positionOf(pin.item)}}, false);
+            state.set({"obj_at", {pin.item, name}}, true);
+        } else {
+            state.set({"free_pos", {pin.support, name}}, true);
+        }
+        out.push_back({pin.item, pin.support, name, *info});
+    }
+    return out;
 }
 
 namespace {
@@ -111,7 +169,10 @@ private:
     InferenceMemory memory_;
     int iteration_ = 0;
     int learnedCount_ = 0;
-    double clock_ = 0.0; // trajectory time axis
+    std::vector<Atom> goal_; ///< options_.goal plus (obj_at item pin) per pinned placement
+    std::vector<PinnedPosition> pins_;
+    bool replanAfterStep_ = false; ///< a step was rerouted off another item's pin
+    double clock_ = 0.0;           // trajectory time axis
 
     Event event(EventKind kind) const {
         Event e;
@@ -180,7 +241,7 @@ private:
     /// Goal items still to be placed on `support`.
     std::size_t goalDemand(const std::string& support) const {
         std::size_t n = 0;
-        for (const auto& g : options_.goal)
+        for (const auto& g : goal_)
             if (g.positive && g.predicate == "attached_to" && g.args.size() == 2 &&
                 g.args[1] == support && !state_.holds(g))
                 ++n;
@@ -260,10 +321,11 @@ private:
             return backend_.pick(r, deadline_);
         }
         if (call.name == "place") {
-            PlaceRequest r{call.arg(0), call.arg(1), call.arg(2), {}, 0.0, clock_};
+            PlaceRequest r{call.arg(0), call.arg(1), call.arg(2), {}, 0.0, clock_, false};
             if (const ArmPosInfo* p = state_.armPos(call.arg(3))) {
                 r.position = p->position;
                 r.yaw = p->yaw;
+                r.pinned = !p->pinnedFor.empty();
             }
             return backend_.place(r, deadline_);
         }
@@ -283,6 +345,32 @@ private:
     /// when it finally fails; nullopt on success.
     std::optional<Inference> execute(ActionCall call, int index) {
         memory_.placeRetries = 0;
+        replanAfterStep_ = false;
+        if (call.name == "place") {
+            // A pin is reserved for its item: the planner does not know that (free_pos is
+            // per support), so another item headed there goes to a fresh spot instead and
+            // the rest of the plan is made again.
+            const ArmPosInfo* p = state_.armPos(call.arg(3));
+            if (p && !p->pinnedFor.empty() && p->pinnedFor != call.arg(0)) {
+                auto names =
+                    sample({{SampleRequest::Kind::PlacePosition, call.arg(1), call.arg(0)}}, true);
+                if (names.empty()) {
+                    Inference inf;
+                    inf.reason = call.arg(3) + " is pinned for " + p->pinnedFor +
+                                 " and there is no other spot for " + call.arg(0) + " on " +
+                                 call.arg(1);
+                    for (const auto& sup : state_.supports())
+                        if (sup != call.arg(1))
+                            inf.samples.push_back(
+                                {SampleRequest::Kind::PlacePosition, sup, call.arg(0)});
+                    current().failedAction = call.toString();
+                    current().failure = inf.reason;
+                    return inf;
+                }
+                call.args[3] = names.front();
+                replanAfterStep_ = true;
+            }
+        }
         while (true) {
             Event started = event(EventKind::ActionStarted);
             started.text = call.toString();
@@ -304,6 +392,10 @@ private:
                     state_.setBasePose(kIkBase, out.finalBase);
                     state_.resetBaseFacts(kIkBase);
                 }
+                if (call.name == "pick")
+                    if (const ArmPosInfo* p = state_.armPos(call.arg(3));
+                        p && !p->pinnedFor.empty())
+                        state_.set({"free_pos", {call.arg(1), call.arg(3)}}, true); // reserved
                 recordTrajectory(std::move(out.trajectory), call);
                 record_.executedPlan.push_back(call.toString());
                 ++record_.totals.actions;
@@ -360,6 +452,31 @@ private:
         return std::string(toString(f.kind)) + (f.reason.empty() ? "" : ": " + f.reason);
     }
 
+    /// Adds the pins' position objects and goals; a refused pin ends the run as bad input.
+    std::optional<SolveResult> setUpPins(const WorldSnapshot& world) {
+        auto pins = addPinnedPositions(state_, world, options_.pins, backend_, options_.goal);
+        if (!pins) return finish(SolveStatus::Failed, pins.error().message, pins.error().code);
+        for (const PinnedPosition& p : *pins) {
+            const Atom at{"obj_at", {p.item, p.position}};
+            goal_.push_back(at);
+            record_.goal.push_back(at.toString());
+        }
+        pins_ = std::move(*pins);
+        return std::nullopt;
+    }
+
+    /// Every pinned item within tolerance of its pin, in the backend's geometry.
+    GoalCheck checkPins() const {
+        if (pins_.empty()) return {true, {}};
+        const WorldSnapshot now = backend_.snapshot();
+        for (const PinnedPosition& p : pins_) {
+            const auto it = std::ranges::find(now.items, p.item, &ItemInfo::name);
+            if (it == now.items.end()) return {false, p.item + " is gone"};
+            if (auto miss = pinMiss(*it, p.info)) return {false, *miss};
+        }
+        return {true, {}};
+    }
+
     SolveResult runInner() {
         record_.world = options_.worldName;
         record_.seed = options_.seed;
@@ -377,6 +494,8 @@ private:
         state_ = std::move(*built);
         if (auto st = state_.validateGoal(options_.goal); !st)
             return finish(SolveStatus::Failed, st.error().message, core::ErrorCode::BadInput);
+        goal_ = options_.goal;
+        if (auto bad = setUpPins(world)) return *bad;
         for (const auto& g : options_.goal) {
             if (g.predicate != "attached_to" || !g.positive) continue;
             const std::string &item = g.args[0], &support = g.args[1];
@@ -397,8 +516,9 @@ private:
         int noPlanRounds = 0;
         while (true) {
             if (auto s = stopped()) return *s;
-            if (state_.goalHolds(options_.goal)) {
-                GoalCheck check = backend_.checkGoal(options_.goal);
+            if (state_.goalHolds(goal_)) {
+                GoalCheck check = backend_.checkGoal(goal_);
+                if (check.ok) check = checkPins();
                 if (check.ok)
                     return finish(SolveStatus::Solved,
                                   "the goal holds after " + std::to_string(iteration_) +
@@ -415,8 +535,7 @@ private:
             emit(event(EventKind::IterationStarted));
             IterationRecord it;
             it.index = iteration_;
-            it.problemText =
-                state_.problemText(options_.goal, "tamp-" + std::to_string(iteration_));
+            it.problemText = state_.problemText(goal_, "tamp-" + std::to_string(iteration_));
             record_.iterations.push_back(it);
 
             PlanOptions po;
@@ -474,7 +593,7 @@ private:
                     memory_.doubleBlocks = 0;
                     continue;
                 }
-                auto requests = inferFromNoPlan(state_, options_.goal);
+                auto requests = inferFromNoPlan(state_, goal_);
                 auto names = sample(requests, true);
                 if (names.empty()) {
                     if (auto s = stopped()) return *s;
@@ -505,6 +624,7 @@ private:
                 auto inf = execute(plan.plan[i], static_cast<int>(i));
                 if (!inf) {
                     ++current().executedActions;
+                    if (replanAfterStep_) break;
                     continue;
                 }
                 if (inf->verdict == Verdict::Unsolvable) {

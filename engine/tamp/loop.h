@@ -12,6 +12,7 @@
 // the same backend state, goal and seed give the same plan and trajectories.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ namespace ts::tamp {
 
 struct SolveOptions {
     std::vector<Atom> goal;
+    /// Pinned placements, each for an (attached_to item support) atom of `goal`. The loop
+    /// adds a position object at the pose the backend resolves (goal (obj_at item P) too)
+    /// and, at the end, requires the item within kPinPositionTolerance / kPinYawTolerance.
+    std::vector<PinnedGoal> pins;
     std::uint64_t seed = 0;
     bool optimal = false;
     double timeoutSeconds = 0.0; ///< overall budget; <= 0: none
@@ -50,6 +55,26 @@ struct SolveResult {
 /// The symbolic state of a world: one object per item and the arm, an arm_pos per item's
 /// position, initial_base_pos, and the default facts.
 [[nodiscard]] core::Result<SymbolicState> buildSymbolicState(const WorldSnapshot& world);
+
+/// A pin as the symbolic state holds it: its position object and where that lies.
+struct PinnedPosition {
+    std::string item, support;
+    std::string position; ///< the arm_pos object, "pinned_<item>_pos"
+    ArmPosInfo info;
+};
+
+/// Adds a position object per pin to `state` (free on its support, or where the item is
+/// when it already rests there within the tolerances); the caller adds (obj_at item P) to
+/// its goal. Bad input when a pin has no (attached_to item support) in `goal`, an item has
+/// two pins, or the backend refuses one (the message says which and why).
+[[nodiscard]] core::Result<std::vector<PinnedPosition>>
+addPinnedPositions(SymbolicState& state, const WorldSnapshot& world,
+                   const std::vector<PinnedGoal>& pins, const Backend& backend,
+                   const std::vector<Atom>& goal);
+
+/// Why `it` misses its pin (beyond kPinPositionTolerance, or kPinYawTolerance modulo its
+/// yawPeriod); nullopt when it is there.
+[[nodiscard]] std::optional<std::string> pinMiss(const ItemInfo& it, const ArmPosInfo& pin);
 
 /// Parses goal atoms ("(attached_to c1 table-2)").
 [[nodiscard]] core::Result<std::vector<Atom>> parseGoal(const std::vector<std::string>& atoms);

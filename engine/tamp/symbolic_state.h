@@ -68,6 +68,9 @@ struct ArmPosInfo {
     Vec3 position;
     double yaw = 0.0;
     bool sampled = false;
+    /// A pinned placement: the item whose goal pins it here ("" otherwise). Only that item
+    /// is placed here; the spot is never retired and is free again when the item leaves.
+    std::string pinnedFor;
 };
 
 struct BasePosInfo {

@@ -18,6 +18,8 @@
 
 namespace ts::tamp::test {
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 struct ScriptedFailure {
     std::string action; ///< "pick", "place", "move_base", "move_arm"
     std::string item;   ///< for pick/place: which item; "" matches any
@@ -37,22 +39,48 @@ public:
     std::map<std::string, std::string> supportOf; ///< the geometric truth
     std::map<std::string, Vec3> positionOf;
     std::vector<Vec3> placeTargets;
+    std::vector<PlaceRequest> placeRequests;
+    std::map<std::string, double> yawOf;
+    std::map<std::string, std::string> refusedPins; ///< item → reason
+    std::map<std::string, double> placeSlip;        ///< item → x offset where it lands (m)
+    std::map<std::string, double> yawSlip;          ///< item → yaw offset it lands with (rad)
     BasePose base;
     int placeSamples = 0;
 
     void addFurniture(const std::string& name, Vec3 at) {
-        world.items.push_back({name, "", false, true, at, 0.0, {1.0, 0.8, 0.75}});
+        world.items.push_back({name, "", false, true, at, 0.0, {1.0, 0.8, 0.75}, 2 * kPi});
     }
     void addItem(const std::string& name, const std::string& on, Vec3 at) {
-        world.items.push_back({name, on, true, false, at, 0.0, {0.05, 0.05, 0.1}});
+        world.items.push_back({name, on, true, false, at, 0.0, {0.05, 0.05, 0.1}, kPi / 2});
         supportOf[name] = on;
         positionOf[name] = at;
     }
 
+    /// The world as the executors left it (moved items at their new places).
     WorldSnapshot snapshot() const override {
         WorldSnapshot w = world;
         w.base = base;
+        for (auto& it : w.items) {
+            if (auto p = positionOf.find(it.name); p != positionOf.end()) it.position = p->second;
+            if (auto y = yawOf.find(it.name); y != yawOf.end()) it.yaw = y->second;
+            if (auto s = supportOf.find(it.name); s != supportOf.end()) it.reference = s->second;
+        }
         return w;
+    }
+
+    /// A pin lies at (x, y) from the support's centre, 0.45 m above it (as sampled spots).
+    core::Result<ArmPosInfo> resolvePin(const PinnedGoal& pin) const override {
+        if (auto r = refusedPins.find(pin.item); r != refusedPins.end())
+            return core::fail(core::badInput(r->second));
+        for (const auto& it : world.items)
+            if (it.name == pin.support)
+                return ArmPosInfo{
+                    pin.support,
+                    {it.position.x + pin.x, it.position.y + pin.y, it.position.z + 0.45},
+                    pin.yaw,
+                    false,
+                    pin.item};
+        return core::fail(core::badInput("no support " + pin.support));
     }
 
     ActionOutcome pick(const PickRequest& r, const core::Deadline&) override {
@@ -63,9 +91,13 @@ public:
     }
     ActionOutcome place(const PlaceRequest& r, const core::Deadline&) override {
         placeTargets.push_back(r.position);
+        placeRequests.push_back(r);
         return act("place", r.item, r.startTime, [&](ActionOutcome& o) {
             supportOf[r.item] = r.reference;
             positionOf[r.item] = r.position;
+            if (auto slip = placeSlip.find(r.item); slip != placeSlip.end())
+                positionOf[r.item].x += slip->second;
+            yawOf[r.item] = r.yaw + (yawSlip.contains(r.item) ? yawSlip.at(r.item) : 0.0);
             o.itemPosition = r.position;
             o.trajectory.attachments.push_back(
                 {r.startTime + 1.0, r.item, r.reference, r.position, r.yaw});
@@ -102,7 +134,7 @@ public:
                 for (const auto& r : reserved)
                     if (std::abs(r.x - p.x) < 1e-9 && std::abs(r.y - p.y) < 1e-9)
                         return std::nullopt;
-                return ArmPosInfo{support, p, 0.0, true};
+                return ArmPosInfo{support, p, 0.0, true, ""};
             }
         return std::nullopt;
     }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
+#include <cmath>
+#include <numbers>
+
 #include "core/paths.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
@@ -115,6 +118,124 @@ TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
         EXPECT_LT(gap, 0.16) << i;
         reserved.push_back(p->position);
     }
+}
+
+// A pin the robot reaches: solved, and the cube stands at the pin within 1 cm / 5 degrees
+// (the yaw compared modulo a quarter turn: the cube looks the same).
+TEST(Geometric, PinnedTabletopEndsAtThePin) {
+    auto f = load("tabletop-pinned.xml");
+    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    ASSERT_EQ(f->doc.pins.size(), 1u);
+    const std::uint64_t seed = 1;
+    std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+    auto backend = GeometricBackend::create(f->doc, f->model, seed);
+    ASSERT_TRUE(backend) << backend.error().format();
+    auto planner = makePddlPlanner();
+    SolveOptions o;
+    o.goal = parseGoal(f->doc.goals).value();
+    o.pins = pinnedGoals(f->doc, o.goal);
+    ASSERT_EQ(o.pins.size(), 1u);
+    o.seed = seed;
+    o.timeoutSeconds = 120;
+    auto r = solve(**backend, *planner, f->domain, o,
+                   [](const Event& e) { std::printf("%s\n", describe(e).c_str()); });
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    const auto want = world::pinnedPose(f->doc.scene, f->doc.pins.front());
+    ASSERT_TRUE(want);
+    const world::Scene& scene = (*backend)->scene();
+    const auto cube = scene.idOf("cube1");
+    ASSERT_TRUE(cube);
+    const geometry::Pose got = scene.globalPose(*cube);
+    const double d = (got.position - want->position).norm();
+    const double turn = std::abs(std::remainder(got.yaw() - want->yaw(), std::numbers::pi / 2));
+    std::printf("cube1 ends %.4f m and %.2f deg from its pin\n", d, turn * 180 / std::numbers::pi);
+    EXPECT_LT(d, kPinPositionTolerance);
+    EXPECT_LT(turn, kPinYawTolerance);
+    EXPECT_TRUE(world::restingOn(scene, *cube, {*scene.idOf("table-2"), "top"}, {0.01, -1.0}));
+    // The plan placed it at the pin's position object.
+    bool placedAtPin = false;
+    for (const auto& a : r.record.executedPlan)
+        placedAtPin |= a.starts_with("(place cube1 table-2 robot pinned_cube1_pos");
+    EXPECT_TRUE(placedAtPin);
+}
+
+// cylinder1 stands where cube1 is pinned: the place hits it, the block is learned, the
+// cylinder is moved away and the cube placed at the pin (about 2 s on an idle machine).
+TEST(Geometric, AnItemOnThePinIsMovedAway) {
+    auto f = load("tabletop-pinned.xml");
+    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    world::Scene& scene0 = f->doc.scene;
+    const auto cyl = scene0.idOf("cylinder1");
+    const auto t2 = scene0.idOf("table-2");
+    ASSERT_TRUE(cyl && t2);
+    ASSERT_TRUE(scene0.reparent(*cyl, *t2, "top"));
+    ASSERT_TRUE(scene0.setLocalPose(*cyl, geometry::Pose::fromXyz(-0.2, 0.1, 0.075)));
+    const std::uint64_t seed = 1;
+    std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+    auto backend = GeometricBackend::create(f->doc, f->model, seed);
+    ASSERT_TRUE(backend) << backend.error().format();
+    auto planner = makePddlPlanner();
+    SolveOptions o;
+    o.goal = parseGoal(f->doc.goals).value();
+    o.pins = pinnedGoals(f->doc, o.goal);
+    o.seed = seed;
+    o.timeoutSeconds = 120;
+    auto r = solve(**backend, *planner, f->domain, o,
+                   [](const Event& e) { std::printf("%s\n", describe(e).c_str()); });
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    bool learnedBlock = false;
+    for (const auto& it : r.record.iterations)
+        for (const auto& l : it.learned)
+            learnedBlock |= l.starts_with("(block cylinder1 cube1 ");
+    EXPECT_TRUE(learnedBlock);
+    const auto want = world::pinnedPose(f->doc.scene, f->doc.pins.front());
+    ASSERT_TRUE(want);
+    const world::Scene& scene = (*backend)->scene();
+    EXPECT_LT((scene.globalPose(*scene.idOf("cube1")).position - want->position).norm(),
+              kPinPositionTolerance);
+    EXPECT_GT((scene.globalPose(*scene.idOf("cylinder1")).position - want->position).norm(), 0.05);
+}
+
+// A pin off the surface or inside something the robot cannot move ends at once as bad input.
+TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
+    auto f = load("tabletop.xml");
+    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    // A fixed (non-graspable) box on table-2.
+    world::Entity lamp;
+    lamp.name = "lamp";
+    lamp.kind = world::EntityKind::Item;
+    lamp.graspable = false;
+    lamp.shapes.push_back({geometry::Box{Eigen::Vector3d(0.1, 0.1, 0.3)}, {}, "body"});
+    lamp.parent = *f->doc.scene.idOf("table-2");
+    lamp.parentSurface = "top";
+    lamp.local = geometry::Pose::fromXyzYaw(0.2, 0.1, 0.15, 0.0);
+    ASSERT_TRUE(f->doc.scene.add(lamp));
+    auto backend = GeometricBackend::create(f->doc, f->model, 1);
+    ASSERT_TRUE(backend);
+    auto planner = makePddlPlanner();
+    for (const auto& [pin, why] : std::vector<std::pair<PinnedGoal, std::string>>{
+             {{"cube1", "table-2", "top", 0.5, 0.0, 0.0}, "overhangs the edge"},
+             {{"cube1", "table-2", "top", 0.2, 0.1, 0.0}, "inside lamp"},
+             {{"cube1", "table-2", "board-2", 0.0, 0.0, 0.0}, "no support surface 'board-2'"}}) {
+        SolveOptions o;
+        o.goal = {{"attached_to", {"cube1", "table-2"}}};
+        o.pins = {pin};
+        o.timeoutSeconds = 30;
+        auto r = solve(**backend, *planner, f->domain, o);
+        EXPECT_EQ(r.status, SolveStatus::Failed);
+        EXPECT_EQ(r.errorCode, core::ErrorCode::BadInput);
+        EXPECT_NE(r.message.find("the pinned placement of cube1 on table-2 is refused"),
+                  std::string::npos)
+            << r.message;
+        EXPECT_NE(r.message.find(why), std::string::npos) << r.message;
+        EXPECT_TRUE(r.record.iterations.empty());
+    }
+    // A pin where a graspable item stands is accepted (the planner moves the item).
+    auto ok = (*backend)->resolvePin({"cube1", "table-1", "top", 0.05, 0.0, 0.0});
+    ASSERT_TRUE(ok) << ok.error().format();
+    EXPECT_NEAR(ok->position.x, 1.05, 1e-9);
+    EXPECT_NEAR(ok->position.z, 0.72 + 0.025, 1e-9);
+    EXPECT_EQ(ok->pinnedFor, "cube1");
 }
 
 } // namespace

@@ -83,7 +83,7 @@ TEST(SymbolicState, DefaultTrueFactsCanBeLearnedFalse) {
 
 TEST(SymbolicState, ApplyChecksPreconditionsLikeTheDomain) {
     auto s = buildSymbolicState(twoTables()).value();
-    ASSERT_TRUE(s.addArmPos("p0", {"table-2", {3, 0, 0.8}, 0, true}));
+    ASSERT_TRUE(s.addArmPos("p0", {"table-2", {3, 0, 0.8}, 0, true, ""}));
     s.set({"free_pos", {"table-2", "p0"}}, true);
     // Blocked pick is refused.
     s.set({"block", {"c2", "c1", "c2_pos", "c1_pos"}}, true);
@@ -136,15 +136,27 @@ TEST(SymbolicState, ProblemTextParsesAndGroundsWithTheBundledDomain) {
     auto domain = pddl::parseDomain(*domainText, "tiago.pddl");
     ASSERT_TRUE(domain) << domain.error().format();
     auto s = buildSymbolicState(twoTables()).value();
-    ASSERT_TRUE(s.addArmPos("random_table-2_pos0", {"table-2", {3, 0, 0.8}, 0, true}));
+    ASSERT_TRUE(s.addArmPos("random_table-2_pos0", {"table-2", {3, 0, 0.8}, 0, true, ""}));
     s.set({"free_pos", {"table-2", "random_table-2_pos0"}}, true);
     s.set({"block", {"c2", "c1", "c2_pos", "c1_pos"}}, true);
-    auto problem = pddl::parseProblem(s.problemText({{"attached_to", {"c1", "table-2"}}}, "p"),
-                                      "p.pddl", *domain);
+    // A pinned placement of c2: its own position object and an obj_at goal.
+    ASSERT_TRUE(s.addArmPos("pinned_c2_pos", {"table-2", {3.1, 0, 0.8}, 0.3, false, "c2"}));
+    s.set({"free_pos", {"table-2", "pinned_c2_pos"}}, true);
+    const std::vector<Atom> goal{{"attached_to", {"c1", "table-2"}},
+                                 {"attached_to", {"c2", "table-2"}},
+                                 {"obj_at", {"c2", "pinned_c2_pos"}}};
+    const std::string text = s.problemText(goal, "p");
+    EXPECT_NE(text.find("(free_pos table-2 pinned_c2_pos)"), std::string::npos) << text;
+    auto problem = pddl::parseProblem(text, "p.pddl", *domain);
     ASSERT_TRUE(problem) << problem.error().format();
     auto task = pddl::ground(*domain, *problem);
     ASSERT_TRUE(task) << task.error().format();
     EXPECT_GT(task->actions.size(), 0u);
+    // Placing c2 at the pin is one of the ground actions.
+    bool placeAtPin = false;
+    for (const auto& a : task->actions)
+        placeAtPin |= a.name.find("place c2 table-2 robot pinned_c2_pos") != std::string::npos;
+    EXPECT_TRUE(placeAtPin);
 }
 #endif
 
