@@ -157,12 +157,21 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
     auto reach = [&](const std::uint64_t* s, StateId p, ActionId a, StateId& id) {
         auto [sid, fresh] = registry.insert(s);
         id = sid;
-        if (!fresh) return Reached::Known;
-        parent.push_back(p);
-        via.push_back(a);
-        g.push_back(p == kNoState ? 0 : g[p] + space.cost(a));
+        const std::int64_t gs = p == kNoState ? 0 : g[p] + space.cost(a);
+        if (!fresh) {
+            // A state pruned by the cost bound is taken up again when reached more cheaply
+            // (the only reopening: otherwise the bound could hide a plan).
+            if (g[sid] < options.costBound || gs >= g[sid]) return Reached::Known;
+            parent[sid] = p;
+            via[sid] = a;
+            g[sid] = gs;
+        } else {
+            parent.push_back(p);
+            via.push_back(a);
+            g.push_back(gs);
+            if (lmCount) status.resize(status.size() + statusWords);
+        }
         if (lmCount) {
-            status.resize(status.size() + statusWords);
             std::uint64_t* st = status.data() + std::size_t(sid) * statusWords;
             if (p == kNoState)
                 lmCount->initialStatus(registry.state(sid), st);

@@ -200,6 +200,27 @@ TEST(LazySearch, CostBoundPrunes) {
     EXPECT_LT(r.cost, 40);
 }
 
+TEST(LazySearch, StatePrunedByTheBoundIsTakenUpWhenReachedMoreCheaply) {
+    // The heuristics lead through (jump) first, which reaches (t) at cost 10, beyond the
+    // bound; the detour through (u) reaches it at cost 2 and the goal at 3.
+    testing::TaskBuilder b;
+    FactId s = b.fact("(s)"), t = b.fact("(t)"), u = b.fact("(u)"), done = b.fact("(done)");
+    b.action("(jump)", {s}, {t}, {s}, 10);
+    b.action("(step)", {s}, {u}, {s}, 1);
+    b.action("(step2)", {u}, {t}, {u}, 1);
+    b.action("(finish)", {t}, {done}, {}, 1);
+    b.init(s);
+    b.goal(done);
+    b.costs(true);
+    GroundTask task = b.build();
+    SearchOptions o = lamaOptions();
+    o.costBound = 5;
+    SearchResult r = search(task, o);
+    ASSERT_EQ(r.status, SearchStatus::Solved);
+    EXPECT_EQ(r.cost, 3);
+    EXPECT_EQ(testing::simulate(task, r.plan), "");
+}
+
 TEST(LazySearch, CancelFromAnotherThread) {
     GroundTask t = testing::bigCounter(22);
     SearchOptions o = lamaOptions();
