@@ -61,6 +61,8 @@ constexpr double kObjectiveScale = 100.0; // SLSQP objective scale (f ~ 1e-4 at 
 constexpr double kTrustRevolute = 0.35;   // rad per SQP round
 constexpr double kTrustPrismatic = 0.15;  // m per SQP round
 constexpr int kLmIterations = 40;
+constexpr double kClearanceTarget = 0.05; // x d_safe: the clearance phase's hinge
+constexpr double kStallRatio = 0.95;      // violation kept over a window: not converging
 
 // The budget counts this thread's CPU time: on a loaded machine a wall-clock budget would
 // measure the other processes. Cancellation is checked at the same points.
@@ -209,9 +211,10 @@ struct IkSolver::Impl {
         const std::vector<LinkContact>* contacts;
         const std::vector<Eigen::VectorXd>* gradients; // d sd / d q_active, per contact
         Eigen::VectorXd q0;                            // active linearisation point
+        std::vector<int> slack; // per contact: index of its slack variable in x, or -1
         double alpha = 0;
         int n = 0;
-        int m = 0;
+        int m = 0; // slack variables
     };
 
     double objective(const double* x, double* grad, const SqpContext& c) {
@@ -244,23 +247,26 @@ struct IkSolver::Impl {
         return c->self->objective(x, grad, *c);
     }
 
-    // c_k(x) = d_safe - (sd_k + g_k . (q - q0)) - t_k <= 0
+    // c_k(x) = d_safe - (sd_k + g_k . (q - q0)) - t_k <= 0. Only the pairs violated at the
+    // linearisation point have a slack t_k (the hinge term of thesis 5.3); the others start
+    // feasible and stay hard constraints, which keeps the QP small (SLSQP is dense in x).
     static void constraintThunk(unsigned m, double* result, unsigned nx, const double* x,
                                 double* grad, void* data) {
         auto* c = static_cast<SqpContext*>(data);
         const double dsafe = c->self->opt.safetyDistance;
         for (unsigned k = 0; k < m; ++k) {
             const Eigen::VectorXd& g = (*c->gradients)[k];
+            const int t = c->slack[k];
             double lin = (*c->contacts)[k].distance;
             for (int i = 0; i < c->n; ++i)
                 lin += g[i] * (x[i] - c->q0[i]);
-            result[k] = dsafe - lin - x[c->n + int(k)];
+            result[k] = dsafe - lin - (t >= 0 ? x[t] : 0.0);
             if (grad) {
                 double* row = grad + std::size_t(k) * nx;
                 std::fill(row, row + nx, 0.0);
                 for (int i = 0; i < c->n; ++i)
                     row[i] = -g[i];
-                row[c->n + int(k)] = -1.0;
+                if (t >= 0) row[t] = -1.0;
             }
         }
     }
@@ -271,12 +277,18 @@ struct IkSolver::Impl {
                const std::vector<Eigen::VectorXd>& gradients, double alpha, bool trustRegion,
                int maxEval) {
         const int n = int(active.size());
-        const int m = int(contacts.size());
+        const int mc = int(contacts.size());
+        std::vector<int> slack(std::size_t(mc), -1);
+        int m = 0;
+        for (int k = 0; k < mc; ++k)
+            if (contacts[std::size_t(k)].distance < opt.safetyDistance)
+                slack[std::size_t(k)] = n + m++;
         const unsigned nx = unsigned(n + m);
         nlopt_opt o = nlopt_create(NLOPT_LD_SLSQP, nx);
         if (!o) return false;
         std::vector<double> lb(nx), ub(nx), x(nx);
-        SqpContext c{this, &contacts, &gradients, Eigen::VectorXd(n), alpha, n, m};
+        SqpContext c{this,  &contacts, &gradients, Eigen::VectorXd(n), std::move(slack),
+                     alpha, n,         m};
         for (int k = 0; k < n; ++k) {
             const int i = active[std::size_t(k)];
             const double qi = full[i];
@@ -292,24 +304,163 @@ struct IkSolver::Impl {
             ub[std::size_t(k)] = hi;
             x[std::size_t(k)] = std::clamp(qi, lo, hi);
         }
-        for (int k = 0; k < m; ++k) {
-            lb[std::size_t(n + k)] = 0;
-            ub[std::size_t(n + k)] = 10;
-            x[std::size_t(n + k)] =
-                std::max(0.0, opt.safetyDistance - contacts[std::size_t(k)].distance);
+        for (int k = 0; k < mc; ++k) {
+            const int t = c.slack[std::size_t(k)];
+            if (t < 0) continue;
+            lb[std::size_t(t)] = 0;
+            ub[std::size_t(t)] = 10;
+            x[std::size_t(t)] = opt.safetyDistance - contacts[std::size_t(k)].distance;
         }
         q = full;
         nlopt_set_lower_bounds(o, lb.data());
         nlopt_set_upper_bounds(o, ub.data());
         nlopt_set_min_objective(o, &Impl::objectiveThunk, &c);
-        if (m > 0) {
-            std::vector<double> tol(std::size_t(m), 1e-9);
-            nlopt_add_inequality_mconstraint(o, unsigned(m), &Impl::constraintThunk, &c,
+        if (mc > 0) {
+            std::vector<double> tol(std::size_t(mc), 1e-9);
+            nlopt_add_inequality_mconstraint(o, unsigned(mc), &Impl::constraintThunk, &c,
                                              tol.data());
         }
         nlopt_set_xtol_rel(o, 1e-10);
         nlopt_set_ftol_abs(o, 1e-16);
         nlopt_set_maxeval(o, maxEval);
+        double fmin = 0;
+        const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
+        nlopt_destroy(o);
+        if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED) return false;
+        for (int k = 0; k < n; ++k)
+            full[active[std::size_t(k)]] = x[std::size_t(k)];
+        clampActive(full);
+        return true;
+    }
+
+    // --- clearance step on the pose manifold ----------------------------------------
+    // Once the frame is on the target but some pairs are closer than d_safe, the penalty
+    // rounds trade pose error for clearance and the polish gives it back. This QP keeps the
+    // pose instead (its linearisation as equality constraints, J dq = e) and minimises the
+    // hinge terms sum t_k of the linearised pairs inside a trust region of radius `radius`
+    // (rad; m x kTrustPrismatic / kTrustRevolute for prismatic joints).
+    struct ClearanceContext {
+        Impl* self;
+        const std::vector<LinkContact>* contacts;
+        const std::vector<Eigen::VectorXd>* gradients;
+        Eigen::VectorXd q0;
+        Eigen::Matrix<double, 6, Eigen::Dynamic> Ja; // pose Jacobian, active columns
+        Eigen::Matrix<double, 6, 1> e0;              // pose error at q0
+        std::vector<int> slack;
+        double target = 0; // the hinge's distance
+        int n = 0;
+        int m = 0;
+    };
+    static constexpr double kClearanceRegulariser = 1e-3;
+
+    static double clearanceObjective(unsigned nx, const double* x, double* grad, void* data) {
+        auto* c = static_cast<ClearanceContext*>(data);
+        double f = 0;
+        for (int i = 0; i < c->n; ++i) {
+            const double d = x[i] - c->q0[i];
+            f += 0.5 * kClearanceRegulariser * d * d;
+            if (grad) grad[i] = kClearanceRegulariser * d;
+        }
+        for (unsigned k = unsigned(c->n); k < nx; ++k) {
+            f += x[k];
+            if (grad) grad[k] = 1.0;
+        }
+        return f;
+    }
+
+    static void clearanceConstraints(unsigned m, double* result, unsigned nx, const double* x,
+                                     double* grad, void* data) {
+        auto* c = static_cast<ClearanceContext*>(data);
+        const double dsafe = c->target;
+        for (unsigned k = 0; k < m; ++k) {
+            const Eigen::VectorXd& g = (*c->gradients)[k];
+            const int t = c->slack[k];
+            double lin = (*c->contacts)[k].distance;
+            for (int i = 0; i < c->n; ++i)
+                lin += g[i] * (x[i] - c->q0[i]);
+            result[k] = dsafe - lin - (t >= 0 ? x[t] : 0.0);
+            if (grad) {
+                double* row = grad + std::size_t(k) * nx;
+                std::fill(row, row + nx, 0.0);
+                for (int i = 0; i < c->n; ++i)
+                    row[i] = -g[i];
+                if (t >= 0) row[t] = -1.0;
+            }
+        }
+    }
+
+    // h(x) = J (x - q0) - e0 = 0: the pose error after the step vanishes to first order.
+    static void clearancePose(unsigned m, double* result, unsigned nx, const double* x,
+                              double* grad, void* data) {
+        auto* c = static_cast<ClearanceContext*>(data);
+        for (unsigned r = 0; r < m; ++r) {
+            double v = -c->e0[r];
+            for (int i = 0; i < c->n; ++i)
+                v += c->Ja(r, i) * (x[i] - c->q0[i]);
+            result[r] = v;
+            if (grad) {
+                double* row = grad + std::size_t(r) * nx;
+                std::fill(row, row + nx, 0.0);
+                for (int i = 0; i < c->n; ++i)
+                    row[i] = c->Ja(r, i);
+            }
+        }
+    }
+
+    /// One clearance QP from `full` (on the pose, with contacts/gradients linearised there);
+    /// writes the step's end into `full`. False on a library failure.
+    bool clearanceStep(Eigen::VectorXd& full, const std::vector<LinkContact>& contacts,
+                       const std::vector<Eigen::VectorXd>& gradients, double hinge, double radius) {
+        const int n = int(active.size());
+        const int mc = int(contacts.size());
+        ClearanceContext c{this,
+                           &contacts,
+                           &gradients,
+                           Eigen::VectorXd(n),
+                           Eigen::Matrix<double, 6, Eigen::Dynamic>(6, n),
+                           Eigen::Matrix<double, 6, 1>::Zero(),
+                           std::vector<int>(std::size_t(mc), -1),
+                           hinge,
+                           n,
+                           0};
+        for (int k = 0; k < mc; ++k)
+            if (contacts[std::size_t(k)].distance < hinge) c.slack[std::size_t(k)] = n + c.m++;
+        if (c.m == 0) return true;
+        poseError(full, c.e0);
+        robot::frameJacobian(model, kin, frame, J);
+        for (int k = 0; k < n; ++k)
+            c.Ja.col(k) = J.col(active[std::size_t(k)]);
+        const unsigned nx = unsigned(n + c.m);
+        nlopt_opt o = nlopt_create(NLOPT_LD_SLSQP, nx);
+        if (!o) return false;
+        std::vector<double> lb(nx), ub(nx), x(nx);
+        for (int k = 0; k < n; ++k) {
+            const int i = active[std::size_t(k)];
+            const double qi = full[i];
+            c.q0[k] = qi;
+            const double r = model.jointOfQ(i).type == JointType::Prismatic
+                                 ? radius * kTrustPrismatic / kTrustRevolute
+                                 : radius;
+            lb[std::size_t(k)] = std::max(model.lowerLimits()[i], qi - r);
+            ub[std::size_t(k)] = std::min(model.upperLimits()[i], qi + r);
+            x[std::size_t(k)] = std::clamp(qi, lb[std::size_t(k)], ub[std::size_t(k)]);
+        }
+        for (int k = 0; k < mc; ++k) {
+            const int t = c.slack[std::size_t(k)];
+            if (t < 0) continue;
+            lb[std::size_t(t)] = 0;
+            ub[std::size_t(t)] = 10;
+            x[std::size_t(t)] = hinge - contacts[std::size_t(k)].distance;
+        }
+        nlopt_set_lower_bounds(o, lb.data());
+        nlopt_set_upper_bounds(o, ub.data());
+        nlopt_set_min_objective(o, &Impl::clearanceObjective, &c);
+        std::vector<double> tol(std::size_t(mc), 1e-9), ptol(6, 1e-9);
+        nlopt_add_inequality_mconstraint(o, unsigned(mc), &Impl::clearanceConstraints, &c,
+                                         tol.data());
+        nlopt_add_equality_mconstraint(o, 6, &Impl::clearancePose, &c, ptol.data());
+        nlopt_set_xtol_rel(o, 1e-8);
+        nlopt_set_maxeval(o, 40);
         double fmin = 0;
         const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
         nlopt_destroy(o);
@@ -603,6 +754,64 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         return result;
     };
 
+    // Trust-region descent of the violation along the pose manifold (Impl::clearanceStep),
+    // each step projected back onto the pose by LM. A step is kept only when the exact
+    // violation falls; success is the exact check (no pair below 0).
+    auto clearancePhase = [&](const Eigen::VectorXd& start) -> std::optional<Eigen::VectorXd> {
+        const double margin = dsafe + options_.contactMargin;
+        // The hinge at a fraction of d_safe: pairs between it and d_safe do not compete with
+        // the penetrating ones (success is sd >= 0).
+        const double target = kClearanceTarget * dsafe;
+        auto merit = [&]() {
+            double v = 0;
+            for (const auto& c : relevant)
+                v += std::max(0.0, target - c.distance);
+            return v;
+        };
+        Eigen::VectorXd cq = start;
+        queryContacts(cq, margin);
+        CollisionSummary cur = summarise();
+        if (cur.free()) return cq;
+        double curMerit = merit();
+        linearise();
+        std::vector<LinkContact> cqContacts = relevant;
+        std::vector<Eigen::VectorXd> cqGradients = gradients;
+        double radius = 0.1;
+        std::vector<double> history; // curMerit before each step
+        for (int step = 0; step < options_.clearanceSteps && radius > 2e-3 && !deadline.stop();
+             ++step) {
+            history.push_back(curMerit);
+            // Stuck in a local minimum of the violation: four steps gained under 1 - ratio.
+            if (step >= 4 && curMerit > kStallRatio * history[std::size_t(step - 4)]) break;
+            Eigen::VectorXd trial = cq;
+            if (!s.clearanceStep(trial, cqContacts, cqGradients, target, radius)) break;
+            double Et = 0;
+            if (!s.levenbergMarquardt(trial, 10, Et)) {
+                radius *= 0.5;
+                continue;
+            }
+            queryContacts(trial, margin);
+            CollisionSummary now = summarise();
+            if (now.free()) return trial;
+            if (better(now, *bestSummary)) {
+                bestSummary = now;
+                bestCollidingQ = trial;
+            }
+            const double nowMerit = merit();
+            if (nowMerit < curMerit - 1e-7) {
+                cq = trial;
+                curMerit = nowMerit;
+                linearise();
+                cqContacts = relevant;
+                cqGradients = gradients;
+                radius = std::min(2 * radius, kTrustRevolute);
+            } else {
+                radius *= 0.5;
+            }
+        }
+        return std::nullopt;
+    };
+
     for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
         if (attempt > 0 && deadline.stop()) break;
         result.attempts = attempt + 1;
@@ -649,8 +858,19 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         }
         ++collisionAttempts;
         Eigen::VectorXd x = q;
+        // The attempt's configuration on the pose with the least violation: where the
+        // clearance phase starts.
+        Eigen::VectorXd posedQ = q;
+        double posedViolation = sum.violation;
+        std::vector<double> roundViolation; // posedViolation after each round
         double alpha = options_.penaltyInitial;
         for (int round = 0; round < options_.penaltyRounds && !deadline.stop(); ++round) {
+            // Early abort: two rounds that lowered the violation on the pose by less than
+            // kStallRatio hand over to the clearance phase (which only ever continues from
+            // the best configuration, so nothing converged is lost).
+            if (options_.clearanceSteps > 0 && round >= 2 &&
+                posedViolation > kStallRatio * roundViolation[std::size_t(round - 2)])
+                break;
             linearise();
             if (!s.slsqp(x, relevant, gradients, alpha, true, 150)) break;
             double Ex = 0;
@@ -664,10 +884,18 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
                     bestSummary = now;
                     bestCollidingQ = polished;
                 }
+                if (now.violation < posedViolation) {
+                    posedViolation = now.violation;
+                    posedQ = polished;
+                }
                 queryContacts(x, dsafe + options_.contactMargin);
                 now = summarise();
             }
             if (now.violation > 1e-6) alpha *= options_.penaltyGrowth;
+            roundViolation.push_back(posedViolation);
+        }
+        if (options_.clearanceSteps > 0 && !deadline.stop()) {
+            if (auto solved = clearancePhase(posedQ)) return finish(IkStatus::Success, *solved);
         }
         if (collisionAttempts >= options_.collisionAttempts) break;
     }

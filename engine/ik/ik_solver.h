@@ -97,6 +97,9 @@ struct IkOptions {
     double penaltyInitial = 10.0;       ///< weight of the slack (hinge) terms, first round
     double penaltyGrowth = 10.0;        ///< x per round while violations remain
     int collisionAttempts = 12;         ///< kinematic solutions tried against obstacles
+    /// Trust-region steps per collision-aware attempt that keep the pose and descend the
+    /// violation (after the penalty rounds; 0 = off).
+    int clearanceSteps = 12;
     /// Whole-body seeding: base placed this far (m) behind the target along the approach.
     double baseDistanceMin = 0.45;
     double baseDistanceMax = 0.80;
