@@ -4,8 +4,23 @@
 #include <QFileInfo>
 
 #include "world/furniture.h"
+#include "world/support.h"
 
 namespace ts::widgets {
+
+std::optional<std::pair<Id, PinnedPlacement>> pinnedPlacementOf(const world::Scene& scene,
+                                                                const world::GoalPin& pin) {
+    const world::Entity* item = scene.find(pin.item);
+    const world::Entity* owner = scene.find(pin.owner);
+    if (item == nullptr || owner == nullptr) return std::nullopt;
+    PinnedPlacement p;
+    p.owner = toId(owner->id);
+    p.surface = pin.surface;
+    p.yaw = pin.yaw;
+    p.surface_T_item =
+        geometry::Pose::fromXyzYaw(pin.x, pin.y, world::restingOffset(*item), pin.yaw);
+    return std::pair{toId(item->id), p};
+}
 
 Document::Document(QObject* parent) : QObject(parent) {
     connect(&undo_, &QUndoStack::cleanChanged, this,
@@ -45,6 +60,9 @@ void Document::reset(world::WorldDocument world, const QString& path, bool modif
     undo_.setClean();
     selection_.clear();
     pins_.clear();
+    for (const auto& pin : world_.pins)
+        if (auto p = pinnedPlacementOf(world_.scene, pin)) pins_[p->first] = p->second;
+    world_.pins.clear();
     forcedModified_ = modified;
     if (path_ != path) {
         path_ = path;
@@ -59,7 +77,7 @@ void Document::reset(world::WorldDocument world, const QString& path, bool modif
 
 core::Status Document::save(const QString& path) {
     const QString abs = QFileInfo(path).absoluteFilePath();
-    if (auto st = world::saveWorld(world_, abs.toStdString()); !st) return st;
+    if (auto st = world::saveWorld(snapshot(), abs.toStdString()); !st) return st;
     undo_.setClean();
     forcedModified_ = false;
     if (path_ != abs) {
@@ -71,23 +89,50 @@ core::Status Document::save(const QString& path) {
 }
 
 core::Status Document::saveCopy(const QString& path) const {
-    return world::saveWorld(world_, path.toStdString());
+    return world::saveWorld(snapshot(), path.toStdString());
 }
 
 std::string Document::toXml() const {
-    return world::saveWorldToString(world_);
+    return world::saveWorldToString(snapshot());
 }
 
 world::WorldDocument Document::snapshot() const {
     world::WorldDocument copy = world_;
     copy.warnings.clear();
+    copy.pins = goalPins();
     return copy;
+}
+
+std::vector<world::GoalPin> Document::goalPins(QStringList* problems) const {
+    std::vector<world::GoalPin> out;
+    for (const auto& [id, pin] : pins_) {
+        const world::Entity* item = world_.scene.find(toEntityId(id));
+        const world::Entity* owner = world_.scene.find(toEntityId(pin.owner));
+        if (item == nullptr || owner == nullptr) continue; // deleted; undo brings it back
+        world::GoalPin g{item->name,
+                         owner->name,
+                         pin.surface,
+                         pin.surface_T_item.position.x(),
+                         pin.surface_T_item.position.y(),
+                         pin.yaw};
+        if (auto pose = world::pinnedPose(world_.scene, g); !pose) {
+            if (problems)
+                problems->push_back(tr("The pinned placement of %1 on %2: %3")
+                                        .arg(QString::fromStdString(item->name),
+                                             QString::fromStdString(owner->name),
+                                             QString::fromStdString(pose.error().message)));
+            continue;
+        }
+        out.push_back(std::move(g));
+    }
+    return out;
 }
 
 void Document::restoreWorld(const world::WorldDocument& world) {
     const auto goals = world_.goals;
     const auto planner = world_.planner;
     world_ = world;
+    world_.pins.clear();
     pruneSelection();
     emit worldReset();
     if (goals != world_.goals) emit goalsChanged();

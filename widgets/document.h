@@ -8,10 +8,12 @@
 #include <QObject>
 #include <QSet>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 #include <QVector>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include "core/result.h"
 #include "world/scene.h"
@@ -32,14 +34,20 @@ inline constexpr Id kRobotId = 0xFFFFFFF0u;
 }
 
 /// A goal's exact placement, pinned by clicking a point of the destination's surface: the
-/// item's pose in the surface frame (origin at the centre of the top face, z up). The goal
-/// atom stays (attached_to ITEM OWNER); the pin says where on OWNER.
+/// item's pose in the surface frame (origin at the centre of the top face, z up), upright
+/// and resting on it. The goal atom stays (attached_to ITEM OWNER); the pin says where on
+/// OWNER. Saved in the world file as a world::GoalPin on the goal's <goal> element.
 struct PinnedPlacement {
     Id owner = 0;
     std::string surface;
-    geometry::Pose surface_T_item;
+    geometry::Pose surface_T_item; ///< turned by `yaw` about z, z = the item's resting offset
+    double yaw = 0.0; ///< rad, the heading the file stores (exact, for a save/load fixed point)
     friend bool operator==(const PinnedPlacement&, const PinnedPlacement&) = default;
 };
+
+/// The placement a world::GoalPin denotes in `scene`; nullopt when its names do not exist.
+[[nodiscard]] std::optional<std::pair<Id, PinnedPlacement>>
+pinnedPlacementOf(const world::Scene& scene, const world::GoalPin& pin);
 /// Pins by item id.
 using Pins = std::map<Id, PinnedPlacement>;
 
@@ -82,13 +90,20 @@ public:
     void setGoals(const std::vector<std::string>& goals);
     /// Goals and pinned placements together (one undo step sets both).
     void setGoals(const std::vector<std::string>& goals, const Pins& pins);
-    /// Pinned placements of goal items. Kept with the document in this session only: world
-    /// files (format version 1) have no element for them.
+    /// Pinned placements of goal items. They are part of the undo history with the goals,
+    /// and are saved in the world file (world() itself carries none: snapshot() and the
+    /// saved file add them as world::GoalPin).
     [[nodiscard]] const Pins& pins() const { return pins_; }
+    /// The pins as the world file stores them: those valid in the current scene whose item
+    /// and owner exist (world::pinnedPose). `problems` gets one sentence per pin left out
+    /// (an edit since the click moved furniture onto it, or shrank its surface).
+    [[nodiscard]] std::vector<world::GoalPin> goalPins(QStringList* problems = nullptr) const;
     /// World pose of a pinned item's placement, when the pin's owner and surface exist.
     [[nodiscard]] std::optional<geometry::Pose> pinnedWorldPose(Id item) const;
     void setPlannerSettings(const world::PlannerSettings& settings);
-    /// Direct access for structural commands that restore snapshots.
+    /// A copy of the world with its pins (goalPins()), for planning and for structural
+    /// commands that restore snapshots (restoreWorld keeps the current pins: they follow
+    /// the goals' undo history).
     [[nodiscard]] world::WorldDocument snapshot() const;
 
     // Selection (not part of the undo history).

@@ -2,10 +2,14 @@
 #include "exports.h"
 
 #include <filesystem>
+#include <memory>
 
 #include "core/text_file.h"
 #include "planning.h"
 #include "tamp/loop.h"
+#ifdef TS_TAMP_HAVE_GEOMETRY
+#include "tamp/geometric_backend.h"
+#endif
 #include "tamp/symbolic_state.h"
 #include "tamp/task_planner.h"
 
@@ -45,16 +49,28 @@ core::Result<PddlPair> currentStatePddl(const world::WorldDocument& world,
     auto goal = tamp::parseGoal(world.goals);
     if (!goal) return core::fail(goal.error());
     tamp::WorldSnapshot snap;
+    std::unique_ptr<tamp::Backend> backend;
     if (geometricBackendAvailable()) {
-        auto backend = defaultBackendFactory()(world);
-        if (!backend) return core::fail(backend.error());
-        snap = (*backend)->snapshot();
+        auto made = defaultBackendFactory()(world);
+        if (!made) return core::fail(made.error());
+        backend = std::move(*made);
+        snap = backend->snapshot();
     } else {
         snap = snapshotOf(world);
     }
     auto state = tamp::buildSymbolicState(snap);
     if (!state) return core::fail(state.error());
     if (auto st = state->validateGoal(*goal); !st) return core::fail(st.error());
+#ifdef TS_TAMP_HAVE_GEOMETRY
+    // Pinned goals as the loop adds them: a position object and its (obj_at item P) goal.
+    if (backend) {
+        auto pins = tamp::addPinnedPositions(*state, snap, tamp::pinnedGoals(world, *goal),
+                                             *backend, *goal);
+        if (!pins) return core::fail(pins.error());
+        for (const auto& p : *pins)
+            goal->push_back({"obj_at", {p.item, p.position}});
+    }
+#endif
     return PddlPair{*domain, state->problemText(*goal, problemName)};
 }
 

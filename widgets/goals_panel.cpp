@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "world/support.h"
+#include "world/world_file.h"
 
 namespace ts::widgets {
 
@@ -105,13 +106,15 @@ std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owne
         PinnedPlacement pin;
         pin.owner = owner;
         pin.surface = s.name;
-        // Same heading as now, expressed in the surface frame; resting on the top face.
-        pin.surface_T_item.orientation =
-            (sp->orientation.conjugate() * world_T_item.orientation).normalized();
-        pin.surface_T_item.position = Eigen::Vector3d(local.x(), local.y(), 0.0);
-        pin.surface_T_item.position.z() = world::restingOffset(*e);
+        // Same heading as now, expressed in the surface frame; upright on the top face.
+        const double yaw =
+            geometry::Pose(Eigen::Vector3d::Zero(),
+                           (sp->orientation.conjugate() * world_T_item.orientation).normalized())
+                .yaw();
+        pin.yaw = yaw;
+        pin.surface_T_item =
+            geometry::Pose::fromXyzYaw(local.x(), local.y(), world::restingOffset(*e), yaw);
         // The footprint's corners (or circle) must stay on the surface.
-        const double yaw = pin.surface_T_item.yaw();
         const double c = std::abs(std::cos(yaw)), sn = std::abs(std::sin(yaw));
         const double halfX = fp.radius > 0 ? fp.radius : 0.5 * (c * fp.sizeX + sn * fp.sizeY);
         const double halfY = fp.radius > 0 ? fp.radius : 0.5 * (sn * fp.sizeX + c * fp.sizeY);
@@ -126,6 +129,12 @@ std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owne
             if (why)
                 *why = QObject::tr("%1 is taller than the space above %2 (%3).")
                            .arg(qs(e->name), qs(o->name), qs(s.name));
+            continue;
+        }
+        // Nothing the robot cannot move may stand there (the file's rule: world::pinnedPose).
+        const world::GoalPin check{e->name, o->name, s.name, local.x(), local.y(), yaw};
+        if (auto pose = world::pinnedPose(scene, check); !pose) {
+            if (why) *why = QString::fromStdString(pose.error().message);
             continue;
         }
         if (why) why->clear();

@@ -609,11 +609,10 @@ bool MainWindow::saveWorld(const QString& path) {
         error(tr("Save world"), tr("Cannot save “%1”:\n%2").arg(path, qs(st.error().format())));
         return false;
     }
-    if (!doc_->pins().empty())
-        log(tr("%n pinned placement(s) not written: world files (format version 1) have no "
-               "element for them; the goals are saved as (attached_to ITEM FURNITURE).",
-               nullptr, int(doc_->pins().size())),
-            true);
+    QStringList unsaved;
+    (void)doc_->goalPins(&unsaved);
+    for (const QString& why : unsaved)
+        log(tr("%1. Not written; the goal is saved without it.").arg(why), true);
     autosave_->removeFile();
     recent_->add(doc_->filePath());
     rememberFolder(doc_->filePath());
@@ -784,7 +783,7 @@ void MainWindow::exportDialog(int kind) {
                     result->record.world == doc_->filePath().toStdString())
                     pddl = iterationPddl(result->record, 0);
                 else
-                    pddl = currentStatePddl(doc_->world(), tamp::pddlName(base.toStdString()));
+                    pddl = currentStatePddl(doc_->snapshot(), tamp::pddlName(base.toStdString()));
             } else {
                 if (!result) {
                     error(tr("Export"), tr("Plan first: the timeline is empty."));

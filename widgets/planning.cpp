@@ -102,6 +102,9 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
     const int serial = ++runSerial_;
     tamp::SolveOptions options;
     options.goal = std::move(*goal);
+#ifdef TS_HAVE_GEOMETRIC_BACKEND
+    options.pins = tamp::pinnedGoals(world, options.goal); // world.pins: Document::snapshot()
+#endif
     options.seed = world.planner.seed;
     options.optimal = world.planner.optimal;
     options.timeoutSeconds = world.planner.timeBudget;

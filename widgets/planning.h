@@ -43,8 +43,8 @@ public:
     void setBackendFactory(BackendFactory f) { backendFactory_ = std::move(f); }
     void setPlannerFactory(PlannerFactory f) { plannerFactory_ = std::move(f); }
 
-    /// Starts a run over a copy of `world` (its goals and planner settings). False (with
-    /// `error`) when a run is active or the goals do not parse.
+    /// Starts a run over a copy of `world` (its goals, pins and planner settings). False
+    /// (with `error`) when a run is active or the goals do not parse.
     bool start(const world::WorldDocument& world, const QString& worldName, QString* error);
     /// Sets the cancel flag; the loop stops within its polling interval.
     void cancel();

@@ -57,6 +57,8 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     if (!domain) return std::unexpected(domain.error());
     p.domain = std::move(*domain);
     p.options.goal = std::move(*goal);
+    // The world's pinned placements of the goals being solved (a --goal may drop some).
+    p.options.pins = tamp::pinnedGoals(p.doc, p.options.goal);
     p.options.seed = static_cast<std::uint64_t>(*seed);
     p.options.optimal = args.has("optimal") || p.doc.planner.optimal;
     p.options.timeoutSeconds = *timeout;
@@ -193,7 +195,8 @@ CommandSpec solveCommand() {
     spec.description =
         "Plans with the PDDL planner, executes each action in geometry (IK, arm and base "
         "planning), learns facts from every refusal and replans until the goal holds. "
-        "Goals default to the world file's <goal> elements. Prints a progress line and, at "
+        "Goals default to the world file's <goal> elements; a goal's pinned placement (x, y, "
+        "yaw on its <goal>) must be met within 1 cm and 5 degrees. Prints a progress line and, at "
         "the end, per-iteration and total tables. Exit status 2 when the goal is unreachable.";
     spec.minPositional = 1;
     spec.maxPositional = 1;
@@ -224,7 +227,8 @@ CommandSpec exportPddlCommand() {
     spec.usage = "tamp export-pddl WORLD --out DIR [options]";
     spec.description =
         "Writes domain.pddl and problem.pddl (and plan.pddl when the planner solved it) "
-        "exactly as the task planner saw them in the given iteration of the loop (default 1).";
+        "exactly as the task planner saw them in the given iteration of the loop (default 1); "
+        "a pinned goal appears as a position object pinned_ITEM_pos with its obj_at goal.";
     spec.minPositional = 1;
     spec.maxPositional = 1;
     spec.options = {

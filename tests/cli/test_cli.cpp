@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,61 @@ TEST(Cli, SolveOfAnUnreachableGoalExitsTwoWithAReason) {
     const CliRun r = tamp("solve " + world.string() + " --quiet --timeout 30");
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("too small for crate"), std::string::npos) << r.out;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, ExportPddlOfAPinnedGoalHasThePinnedPositionAndParses) {
+    const auto dir = std::filesystem::temp_directory_path() / "ts_cli_pinned";
+    std::filesystem::remove_all(dir);
+    const std::string world = std::string(TS_SOURCE_DIR) + "/worlds/tabletop-pinned.xml";
+    CliRun r = tamp("export-pddl " + world + " --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(dir / "problem.pddl");
+    const std::string problem((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(problem.find("pinned_cube1_pos"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("(free_pos table-2 pinned_cube1_pos)"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("(obj_at cube1 pinned_cube1_pos)"), std::string::npos) << problem;
+    // Our own parser and planner read it back and find a plan that places cube1 at the pin.
+    r = tamp("plan " + (dir / "domain.pddl").string() + " " + (dir / "problem.pddl").string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("(place cube1 table-2 robot pinned_cube1_pos"), std::string::npos)
+        << r.out;
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, SolveOfAPinInsideAnObjectIsBadInputWithTheLine) {
+    const auto dir = std::filesystem::temp_directory_path() / "ts_cli_bad_pin";
+    std::filesystem::create_directories(dir);
+    const auto world = dir / "bad_pin.xml";
+    std::ofstream(world) << R"(<?xml version="1.0"?>
+<world version="1" name="bad_pin">
+  <table name="table-1">
+    <size width="0.8" depth="0.6" height="0.72"/>
+    <position x="1" y="0" z="0"/>
+  </table>
+  <object>
+    <name name="lamp"/>
+    <size x="0.1" y="0.1" z="0.3"/>
+    <position x="0.2" y="0" z="0.15"/>
+    <reference ref="table-1"/>
+    <shape shape="box"/>
+    <graspable graspable="false"/>
+  </object>
+  <object>
+    <name name="cube1"/>
+    <size x="0.05" y="0.05" z="0.05"/>
+    <position x="-0.2" y="0" z="0.025"/>
+    <reference ref="table-1"/>
+    <shape shape="box"/>
+    <graspable graspable="true"/>
+  </object>
+  <goal x="0.2" y="0.02">(attached_to cube1 table-1)</goal>
+</world>
+)";
+    const CliRun r = tamp("solve " + world.string() + " --quiet --timeout 30");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("bad_pin.xml:23"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("inside lamp"), std::string::npos) << r.out;
     std::filesystem::remove_all(dir);
 }
 

@@ -618,6 +618,79 @@ private slots:
         });
     }
 
+    void pinIsSavedReloadedAndMetByThePlan() {
+        MainWindow window;
+        window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
+            return QMessageBox::Discard;
+        });
+        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        Document* doc = window.document();
+        doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
+        const Id cube = idOf(*doc, "cube1"), table2 = idOf(*doc, "table-2");
+        const auto top = doc->scene().surfacePose(toEntityId(table2), "top");
+        QVERIFY(top.has_value());
+        // The scripted clicks of set-goal mode with "pin exact placement": the cube, then a
+        // point near the end of table-2 that faces the robot.
+        GoalsPanel* goals = window.goalsPanel();
+        goals->setPinMode(true);
+        goals->handleClick(cube, Qt::NoModifier);
+        goals->handleClick(table2, Qt::NoModifier, *top * Eigen::Vector3d(-0.2, 0.1, 0.0));
+        QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
+        QCOMPARE(doc->pins().size(), std::size_t(1));
+        const PinnedPlacement pin = doc->pins().at(cube);
+
+        // Saved on the goal element, back on load, and a second save is the same file.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("pinned.xml"));
+        QVERIFY(window.saveWorld(path));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray saved = file.readAll();
+        file.close();
+        QVERIFY2(saved.contains("<goal surface=\"top\" x=\"-0.") &&
+                     saved.contains(">(attached_to cube1 table-2)</goal>"),
+                 saved.constData());
+        Document reloaded;
+        QVERIFY(reloaded.load(path).has_value());
+        QCOMPARE(reloaded.pins().size(), std::size_t(1));
+        const PinnedPlacement back = reloaded.pins().at(idOf(reloaded, "cube1"));
+        QCOMPARE(back.owner, idOf(reloaded, "table-2"));
+        QCOMPARE(back.surface, pin.surface);
+        QCOMPARE(back.yaw, pin.yaw);
+        QVERIFY(back.surface_T_item == pin.surface_T_item);
+        QCOMPARE(QByteArray::fromStdString(reloaded.toXml()), saved);
+        QVERIFY(!reloaded.isModified());
+        // Undo semantics are unchanged: undoing the goal drops the pin from the next save.
+        doc->undoStack()->undo();
+        QVERIFY(doc->pins().empty());
+        QVERIFY(doc->toXml().find("<goal surface=") == std::string::npos);
+        doc->undoStack()->redo();
+        QCOMPARE(doc->pins().at(cube), pin);
+
+        // The worker plans the reloaded world; the cube ends at its pin.
+        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
+        QVERIFY(window.loadWorld(path));
+        doc = window.document();
+        QCOMPARE(doc->pins().size(), std::size_t(1));
+        PlanningPanel* panel = window.planningPanel();
+        QSignalSpy done(panel->controller(), &PlanningController::finished);
+        QVERIFY(panel->plan());
+        QVERIFY(done.wait(240000));
+        const auto result = panel->result();
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        QVERIFY(std::ranges::find(result->record.goal, "(obj_at cube1 pinned_cube1_pos)") !=
+                result->record.goal.end());
+        const Id cubeNow = idOf(*doc, "cube1");
+        const auto target = doc->pinnedWorldPose(cubeNow);
+        QVERIFY(target.has_value());
+        Animation& anim = panel->animation();
+        const auto end = anim.at(anim.duration());
+        QVERIFY(end.items.contains(cubeNow));
+        const double d = (end.items.at(cubeNow).position - target->position).norm();
+        QVERIFY2(d < tamp::kPinPositionTolerance, qPrintable(QString::number(d)));
+    }
+
     void exportedPddlParsesInOurPlanner() {
         auto w = world::loadWorld(source("worlds/tabletop.xml").toStdString());
         QVERIFY(w.has_value());
@@ -635,6 +708,22 @@ private slots:
         QFile problem(dir.filePath(QStringLiteral("p.pddl")));
         QVERIFY(problem.open(QIODevice::ReadOnly));
         QCOMPARE(problem.readAll().toStdString(), pddl->problem);
+
+        // A pinned goal: its position object and obj_at goal are in the export, and our
+        // planner reads it and places the cube there.
+        if (!geometricBackendAvailable()) QSKIP("no geometric backend: pins need it");
+        auto pinned = world::loadWorld(source("worlds/tabletop-pinned.xml").toStdString());
+        QVERIFY(pinned.has_value());
+        auto withPin = currentStatePddl(*pinned, "tabletop-pinned");
+        QVERIFY2(withPin.has_value(), withPin ? "" : withPin.error().format().c_str());
+        QVERIFY(withPin->problem.find("(free_pos table-2 pinned_cube1_pos)") != std::string::npos);
+        QVERIFY(withPin->problem.find("(obj_at cube1 pinned_cube1_pos)") != std::string::npos);
+        const auto pinPlan = planner->plan(withPin->domain, withPin->problem, {});
+        QCOMPARE(pinPlan.status, tamp::PlanStatus::Solved);
+        bool atPin = false;
+        for (const auto& a : pinPlan.plan)
+            atPin |= a.toString().starts_with("(place cube1 table-2 robot pinned_cube1_pos");
+        QVERIFY(atPin);
     }
 
     void planInWorkerAnimateApplyUndo() {
