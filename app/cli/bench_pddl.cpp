@@ -424,7 +424,8 @@ CommandSpec benchPddlCommand() {
         "Problems are grounded with state-determined free parameters compiled away "
         "(GroundOptions::compileFreeParameters); plans are validated as resolved steps. "
         "--thesis-library N and --thesis-hampered run generated thesis problems instead; "
-        "--speed measures h_FF evaluations per second and blind A* expansions per second.";
+        "--speed measures h_FF evaluations per second, blind A* expansions per second and "
+        "LM-cut evaluations per second.";
     spec.minPositional = 0;
     spec.maxPositional = 0;
     spec.options = {
@@ -437,7 +438,8 @@ CommandSpec benchPddlCommand() {
         {"domain", "NAME", "only this domain folder", true},
         {"thesis-library", "N", "generated library problem with N cubes", true},
         {"thesis-hampered", "", "the generated 25-cube hampered problem"},
-        {"speed", "", "h_FF evaluations/s (library-11) and blind A* expansions/s"},
+        {"speed", "",
+         "h_FF evaluations/s (library-11), blind A* expansions/s, LM-cut evaluations/s"},
         {"emit", "DIR", "also write the generated problems into DIR"},
         {"json", "", "print one JSON object with the figures"},
     };
@@ -556,7 +558,8 @@ CommandSpec benchPddlCommand() {
 
         // Speed figures.
         double evalsPerSecond = -1, blindRate = -1;
-        std::uint64_t blindExpanded = 0;
+        std::uint64_t blindExpanded = 0, lmcutEvaluated = 0;
+        double lmcutRate = -1;
         std::string blindProblem;
         if (args.has("speed")) {
             ProblemSpec lib{"tiago-thesis", "library-n11-k11.pddl", thesisDomain,
@@ -586,6 +589,22 @@ CommandSpec benchPddlCommand() {
                 cpu = cpuSeconds() - cpu;
                 blindExpanded = s.stats.expanded;
                 blindRate = double(s.stats.expanded) / std::max(1e-9, cpu);
+            }
+            // LM-cut evaluations per second: A* on storage p14 (about 100,000 evaluations to
+            // the optimal plan), for at most 5 s.
+            ProblemSpec storage{"storage", "p14.pddl", suite + "/storage/domain.pddl",
+                                suite + "/storage/p14.pddl", ""};
+            auto storageTask = load(storage, 60);
+            if (storageTask) {
+                pddl::SearchOptions o;
+                o.planner = pddl::PlannerKind::AStar;
+                o.heuristic = pddl::HeuristicKind::LmCut;
+                o.timeoutSeconds = 5;
+                double cpu = cpuSeconds();
+                pddl::SearchResult s = pddl::search(storageTask->task, o);
+                cpu = cpuSeconds() - cpu;
+                lmcutEvaluated = s.stats.evaluated;
+                lmcutRate = double(s.stats.evaluated) / std::max(1e-9, cpu);
             }
         }
 
@@ -622,9 +641,11 @@ CommandSpec benchPddlCommand() {
                     first = false;
                 }
             std::printf("],\"hff_evals_per_second\":%.0f,\"blind_expansions_per_second\":%.0f,"
-                        "\"blind_problem\":\"%s\",\"blind_expanded\":%llu}\n",
+                        "\"blind_problem\":\"%s\",\"blind_expanded\":%llu,"
+                        "\"lmcut_evals_per_second\":%.0f,\"lmcut_evaluated\":%llu}\n",
                         evalsPerSecond, blindRate, blindProblem.c_str(),
-                        static_cast<unsigned long long>(blindExpanded));
+                        static_cast<unsigned long long>(blindExpanded), lmcutRate,
+                        static_cast<unsigned long long>(lmcutEvaluated));
             return int(kExitOk);
         }
         if (!results.empty()) {
@@ -658,6 +679,9 @@ CommandSpec benchPddlCommand() {
             std::printf("blind A* expansions per CPU second (%s): %.0f (%llu expanded)\n",
                         blindProblem.c_str(), blindRate,
                         static_cast<unsigned long long>(blindExpanded));
+            std::printf("A* + LM-cut evaluations per CPU second (storage/p14.pddl): %.0f (%llu "
+                        "evaluated)\n",
+                        lmcutRate, static_cast<unsigned long long>(lmcutEvaluated));
         }
         return int(kExitOk);
     };

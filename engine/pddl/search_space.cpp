@@ -147,19 +147,12 @@ bool SearchSpace::isApplicable(const std::uint64_t* state, ActionId a) const {
     return true;
 }
 
-void SearchSpace::apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const {
+void SearchSpace::applyConditional(const std::uint64_t* state, ActionId a,
+                                   std::uint64_t* out) const {
     std::memcpy(out, state, words_ * 8);
     auto clear = [&](FactId f) { out[std::size_t(f) >> 6] &= ~(1ull << (f & 63)); };
     auto set = [&](FactId f) { out[std::size_t(f) >> 6] |= 1ull << (f & 63); };
     const auto ai = std::size_t(a);
-    if (!conditional_[ai]) {
-        const FactId* facts = effectFacts_.data();
-        for (std::int32_t k = effectBegin_[ai]; k < delEnd_[ai]; ++k)
-            clear(facts[k]);
-        for (std::int32_t k = delEnd_[ai]; k < effectBegin_[ai + 1]; ++k)
-            set(facts[k]);
-        return;
-    }
     const GroundAction& action = task_.actions[ai];
     // Conditions are evaluated in the state before the action; deletes before adds.
     std::uint64_t firedSmall = 0;
@@ -210,8 +203,7 @@ SearchLimits::SearchLimits(const SearchOptions& options)
     : deadline_(options.timeoutSeconds, options.cancel),
       memoryLimit_(options.memoryLimitMB * std::size_t(1024) * 1024), progress_(options.progress) {}
 
-bool SearchLimits::stop(std::size_t bytes, std::uint32_t mask, const char* phase) {
-    if ((++calls_ & mask) != 0) return false;
+bool SearchLimits::check(std::size_t bytes, const char* phase) {
     peakBytes_ = std::max(peakBytes_, bytes);
     if (deadline_.cancelled()) {
         reason_ = SearchStatus::Cancelled;

@@ -6,6 +6,7 @@
 // states, the goal test, and the stop conditions every search polls.
 
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -28,7 +29,19 @@ public:
     void applicable(const std::uint64_t* state, std::vector<ActionId>& out) const;
     [[nodiscard]] bool isApplicable(const std::uint64_t* state, ActionId a) const;
     /// Writes the successor of `state` under `a` into `out` (words() words).
-    void apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const;
+    void apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const {
+        const auto ai = std::size_t(a);
+        if (conditional_[ai]) {
+            applyConditional(state, a, out);
+            return;
+        }
+        std::memcpy(out, state, words_ * 8);
+        const FactId* facts = effectFacts_.data();
+        for (std::int32_t k = effectBegin_[ai]; k < delEnd_[ai]; ++k)
+            out[std::size_t(facts[k]) >> 6] &= ~(1ull << (facts[k] & 63));
+        for (std::int32_t k = delEnd_[ai]; k < effectBegin_[ai + 1]; ++k)
+            out[std::size_t(facts[k]) >> 6] |= 1ull << (facts[k] & 63);
+    }
     [[nodiscard]] bool isGoal(const std::uint64_t* state) const;
     [[nodiscard]] std::vector<std::uint64_t> initialState() const;
 
@@ -53,6 +66,7 @@ private:
                        std::size_t depth);
     void collect(std::int32_t node, const std::uint64_t* state, std::vector<ActionId>& out) const;
     [[nodiscard]] bool clausesHold(const std::uint64_t* state, ActionId a) const;
+    void applyConditional(const std::uint64_t* state, ActionId a, std::uint64_t* out) const;
 
     const GroundTask& task_;
     std::size_t words_;
@@ -77,7 +91,10 @@ class SearchLimits {
 public:
     explicit SearchLimits(const SearchOptions& options);
     /// Checks the clock every (mask + 1) calls; true when the search must stop.
-    bool stop(std::size_t bytes, std::uint32_t mask, const char* phase = "search");
+    bool stop(std::size_t bytes, std::uint32_t mask, const char* phase = "search") {
+        if ((++calls_ & mask) != 0) return false;
+        return check(bytes, phase);
+    }
     [[nodiscard]] SearchStatus reason() const { return reason_; }
     [[nodiscard]] double elapsed() const { return deadline_.elapsed(); }
     [[nodiscard]] std::size_t peakBytes() const { return peakBytes_; }
@@ -85,6 +102,7 @@ public:
     std::uint64_t* expandedCounter = nullptr; ///< for progress reports
 
 private:
+    bool check(std::size_t bytes, const char* phase);
     core::Deadline deadline_;
     std::size_t memoryLimit_;
     core::ProgressCallback progress_;

@@ -79,7 +79,7 @@ private:
                                    : std::min<std::size_t>(blocks_.back().bytes() * 2, 64u << 20);
             if (next < bytes) next = bytes;
             blocks_.emplace_back(next);
-            reserved_ += next;
+            reserved_ += blocks_.back().bytes();
             used_ = 0;
         }
         chunks_.push_back(reinterpret_cast<T*>(static_cast<char*>(blocks_.back().data()) + used_));

@@ -134,6 +134,12 @@ TEST(SearchSpace, SuccessorGeneratorMatchesBruteForce) {
                 std::vector<ActionId> want;
                 for (std::size_t a = 0; a < task.actions.size(); ++a)
                     if (testing::applicable(task.actions[a], s)) want.push_back(ActionId(a));
+                // The order is fixed by the task: by precondition list, then by id.
+                ASSERT_TRUE(std::is_sorted(got.begin(), got.end(), [&](ActionId x, ActionId y) {
+                    const auto& px = task.actions[std::size_t(x)].pre;
+                    const auto& py = task.actions[std::size_t(y)].pre;
+                    return px != py ? px < py : x < y;
+                }));
                 std::vector<ActionId> sorted = got;
                 std::sort(sorted.begin(), sorted.end());
                 ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
