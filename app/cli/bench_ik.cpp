@@ -24,8 +24,8 @@ namespace ts::cli {
 
 namespace {
 
-// Per-thread CPU time: the figures stay meaningful on a loaded machine (wall time is also
-// what the IK's budget uses, so a loaded machine can only lower the success rate).
+// Per-thread CPU time: the figures stay meaningful on a loaded machine (the IK's time
+// budget counts the same clock).
 double cpuSeconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -111,6 +111,10 @@ double benchFk(const robot::RobotModelPtr& model, std::uint64_t seed) {
     return s / reps;
 }
 
+constexpr int kWholeBodyAttempts = 12; // collision-aware attempts of the timed solve
+constexpr double kWholeBodyCap = 0.05; // s of CPU time, a safety cap
+constexpr int kReferenceAttempts = 60; // the reference pass that decides feasibility
+
 struct WholeBodyFigures {
     Timing timed;         // all targets, standard budget
     Timing feasibleTimed; // the targets with a collision-free solution
@@ -121,7 +125,7 @@ struct WholeBodyFigures {
 
 // Grasp targets on the library world's shelf boards and table: a 6 cm cube at a random spot
 // of a random support surface, one of its side (or, on the table, top) grasp candidates
-// facing the open side. Targets a long reference pass (20x budget) cannot solve
+// facing the open side. Targets a long reference pass (5x the attempts) cannot solve
 // collision-free are counted separately: the figure of merit is the success on the others.
 core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model, int count,
                                               std::uint64_t seed) {
@@ -150,12 +154,15 @@ core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model,
     }
     if (surfaces.empty()) return core::fail(core::badInput(path + ": no support surfaces"));
 
+    // Bounded by collision-aware attempts, not time, so the figures do not depend on the
+    // machine's load; the time budgets are only safety caps.
     ik::IkOptions fast;
     fast.mode = ik::IkMode::WholeBody;
-    fast.timeBudget = 0.02;
+    fast.timeBudget = kWholeBodyCap;
+    fast.collisionAttempts = kWholeBodyAttempts;
     ik::IkOptions slow = fast;
-    slow.timeBudget = 0.4;
-    slow.collisionAttempts = 60;
+    slow.timeBudget = 2.0;
+    slow.collisionAttempts = kReferenceAttempts;
     ik::IkSolver solverFast(model, fast), solverSlow(model, slow);
     core::Rng rng(seed);
     core::Rng ikRng = rng.fork("ik");
@@ -245,7 +252,9 @@ CommandSpec benchIkCommand() {
     spec.description =
         "Arm+torso IK on N random reachable targets (FK of random configurations, seed 'home', "
         "5 ms budget, 1e-5 m / 1e-4 rad); whole-body collision-aware IK on grasp targets on the "
-        "library world's shelves and table (20 ms budget); and whole-robot forward kinematics. "
+        "library world's shelves and table (12 collision-aware attempts, 50 ms cap; feasible = a "
+        "60-attempt reference pass finds a collision-free solution); and whole-robot forward "
+        "kinematics. "
         "Times are this thread's CPU time.";
     spec.minPositional = 0;
     spec.maxPositional = 0;
