@@ -103,27 +103,37 @@ world::WorldDocument Document::snapshot() const {
     return copy;
 }
 
+std::vector<world::GoalPin> toGoalPins(const world::Scene& scene, const Pins& pins) {
+    std::vector<world::GoalPin> out;
+    for (const auto& [id, pin] : pins) {
+        const world::Entity* item = scene.find(toEntityId(id));
+        const world::Entity* owner = scene.find(toEntityId(pin.owner));
+        if (item == nullptr || owner == nullptr) continue; // deleted; undo brings it back
+        out.push_back({item->name, owner->name, pin.surface, pin.surface_T_item.position.x(),
+                       pin.surface_T_item.position.y(), pin.yaw});
+    }
+    return out;
+}
+
 std::vector<world::GoalPin> Document::goalPins(QStringList* problems) const {
     std::vector<world::GoalPin> out;
-    for (const auto& [id, pin] : pins_) {
-        const world::Entity* item = world_.scene.find(toEntityId(id));
-        const world::Entity* owner = world_.scene.find(toEntityId(pin.owner));
-        if (item == nullptr || owner == nullptr) continue; // deleted; undo brings it back
-        world::GoalPin g{item->name,
-                         owner->name,
-                         pin.surface,
-                         pin.surface_T_item.position.x(),
-                         pin.surface_T_item.position.y(),
-                         pin.yaw};
+    for (auto& g : toGoalPins(world_.scene, pins_)) {
+        std::string why;
         if (auto pose = world::pinnedPose(world_.scene, g); !pose) {
-            if (problems)
-                problems->push_back(tr("The pinned placement of %1 on %2: %3")
-                                        .arg(QString::fromStdString(item->name),
-                                             QString::fromStdString(owner->name),
-                                             QString::fromStdString(pose.error().message)));
-            continue;
+            why = pose.error().message;
+        } else {
+            out.push_back(g);
+            if (auto clash = world::overlappingPins(world_.scene, out)) {
+                out.pop_back();
+                why = *clash;
+            }
         }
-        out.push_back(std::move(g));
+        if (why.empty()) continue;
+        if (problems)
+            problems->push_back(tr("The pinned placement of %1 on %2: %3")
+                                    .arg(QString::fromStdString(g.item),
+                                         QString::fromStdString(g.owner),
+                                         QString::fromStdString(why)));
     }
     return out;
 }

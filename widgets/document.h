@@ -51,6 +51,10 @@ pinnedPlacementOf(const world::Scene& scene, const world::GoalPin& pin);
 /// Pins by item id.
 using Pins = std::map<Id, PinnedPlacement>;
 
+/// The pins as world::GoalPin (entity names), skipping those whose item or owner is gone;
+/// no other checks (world::pinnedPose, world::overlappingPins do those).
+[[nodiscard]] std::vector<world::GoalPin> toGoalPins(const world::Scene& scene, const Pins& pins);
+
 class Document : public QObject {
     Q_OBJECT
 public:

@@ -205,9 +205,10 @@ void GoalsPanel::rebuild() {
             const auto* e = doc_->scene().find(toEntityId(id));
             const auto* o = doc_->scene().find(toEntityId(pin.owner));
             if (e && o && g == "(attached_to " + e->name + " " + o->name + ")")
-                sentence += tr(", pinned at (%1, %2) on %3")
+                sentence += tr(", pinned at (%1, %2), turned %3°, on %4")
                                 .arg(pin.surface_T_item.position.x(), 0, 'f', 3)
                                 .arg(pin.surface_T_item.position.y(), 0, 'f', 3)
+                                .arg(pin.yaw * 180.0 / 3.14159265358979323846, 0, 'f', 0)
                                 .arg(qs(pin.surface));
         }
         item->setText(0, sentence);
@@ -291,6 +292,10 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
                 return;
             }
             pins[pending_.front()] = *pin;
+            if (auto clash = world::overlappingPins(scene, toGoalPins(scene, pins))) {
+                refuse(qs(*clash));
+                return;
+            }
         }
         for (Id item : pending_) {
             const auto* it = scene.find(toEntityId(item));

@@ -805,6 +805,12 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
                           pose.error().message);
             continue;
         }
+        std::vector<GoalPin> with = doc.pins;
+        with.push_back(pin);
+        if (auto clash = overlappingPins(doc.scene, with)) {
+            ctx.error(pp.el, "", *clash);
+            continue;
+        }
         doc.pins.push_back(std::move(pin));
     }
 
@@ -1159,6 +1165,33 @@ core::Result<geometry::Pose> pinnedPose(const Scene& scene, const GoalPin& pin) 
         return bad(pin.item + " there would be inside " + blocker +
                    ", which the robot cannot move");
     return world_T_item;
+}
+
+namespace {
+// The item's shape bounds at its pin, shrunk a little so neighbours may touch.
+std::vector<geometry::Aabb> pinnedBoxes(const Scene& scene, const GoalPin& pin) {
+    std::vector<geometry::Aabb> out;
+    const Entity* item = scene.find(pin.item);
+    auto pose = pinnedPose(scene, pin);
+    if (!item || !pose) return out;
+    for (const auto& sh : item->shapes)
+        out.push_back(geometry::shapeAabb(sh.shape, *pose * sh.entity_T_shape).inflated(-2e-3));
+    return out;
+}
+} // namespace
+
+std::optional<std::string> overlappingPins(const Scene& scene, const std::vector<GoalPin>& pins) {
+    std::vector<std::vector<geometry::Aabb>> boxes;
+    for (const auto& p : pins)
+        boxes.push_back(pinnedBoxes(scene, p));
+    for (std::size_t j = 1; j < pins.size(); ++j)
+        for (std::size_t i = 0; i < j; ++i)
+            for (const auto& a : boxes[i])
+                for (const auto& b : boxes[j])
+                    if (a.intersects(b))
+                        return "the pinned placements of " + pins[i].item + " and " + pins[j].item +
+                               " overlap: both cannot stand there";
+    return std::nullopt;
 }
 
 std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance) {

@@ -112,6 +112,11 @@ attachedToArgs(std::string_view atom);
 /// Otherwise bad input saying why.
 [[nodiscard]] core::Result<geometry::Pose> pinnedPose(const Scene& scene, const GoalPin& pin);
 
+/// A sentence naming the first two pins whose items would overlap at their pins (bounding
+/// boxes), nullopt when they all fit side by side. Invalid pins are ignored here.
+[[nodiscard]] std::optional<std::string> overlappingPins(const Scene& scene,
+                                                         const std::vector<GoalPin>& pins);
+
 /// Semantic checks on a loaded world that are not load errors: items in collision with
 /// each other or furniture (rough, AABB-free exact tests live in collision/), floating items,
 /// overlapping furniture. Used by `tamp check`; collision-based checks are in the CLI.

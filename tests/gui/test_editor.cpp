@@ -638,6 +638,13 @@ private slots:
         QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
         QCOMPARE(doc->pins().size(), std::size_t(1));
         const PinnedPlacement pin = doc->pins().at(cube);
+        // A second item pinned onto the same spot is refused: both cannot stand there.
+        goals->handleClick(idOf(*doc, "cylinder1"), Qt::NoModifier);
+        goals->handleClick(table2, Qt::NoModifier, *top * Eigen::Vector3d(-0.21, 0.1, 0.0));
+        QVERIFY2(goals->lastRefusal().contains(QStringLiteral("overlap")),
+                 qPrintable(goals->lastRefusal()));
+        QCOMPARE(doc->pins().size(), std::size_t(1));
+        goals->cancelPending();
 
         // Saved on the goal element, back on load, and a second save is the same file.
         QTemporaryDir dir;

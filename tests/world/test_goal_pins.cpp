@@ -80,6 +80,10 @@ TEST(GoalPins, PoseIsInTheSurfaceFrameRestingOnTheTop) {
     EXPECT_TRUE(restingOn(scene, scene.find("cube1")->id, {scene.find("table-2")->id, "top"}));
     // A graspable item where the pin is, is the planner's to move, not an error.
     EXPECT_TRUE(pinnedPose(doc->scene, {"cube1", "table-2", "top", 0.1, 0.1, 0.0}));
+    // Side by side is fine, overlapping is not (0.025 + 0.1 m half extents along x).
+    const GoalPin cube{"cube1", "table-2", "top", 0.0, 0.0, 0.0};
+    EXPECT_FALSE(overlappingPins(doc->scene, {cube, {"long1", "table-2", "top", 0.13, 0.0, 0.0}}));
+    EXPECT_TRUE(overlappingPins(doc->scene, {cube, {"long1", "table-2", "top", 0.12, 0.0, 0.0}}));
 }
 
 TEST(GoalPins, InvalidPinsAreErrorsWithFileAndLine) {
@@ -107,6 +111,10 @@ TEST(GoalPins, InvalidPinsAreErrorsWithFileAndLine) {
         {"<goal x=\"0\" y=\"0\">(attached_to cube1 table-2)</goal>\n"
          "<goal x=\"0.1\" y=\"0\">(attached_to cube1 table-2)</goal>",
          "already has a pinned placement"},
+        // long1 (0.2 m along x) centred 0.1 m from cube1's pin reaches into it.
+        {"<goal x=\"0\" y=\"0\">(attached_to cube1 table-2)</goal>\n"
+         "<goal x=\"0.1\" y=\"0\">(attached_to long1 table-2)</goal>",
+         "pinned placements of cube1 and long1 overlap"},
     };
     for (const auto& [goal, expect] : cases) {
         const std::string xml = world(goal + "\n");
