@@ -109,10 +109,21 @@ bool SearchSpace::clausesHold(const std::uint64_t* state, ActionId a) const {
 void SearchSpace::collect(std::int32_t index, const std::uint64_t* state,
                           std::vector<ActionId>& out) const {
     const Node& node = nodes_[std::size_t(index)];
-    for (std::int32_t k = node.immediateBegin; k < node.immediateEnd; ++k) {
-        ActionId a = immediate_[std::size_t(k)];
-        if (!hasClauses_[std::size_t(a)] || clausesHold(state, a)) out.push_back(a);
-    }
+    auto emit = [&](const Node& n) {
+        for (std::int32_t k = n.immediateBegin; k < n.immediateEnd; ++k) {
+            ActionId a = immediate_[std::size_t(k)];
+            if (!hasClauses_[std::size_t(a)] || clausesHold(state, a)) out.push_back(a);
+        }
+    };
+    // Leaves (most nodes reached) are handled here rather than by a call.
+    auto visit = [&](std::int32_t child) {
+        const Node& c = nodes_[std::size_t(child)];
+        if (c.childBegin == c.childEnd)
+            emit(c);
+        else
+            collect(child, state, out);
+    };
+    emit(node);
     if (node.switchEnd > node.switchBegin) {
         for (std::int32_t k = node.switchBegin; k < node.switchEnd; ++k) {
             const auto [w, mask] = switch_[std::size_t(k)];
@@ -120,15 +131,14 @@ void SearchSpace::collect(std::int32_t index, const std::uint64_t* state,
             while (bits) {
                 const FactId f = FactId(w * 64 + std::countr_zero(bits));
                 bits &= bits - 1;
-                collect(childOf_[std::size_t(node.lookupBegin + (f - node.lookupBase))], state,
-                        out);
+                visit(childOf_[std::size_t(node.lookupBegin + (f - node.lookupBase))]);
             }
         }
         return;
     }
     for (std::int32_t k = node.childBegin; k < node.childEnd; ++k) {
         const auto& [f, child] = children_[std::size_t(k)];
-        if (test(state, f)) collect(child, state, out);
+        if (test(state, f)) visit(child);
     }
 }
 

@@ -50,7 +50,7 @@ void StateRegistry::allocateTable(std::size_t entries) {
     tableBuffer_ = PageBuffer(entries * 4);
     table_ = static_cast<std::uint32_t*>(tableBuffer_.data());
     mask_ = entries - 1;
-    // At most entries / 2 states, so id + 1 <= entries / 2 fits in log2(entries) bits.
+    // At most 3/4 entries states, so id + 1 < entries fits in log2(entries) bits.
     const int bits = std::countr_zero(entries);
     idMask_ = bits >= 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << bits) - 1;
 }

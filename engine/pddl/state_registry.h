@@ -151,7 +151,7 @@ public:
                     words_ * 8);
         ++size_;
         table_[i] = tag | (id + 1);
-        if (size_ * 2 > mask_ + 1) grow();
+        if (size_ * 4 > (mask_ + 1) * 3) grow(); // load at most 3/4
         return {id, true};
     }
 
