@@ -111,8 +111,8 @@ double benchFk(const robot::RobotModelPtr& model, std::uint64_t seed) {
     return s / reps;
 }
 
-constexpr int kWholeBodyAttempts = 12; // collision-aware attempts of the timed solve
-constexpr double kWholeBodyCap = 0.05; // s of CPU time, a safety cap
+constexpr int kWholeBodyAttempts = 20; // collision-aware attempts of the timed solve
+constexpr double kWholeBodyCap = 0.1;  // s of CPU time, a safety cap
 constexpr int kReferenceAttempts = 60; // the reference pass that decides feasibility
 
 struct WholeBodyFigures {
@@ -252,7 +252,7 @@ CommandSpec benchIkCommand() {
     spec.description =
         "Arm+torso IK on N random reachable targets (FK of random configurations, seed 'home', "
         "5 ms budget, 1e-5 m / 1e-4 rad); whole-body collision-aware IK on grasp targets on the "
-        "library world's shelves and table (12 collision-aware attempts, 50 ms cap; feasible = a "
+        "library world's shelves and table (20 collision-aware attempts, 100 ms cap; feasible = a "
         "60-attempt reference pass finds a collision-free solution); and whole-robot forward "
         "kinematics. "
         "Times are this thread's CPU time.";

@@ -62,6 +62,7 @@ constexpr double kTrustRevolute = 0.35;   // rad per SQP round
 constexpr double kTrustPrismatic = 0.15;  // m per SQP round
 constexpr int kLmIterations = 40;
 constexpr double kClearanceTarget = 0.05; // x d_safe: the clearance phase's hinge
+constexpr int kClearanceExtraSteps = 3;   // clearance steps after the first free one
 constexpr double kStallRatio = 0.95;      // violation kept over a window: not converging
 
 // The budget counts this thread's CPU time: on a loaded machine a wall-clock budget would
@@ -761,7 +762,7 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         const double margin = dsafe + options_.contactMargin;
         // The hinge at a fraction of d_safe: pairs between it and d_safe do not compete with
         // the penetrating ones (success is sd >= 0).
-        const double target = kClearanceTarget * dsafe;
+        double target = kClearanceTarget * dsafe;
         auto merit = [&]() {
             double v = 0;
             for (const auto& c : relevant)
@@ -778,8 +779,14 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         std::vector<Eigen::VectorXd> cqGradients = gradients;
         double radius = 0.1;
         std::vector<double> history; // curMerit before each step
+        // Once collision-free, a few more steps build clearance towards d_safe (a goal that
+        // only just clears the furniture is hard for the motion planner to reach); only
+        // collision-free steps are kept then.
+        std::optional<Eigen::VectorXd> found;
+        int extra = 0;
         for (int step = 0; step < options_.clearanceSteps && radius > 2e-3 && !deadline.stop();
              ++step) {
+            if (found && ++extra > kClearanceExtraSteps) break;
             history.push_back(curMerit);
             // Stuck in a local minimum of the violation: four steps gained under 1 - ratio.
             if (step >= 4 && curMerit > kStallRatio * history[std::size_t(step - 4)]) break;
@@ -792,13 +799,26 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
             }
             queryContacts(trial, margin);
             CollisionSummary now = summarise();
-            if (now.free()) return trial;
-            if (better(now, *bestSummary)) {
+            if (now.free() && !found) {
+                found = trial;
+                target = dsafe;
+                curMerit = merit();
+                history.assign(std::size_t(step + 1), curMerit);
+                cq = trial;
+                linearise();
+                cqContacts = relevant;
+                cqGradients = gradients;
+                continue;
+            }
+            if (!found && better(now, *bestSummary)) {
                 bestSummary = now;
                 bestCollidingQ = trial;
             }
             const double nowMerit = merit();
-            if (nowMerit < curMerit - 1e-7) {
+            if (found && !now.free()) {
+                radius *= 0.5;
+            } else if (nowMerit < curMerit - 1e-7) {
+                if (found) found = trial;
                 cq = trial;
                 curMerit = nowMerit;
                 linearise();
@@ -809,7 +829,7 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
                 radius *= 0.5;
             }
         }
-        return std::nullopt;
+        return found;
     };
 
     for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
