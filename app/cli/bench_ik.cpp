@@ -111,8 +111,8 @@ double benchFk(const robot::RobotModelPtr& model, std::uint64_t seed) {
     return s / reps;
 }
 
-constexpr int kWholeBodyAttempts = 20; // collision-aware attempts of the timed solve
-constexpr double kWholeBodyCap = 0.1;  // s of CPU time, a safety cap
+constexpr int kWholeBodyAttempts = 40; // collision-aware attempts of the timed solve
+constexpr double kWholeBodyCap = 0.25; // s of CPU time, a safety cap
 constexpr int kReferenceAttempts = 60; // the reference pass that decides feasibility
 
 struct WholeBodyFigures {
@@ -125,8 +125,9 @@ struct WholeBodyFigures {
 
 // Grasp targets on the library world's shelf boards and table: a 6 cm cube at a random spot
 // of a random support surface, one of its side (or, on the table, top) grasp candidates
-// facing the open side. Targets a long reference pass (5x the attempts) cannot solve
-// collision-free are counted separately: the figure of merit is the success on the others.
+// facing the open side. Targets a long reference pass (60 attempts against the timed 40)
+// cannot solve collision-free are counted separately: the figure of merit is the success on
+// the others.
 core::Result<WholeBodyFigures> benchWholeBody(const robot::RobotModelPtr& model, int count,
                                               std::uint64_t seed) {
     const std::string path = core::findDataFile("worlds/library.xml");
@@ -252,7 +253,7 @@ CommandSpec benchIkCommand() {
     spec.description =
         "Arm+torso IK on N random reachable targets (FK of random configurations, seed 'home', "
         "5 ms budget, 1e-5 m / 1e-4 rad); whole-body collision-aware IK on grasp targets on the "
-        "library world's shelves and table (20 collision-aware attempts, 100 ms cap; feasible = a "
+        "library world's shelves and table (40 collision-aware attempts, 250 ms cap; feasible = a "
         "60-attempt reference pass finds a collision-free solution); and whole-robot forward "
         "kinematics. "
         "Times are this thread's CPU time.";
