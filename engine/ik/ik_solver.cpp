@@ -251,10 +251,10 @@ struct IkSolver::Impl {
     // c_k(x) = d_safe - (sd_k + g_k . (q - q0)) - t_k <= 0. Only the pairs violated at the
     // linearisation point have a slack t_k (the hinge term of thesis 5.3); the others start
     // feasible and stay hard constraints, which keeps the QP small (SLSQP is dense in x).
-    static void constraintThunk(unsigned m, double* result, unsigned nx, const double* x,
-                                double* grad, void* data) {
-        auto* c = static_cast<SqpContext*>(data);
-        const double dsafe = c->self->opt.safetyDistance;
+    // Shared by both SLSQP contexts (same fields); `dsafe` is the distance each pair keeps.
+    template <class Context>
+    static void linearisedDistances(unsigned m, double* result, unsigned nx, const double* x,
+                                    double* grad, const Context* c, double dsafe) {
         for (unsigned k = 0; k < m; ++k) {
             const Eigen::VectorXd& g = (*c->gradients)[k];
             const int t = c->slack[k];
@@ -270,6 +270,12 @@ struct IkSolver::Impl {
                 if (t >= 0) row[t] = -1.0;
             }
         }
+    }
+
+    static void constraintThunk(unsigned m, double* result, unsigned nx, const double* x,
+                                double* grad, void* data) {
+        auto* c = static_cast<SqpContext*>(data);
+        linearisedDistances(m, result, nx, x, grad, c, c->self->opt.safetyDistance);
     }
 
     // One SLSQP run. Without contacts it is the kinematic polish. Returns false on a
@@ -372,22 +378,7 @@ struct IkSolver::Impl {
     static void clearanceConstraints(unsigned m, double* result, unsigned nx, const double* x,
                                      double* grad, void* data) {
         auto* c = static_cast<ClearanceContext*>(data);
-        const double dsafe = c->target;
-        for (unsigned k = 0; k < m; ++k) {
-            const Eigen::VectorXd& g = (*c->gradients)[k];
-            const int t = c->slack[k];
-            double lin = (*c->contacts)[k].distance;
-            for (int i = 0; i < c->n; ++i)
-                lin += g[i] * (x[i] - c->q0[i]);
-            result[k] = dsafe - lin - (t >= 0 ? x[t] : 0.0);
-            if (grad) {
-                double* row = grad + std::size_t(k) * nx;
-                std::fill(row, row + nx, 0.0);
-                for (int i = 0; i < c->n; ++i)
-                    row[i] = -g[i];
-                if (t >= 0) row[t] = -1.0;
-            }
-        }
+        linearisedDistances(m, result, nx, x, grad, c, c->target);
     }
 
     // h(x) = J (x - q0) - e0 = 0: the pose error after the step vanishes to first order.
