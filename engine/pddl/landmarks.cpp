@@ -172,22 +172,27 @@ LandmarkGraph findLandmarks(const GroundTask& task, const core::Deadline& deadli
     // The landmarks of an operator: the union over its preconditions (a clause: the
     // intersection over its reached facts).
     std::vector<FactId> opLm, scratch, clauseLm;
+    // The landmarks every reached fact of a disjunction shares (empty when none is reached).
+    auto commonLandmarks = [&](const std::vector<FactId>& facts) -> const std::vector<FactId>& {
+        clauseLm.clear();
+        bool firstFact = true;
+        for (FactId f : facts) {
+            if (!reached[std::size_t(f)]) continue;
+            if (firstFact)
+                clauseLm = lm[std::size_t(f)];
+            else
+                intersectInto(clauseLm, lm[std::size_t(f)], scratch);
+            firstFact = false;
+        }
+        return clauseLm;
+    };
     auto operatorLandmarks = [&](const RelaxedOp& op, std::vector<FactId>& out) {
         out.clear();
         for (FactId q : op.pre)
             unionInto(out, lm[std::size_t(q)], scratch);
         const auto a = std::size_t(op.action);
         for (std::int32_t c = actionClauseBegin[a]; c < actionClauseBegin[a + 1]; ++c) {
-            bool firstFact = true;
-            for (FactId f : *clauses[std::size_t(c)]) {
-                if (!reached[std::size_t(f)]) continue;
-                if (firstFact)
-                    clauseLm = lm[std::size_t(f)];
-                else
-                    intersectInto(clauseLm, lm[std::size_t(f)], scratch);
-                firstFact = false;
-            }
-            unionInto(out, clauseLm, scratch);
+            unionInto(out, commonLandmarks(*clauses[std::size_t(c)]), scratch);
         }
     };
 
@@ -240,16 +245,7 @@ LandmarkGraph findLandmarks(const GroundTask& task, const core::Deadline& deadli
             for (FactId q : lm[std::size_t(g)])
                 isLm[std::size_t(q)] = 1;
         for (const auto& c : task.goalClauses) {
-            bool firstFact = true;
-            for (FactId f : c) {
-                if (!reached[std::size_t(f)]) continue;
-                if (firstFact)
-                    clauseLm = lm[std::size_t(f)];
-                else
-                    intersectInto(clauseLm, lm[std::size_t(f)], scratch);
-                firstFact = false;
-            }
-            for (FactId q : clauseLm)
+            for (FactId q : commonLandmarks(c))
                 isLm[std::size_t(q)] = 1;
         }
     }
@@ -311,16 +307,7 @@ LandmarkGraph findLandmarks(const GroundTask& task, const core::Deadline& deadli
         }
         for (std::size_t l = 0; l < graph.landmarks.size(); ++l) {
             if (graph.landmarks[l].facts.size() == 1) continue;
-            bool firstFact = true;
-            for (FactId f : graph.landmarks[l].facts) {
-                if (!reached[std::size_t(f)]) continue;
-                if (firstFact)
-                    clauseLm = lm[std::size_t(f)];
-                else
-                    intersectInto(clauseLm, lm[std::size_t(f)], scratch);
-                firstFact = false;
-            }
-            for (FactId q : clauseLm)
+            for (FactId q : commonLandmarks(graph.landmarks[l].facts))
                 if (factIndex[std::size_t(q)] >= 0)
                     graph.natural.push_back({factIndex[std::size_t(q)], std::int32_t(l)});
         }
