@@ -278,6 +278,19 @@ struct IkSolver::Impl {
         linearisedDistances(m, result, nx, x, grad, c, c->self->opt.safetyDistance);
     }
 
+    // Runs (and destroys) a configured SLSQP problem from x; on success its active joints
+    // go into `full`, clamped to their limits. False on a library failure.
+    bool optimizeInto(nlopt_opt o, std::vector<double>& x, Eigen::VectorXd& full) {
+        double fmin = 0;
+        const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
+        nlopt_destroy(o);
+        if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED) return false;
+        for (std::size_t k = 0; k < active.size(); ++k)
+            full[active[k]] = x[k];
+        clampActive(full);
+        return true;
+    }
+
     // One SLSQP run. Without contacts it is the kinematic polish. Returns false on a
     // library failure (the caller keeps the previous configuration).
     bool slsqp(Eigen::VectorXd& full, const std::vector<LinkContact>& contacts,
@@ -330,14 +343,7 @@ struct IkSolver::Impl {
         nlopt_set_xtol_rel(o, 1e-10);
         nlopt_set_ftol_abs(o, 1e-16);
         nlopt_set_maxeval(o, maxEval);
-        double fmin = 0;
-        const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
-        nlopt_destroy(o);
-        if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED) return false;
-        for (int k = 0; k < n; ++k)
-            full[active[std::size_t(k)]] = x[std::size_t(k)];
-        clampActive(full);
-        return true;
+        return optimizeInto(o, x, full);
     }
 
     // --- clearance step on the pose manifold ----------------------------------------
@@ -453,14 +459,7 @@ struct IkSolver::Impl {
         nlopt_add_equality_mconstraint(o, 6, &Impl::clearancePose, &c, ptol.data());
         nlopt_set_xtol_rel(o, 1e-8);
         nlopt_set_maxeval(o, 40);
-        double fmin = 0;
-        const nlopt_result rc = nlopt_optimize(o, x.data(), &fmin);
-        nlopt_destroy(o);
-        if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED) return false;
-        for (int k = 0; k < n; ++k)
-            full[active[std::size_t(k)]] = x[std::size_t(k)];
-        clampActive(full);
-        return true;
+        return optimizeInto(o, x, full);
     }
 };
 
