@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "tamp/symbolic_state.h"
+#include "world/pddl_names.h"
 #include "world_draw.h"
 
 namespace ts::widgets {
@@ -34,10 +35,11 @@ void Animation::setRecord(std::shared_ptr<const tamp::ExecutionRecord> record,
     byName_.clear();
     start_.clear();
     centreOffset_.clear();
+    // The record names entities by their PDDL symbols, derived as the backend derived them.
+    for (const auto& [symbol, id] : world::PddlNames(scene).bySymbol())
+        byName_[symbol] = toId(id);
     scene.forEach([&](const world::Entity& e) {
         const Id id = toId(e.id);
-        byName_[tamp::pddlName(e.name)] = id;
-        byName_[e.name] = id;
         const geometry::Pose p = scene.globalPose(e.id);
         start_[id] = p;
         const geometry::Aabb b = scene.worldAabb(e.id);

@@ -65,35 +65,6 @@ core::Result<QVector<Id>> addRemapped(world::WorldDocument& world,
     return added;
 }
 
-std::string lower(std::string s) {
-    for (char& c : s)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-/// True when a goal atom "(pred a b)" or "(not (pred a b))" names one of `names` (lower case).
-bool goalMentions(const std::string& goal, const std::set<std::string>& names) {
-    std::string token;
-    bool first = true;
-    auto flush = [&]() {
-        bool hit = false;
-        if (!token.empty()) {
-            if (!first && names.contains(lower(token))) hit = true;
-            if (token != "not") first = false;
-        }
-        token.clear();
-        return hit;
-    };
-    for (char c : goal) {
-        if (c == '(' || c == ')' || std::isspace(static_cast<unsigned char>(c))) {
-            if (flush()) return true;
-        } else {
-            token += c;
-        }
-    }
-    return flush();
-}
-
 } // namespace
 
 // ---- SnapshotCommand -----------------------------------------------------------------
@@ -260,32 +231,13 @@ bool RobotStartCommand::mergeWith(const QUndoCommand* other) {
 
 // ---- GoalsCommand / PlannerSettingsCommand -------------------------------------------
 
-namespace {
-/// The pins whose item still has an (attached_to ITEM OWNER) goal naming the pin's owner.
-Pins pinsForGoals(const Document& doc, const std::vector<std::string>& goals, Pins pins) {
-    std::erase_if(pins, [&](const auto& entry) {
-        const auto* item = doc.scene().find(toEntityId(entry.first));
-        const auto* owner = doc.scene().find(toEntityId(entry.second.owner));
-        if (item == nullptr || owner == nullptr) return true;
-        const std::string atom = "(attached_to " + item->name + " " + owner->name + ")";
-        return std::find(goals.begin(), goals.end(), atom) == goals.end();
-    });
-    return pins;
-}
-} // namespace
-
-GoalsCommand::GoalsCommand(Document* doc, std::vector<std::string> after, const QString& text)
-    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)),
-      pinsBefore_(doc->pins()), pinsAfter_(pinsForGoals(*doc, after_, doc->pins())) {}
-GoalsCommand::GoalsCommand(Document* doc, std::vector<std::string> after, Pins pins,
-                           const QString& text)
-    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)),
-      pinsBefore_(doc->pins()), pinsAfter_(pinsForGoals(*doc, after_, std::move(pins))) {}
+GoalsCommand::GoalsCommand(Document* doc, std::vector<world::Goal> after, const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(doc->world().goals), after_(std::move(after)) {}
 void GoalsCommand::undo() {
-    doc_->setGoals(before_, pinsBefore_);
+    doc_->setGoals(before_);
 }
 void GoalsCommand::redo() {
-    doc_->setGoals(after_, pinsAfter_);
+    doc_->setGoals(after_);
 }
 
 PlannerSettingsCommand::PlannerSettingsCommand(Document* doc, world::PlannerSettings after)
@@ -316,7 +268,7 @@ QUndoCommand* makeAddCommand(Document* doc, std::vector<world::Entity> entities,
 QUndoCommand* makeDeleteCommand(Document* doc, const QVector<Id>& ids, QString* error) {
     world::WorldDocument before = doc->snapshot();
     world::WorldDocument after = before;
-    std::set<std::string> names;
+    std::vector<std::string> names;
     std::vector<world::EntityId> doomed;
     for (Id id : ids) {
         if (id == kRobotId || !after.scene.contains(toEntityId(id))) continue;
@@ -331,17 +283,22 @@ QUndoCommand* makeDeleteCommand(Document* doc, const QVector<Id>& ids, QString* 
     // Children first, so no survivor gets reparented to the world on the way.
     std::ranges::sort(doomed, std::ranges::greater{}, [](world::EntityId e) { return toIndex(e); });
     doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+    std::size_t goalsDropped = 0;
     for (auto id : doomed) {
-        if (const auto* e = after.scene.find(id)) names.insert(lower(e->name));
+        if (const auto* e = after.scene.find(id)) names.push_back(e->name);
+        goalsDropped += world::eraseGoalsNaming(after.goals, id);
         if (auto st = after.scene.remove(id); !st) {
             if (error) *error = qs(st.error().format());
             return nullptr;
         }
     }
-    std::erase_if(after.goals, [&](const std::string& g) { return goalMentions(g, names); });
-    const QString text = doomed.size() == 1
-                             ? QObject::tr("Delete %1").arg(qs(*names.begin()))
-                             : QObject::tr("Delete %n entities", nullptr, int(doomed.size()));
+    QString text = doomed.size() == 1
+                       ? QObject::tr("Delete %1").arg(qs(names.front()))
+                       : QObject::tr("Delete %n entities", nullptr, int(doomed.size()));
+    if (goalsDropped == 1)
+        text += QObject::tr(" and the goal naming it");
+    else if (goalsDropped > 1)
+        text += QObject::tr(" and the %1 goals naming it").arg(goalsDropped);
     return new SnapshotCommand(doc, text, std::move(before), std::move(after), {});
 }
 

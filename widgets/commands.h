@@ -138,19 +138,16 @@ private:
     int serial_;
 };
 
-/// Replaces the goal atoms and the pinned placements (pins of items whose goal is gone are
-/// dropped; without `pins` the current pins are kept for the goals that remain).
+/// Replaces the goals (with their pins) in one undo step.
 class GoalsCommand : public QUndoCommand {
 public:
-    GoalsCommand(Document* doc, std::vector<std::string> after, const QString& text);
-    GoalsCommand(Document* doc, std::vector<std::string> after, Pins pins, const QString& text);
+    GoalsCommand(Document* doc, std::vector<world::Goal> after, const QString& text);
     void undo() override;
     void redo() override;
 
 private:
     Document* doc_;
-    std::vector<std::string> before_, after_;
-    Pins pinsBefore_, pinsAfter_;
+    std::vector<world::Goal> before_, after_;
 };
 
 class PlannerSettingsCommand : public QUndoCommand {
@@ -171,7 +168,8 @@ private:
 /// by name) and selects the first. Names are made unique.
 [[nodiscard]] QUndoCommand* makeAddCommand(Document* doc, std::vector<world::Entity> entities,
                                            const QString& text, QString* error);
-/// Deletes the entities and their descendants; goals naming them are dropped too.
+/// Deletes the entities and their descendants; goals naming them are dropped in the same
+/// step, and the command's text says so ("Delete cube1 and its goal").
 [[nodiscard]] QUndoCommand* makeDeleteCommand(Document* doc, const QVector<Id>& ids,
                                               QString* error);
 /// Copies the entities with their descendants (a clipboard payload, parents first).

@@ -1,26 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "document.h"
 
+#include <algorithm>
+
 #include <QFileInfo>
 
 #include "world/furniture.h"
 #include "world/support.h"
 
 namespace ts::widgets {
-
-std::optional<std::pair<Id, PinnedPlacement>> pinnedPlacementOf(const world::Scene& scene,
-                                                                const world::GoalPin& pin) {
-    const world::Entity* item = scene.find(pin.item);
-    const world::Entity* owner = scene.find(pin.owner);
-    if (item == nullptr || owner == nullptr) return std::nullopt;
-    PinnedPlacement p;
-    p.owner = toId(owner->id);
-    p.surface = pin.surface;
-    p.yaw = pin.yaw;
-    p.surface_T_item =
-        geometry::Pose::fromXyzYaw(pin.x, pin.y, world::restingOffset(*item), pin.yaw);
-    return std::pair{toId(item->id), p};
-}
 
 Document::Document(QObject* parent) : QObject(parent) {
     connect(&undo_, &QUndoStack::cleanChanged, this,
@@ -59,10 +47,6 @@ void Document::reset(world::WorldDocument world, const QString& path, bool modif
     undo_.clear();
     undo_.setClean();
     selection_.clear();
-    pins_.clear();
-    for (const auto& pin : world_.pins)
-        if (auto p = pinnedPlacementOf(world_.scene, pin)) pins_[p->first] = p->second;
-    world_.pins.clear();
     forcedModified_ = modified;
     if (path_ != path) {
         path_ = path;
@@ -99,41 +83,33 @@ std::string Document::toXml() const {
 world::WorldDocument Document::snapshot() const {
     world::WorldDocument copy = world_;
     copy.warnings.clear();
-    copy.pins = goalPins();
+    copy.goals = plannableGoals();
     return copy;
 }
 
-std::vector<world::GoalPin> toGoalPins(const world::Scene& scene, const Pins& pins) {
-    std::vector<world::GoalPin> out;
-    for (const auto& [id, pin] : pins) {
-        const world::Entity* item = scene.find(toEntityId(id));
-        const world::Entity* owner = scene.find(toEntityId(pin.owner));
-        if (item == nullptr || owner == nullptr) continue; // deleted; undo brings it back
-        out.push_back({item->name, owner->name, pin.surface, pin.surface_T_item.position.x(),
-                       pin.surface_T_item.position.y(), pin.yaw});
-    }
-    return out;
-}
-
-std::vector<world::GoalPin> Document::goalPins(QStringList* problems) const {
-    std::vector<world::GoalPin> out;
-    for (auto& g : toGoalPins(world_.scene, pins_)) {
+std::vector<world::Goal> Document::plannableGoals(QStringList* problems) const {
+    std::vector<world::Goal> out;
+    for (world::Goal g : world_.goals) {
         std::string why;
-        if (auto pose = world::pinnedPose(world_.scene, g); !pose) {
-            why = pose.error().message;
-        } else {
-            out.push_back(g);
-            if (auto clash = world::overlappingPins(world_.scene, out)) {
+        if (g.pin) {
+            if (auto pose = world::pinnedPose(world_.scene, g.item(), g.owner(), *g.pin); !pose) {
+                why = pose.error().message;
+            } else {
+                out.push_back(g);
+                if (auto clash = world::overlappingPins(world_.scene, out)) why = *clash;
                 out.pop_back();
-                why = *clash;
             }
         }
-        if (why.empty()) continue;
-        if (problems)
-            problems->push_back(tr("The pinned placement of %1 on %2: %3")
-                                    .arg(QString::fromStdString(g.item),
-                                         QString::fromStdString(g.owner),
-                                         QString::fromStdString(why)));
+        if (!why.empty()) {
+            if (problems)
+                problems->push_back(
+                    tr("The pinned placement of %1 on %2: %3")
+                        .arg(QString::fromStdString(world::argName(g.item(), world_.scene)),
+                             QString::fromStdString(world::argName(g.owner(), world_.scene)),
+                             QString::fromStdString(why)));
+            g.pin.reset();
+        }
+        out.push_back(std::move(g));
     }
     return out;
 }
@@ -142,7 +118,6 @@ void Document::restoreWorld(const world::WorldDocument& world) {
     const auto goals = world_.goals;
     const auto planner = world_.planner;
     world_ = world;
-    world_.pins.clear();
     pruneSelection();
     emit worldReset();
     if (goals != world_.goals) emit goalsChanged();
@@ -165,6 +140,10 @@ core::Status Document::rename(Id id, const QString& name) {
     if (auto st = world_.scene.rename(toEntityId(id), name.toStdString()); !st) return st;
     emit structureChanged();
     emit entityChanged(id);
+    // Goals hold ids: they name the entity by its new name already; their text changed.
+    if (std::ranges::any_of(world_.goals,
+                            [&](const world::Goal& g) { return g.names(toEntityId(id)); }))
+        emit goalsChanged();
     return {};
 }
 
@@ -183,6 +162,10 @@ core::Status Document::setProperties(Id id, const world::Entity& p) {
     e->kind = p.kind;
     e->shapes = p.shapes;
     e->surfaces = p.surfaces;
+    // A plain object's top surface follows its shapes (a resized tray carries more, a box
+    // turned into a sphere carries nothing).
+    if (p.furniture == world::FurnitureType::None)
+        world::refreshTopSurface(*e, !world_.scene.children(e->id).empty());
     e->colour = p.colour;
     e->graspable = p.graspable;
     e->furniture = p.furniture;
@@ -205,23 +188,25 @@ core::Status Document::setProperties(Id id, const world::Entity& p) {
     return {};
 }
 
-void Document::setGoals(const std::vector<std::string>& goals) {
+void Document::setGoals(const std::vector<world::Goal>& goals) {
     world_.goals = goals;
     emit goalsChanged();
 }
 
-void Document::setGoals(const std::vector<std::string>& goals, const Pins& pins) {
-    world_.goals = goals;
-    pins_ = pins;
-    emit goalsChanged();
+const world::Goal* Document::pinnedGoalOf(Id item) const {
+    for (const auto& g : world_.goals)
+        if (g.pin && g.isPlacement() && g.item() == toEntityId(item)) return &g;
+    return nullptr;
 }
 
 std::optional<geometry::Pose> Document::pinnedWorldPose(Id item) const {
-    const auto it = pins_.find(item);
-    if (it == pins_.end() || !world_.scene.contains(toEntityId(item))) return std::nullopt;
-    const auto surface = world_.scene.surfacePose(toEntityId(it->second.owner), it->second.surface);
+    const world::Goal* g = pinnedGoalOf(item);
+    const world::Entity* e = world_.scene.find(toEntityId(item));
+    if (g == nullptr || e == nullptr) return std::nullopt;
+    const auto surface = world_.scene.surfacePose(g->owner(), g->pin->surface);
     if (!surface) return std::nullopt;
-    return *surface * it->second.surface_T_item;
+    return *surface * geometry::Pose::fromXyzYaw(g->pin->x, g->pin->y, world::restingOffset(*e),
+                                                 g->pin->yaw);
 }
 
 void Document::setPlannerSettings(const world::PlannerSettings& settings) {

@@ -11,12 +11,13 @@
 #include <QStringList>
 #include <QUndoStack>
 #include <QVector>
-#include <map>
 #include <optional>
-#include <utility>
+#include <vector>
 
 #include "core/result.h"
 #include "world/scene.h"
+#include "world/goal.h"
+#include "world/world_document.h"
 #include "world/world_file.h"
 
 namespace ts::widgets {
@@ -32,28 +33,6 @@ inline constexpr Id kRobotId = 0xFFFFFFF0u;
 [[nodiscard]] inline Id toId(world::EntityId id) {
     return world::toIndex(id);
 }
-
-/// A goal's exact placement, pinned by clicking a point of the destination's surface: the
-/// item's pose in the surface frame (origin at the centre of the top face, z up), upright
-/// and resting on it. The goal atom stays (attached_to ITEM OWNER); the pin says where on
-/// OWNER. Saved in the world file as a world::GoalPin on the goal's <goal> element.
-struct PinnedPlacement {
-    Id owner = 0;
-    std::string surface;
-    geometry::Pose surface_T_item; ///< turned by `yaw` about z, z = the item's resting offset
-    double yaw = 0.0; ///< rad, the heading the file stores (exact, for a save/load fixed point)
-    friend bool operator==(const PinnedPlacement&, const PinnedPlacement&) = default;
-};
-
-/// The placement a world::GoalPin denotes in `scene`; nullopt when its names do not exist.
-[[nodiscard]] std::optional<std::pair<Id, PinnedPlacement>>
-pinnedPlacementOf(const world::Scene& scene, const world::GoalPin& pin);
-/// Pins by item id.
-using Pins = std::map<Id, PinnedPlacement>;
-
-/// The pins as world::GoalPin (entity names), skipping those whose item or owner is gone;
-/// no other checks (world::pinnedPose, world::overlappingPins do those).
-[[nodiscard]] std::vector<world::GoalPin> toGoalPins(const world::Scene& scene, const Pins& pins);
 
 class Document : public QObject {
     Q_OBJECT
@@ -91,23 +70,19 @@ public:
     /// Replaces the entity's editable properties (shapes, colour, kind, flags, furniture
     /// parameters, surfaces, local pose); id, name and parent stay.
     [[nodiscard]] core::Status setProperties(Id id, const world::Entity& properties);
-    void setGoals(const std::vector<std::string>& goals);
-    /// Goals and pinned placements together (one undo step sets both).
-    void setGoals(const std::vector<std::string>& goals, const Pins& pins);
-    /// Pinned placements of goal items. They are part of the undo history with the goals,
-    /// and are saved in the world file (world() itself carries none: snapshot() and the
-    /// saved file add them as world::GoalPin).
-    [[nodiscard]] const Pins& pins() const { return pins_; }
-    /// The pins as the world file stores them: those valid in the current scene whose item
-    /// and owner exist (world::pinnedPose). `problems` gets one sentence per pin left out
-    /// (an edit since the click moved furniture onto it, or shrank its surface).
-    [[nodiscard]] std::vector<world::GoalPin> goalPins(QStringList* problems = nullptr) const;
+    /// Replaces the goals (world::Goal over entity ids, with their pins).
+    void setGoals(const std::vector<world::Goal>& goals);
+    /// The goals as they are planned and saved: a pin that is no longer valid in the current
+    /// scene (an edit since the click moved furniture onto it, or shrank its surface) is
+    /// left out, with one sentence in `problems`; the goal itself stays.
+    [[nodiscard]] std::vector<world::Goal> plannableGoals(QStringList* problems = nullptr) const;
     /// World pose of a pinned item's placement, when the pin's owner and surface exist.
     [[nodiscard]] std::optional<geometry::Pose> pinnedWorldPose(Id item) const;
+    /// The pin of `item`'s goal, if it has one.
+    [[nodiscard]] const world::Goal* pinnedGoalOf(Id item) const;
     void setPlannerSettings(const world::PlannerSettings& settings);
-    /// A copy of the world with its pins (goalPins()), for planning and for structural
-    /// commands that restore snapshots (restoreWorld keeps the current pins: they follow
-    /// the goals' undo history).
+    /// A copy of the world with plannableGoals(), for planning, saving and for structural
+    /// commands that restore snapshots.
     [[nodiscard]] world::WorldDocument snapshot() const;
 
     // Selection (not part of the undo history).
@@ -135,7 +110,6 @@ private:
     QUndoStack undo_;
     QString path_;
     QVector<Id> selection_;
-    Pins pins_;
     bool forcedModified_ = false;
 };
 

@@ -6,13 +6,12 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
 #include "commands.h"
 #include "world/support.h"
-#include "world/world_file.h"
+#include "world/goal.h"
 
 namespace ts::widgets {
 
@@ -21,37 +20,24 @@ QString qs(const std::string& s) {
     return QString::fromStdString(s);
 }
 
-QStringList atomTokens(const QString& atom) {
-    QString t = atom;
-    t.replace(QLatin1Char('('), QLatin1Char(' ')).replace(QLatin1Char(')'), QLatin1Char(' '));
-    return t.split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts);
-}
-} // namespace
-
-QString goalSentence(const QString& atom) {
-    QStringList tok = atomTokens(atom);
-    bool negated = false;
-    if (!tok.isEmpty() && tok.front() == QStringLiteral("not")) {
-        negated = true;
-        tok.removeFirst();
-    }
-    if (tok.isEmpty()) return atom;
-    const QString p = tok.front();
+QString goalSentence(const world::Goal& goal, const world::Scene& scene) {
+    auto name = [&](std::size_t i) {
+        const world::Entity* e = scene.find(goal.args[i]);
+        return e ? qs(e->name) : qs(world::argName(goal.args[i], scene));
+    };
     QString s;
-    if (p == QStringLiteral("attached_to") && tok.size() == 3)
-        s = negated ? QObject::tr("%1 is not on %2").arg(tok[1], tok[2])
-                    : QObject::tr("%1 rests on %2").arg(tok[1], tok[2]);
-    else if (p == QStringLiteral("obj_at") && tok.size() == 3)
-        s = QObject::tr("%1 %2at position %3")
-                .arg(tok[1], negated ? QObject::tr("is not ") : QString(), tok[2]);
-    else if (p == QStringLiteral("holding") && tok.size() >= 2)
-        s = QObject::tr("the robot %1holds %2")
-                .arg(negated ? QObject::tr("no longer ") : QString(), tok.back());
-    else if (p == QStringLiteral("base_at") && tok.size() == 2)
-        s = QObject::tr("the base %1at %2")
-                .arg(negated ? QObject::tr("is not ") : QObject::tr("is "), tok[1]);
+    if (goal.isPlacement() && goal.owner() == world::kRobotArg)
+        s = QObject::tr("the robot holds %1").arg(name(0));
+    else if (goal.isPlacement())
+        s = QObject::tr("%1 rests on %2").arg(name(0), name(1));
     else
-        return atom;
+        return qs(world::goalText(goal, scene));
+    if (goal.pin)
+        s += QObject::tr(", pinned at (%1, %2), turned %3°, on %4")
+                 .arg(goal.pin->x, 0, 'f', 3)
+                 .arg(goal.pin->y, 0, 'f', 3)
+                 .arg(goal.pin->yaw * 180.0 / 3.14159265358979323846, 0, 'f', 0)
+                 .arg(qs(goal.pin->surface));
     return s;
 }
 
@@ -84,7 +70,7 @@ QString goalRefusal(const world::Scene& scene, Id item, Id owner) {
         .arg(fp.height, 0, 'f', 3);
 }
 
-std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owner,
+std::optional<world::GoalPin> pinAt(const world::Scene& scene, Id item, Id owner,
                                      const Eigen::Vector3d& world_point, QString* why) {
     const auto* e = scene.find(toEntityId(item));
     const auto* o = scene.find(toEntityId(owner));
@@ -103,17 +89,12 @@ std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owne
             std::abs(local.y()) > s.sizeY / 2 + 1e-6)
             continue;
         onSurface = true;
-        PinnedPlacement pin;
-        pin.owner = owner;
-        pin.surface = s.name;
         // Same heading as now, expressed in the surface frame; upright on the top face.
         const double yaw =
             geometry::Pose(Eigen::Vector3d::Zero(),
                            (sp->orientation.conjugate() * world_T_item.orientation).normalized())
                 .yaw();
-        pin.yaw = yaw;
-        pin.surface_T_item =
-            geometry::Pose::fromXyzYaw(local.x(), local.y(), world::restingOffset(*e), yaw);
+        const world::GoalPin pin{s.name, local.x(), local.y(), yaw};
         // The footprint's corners (or circle) must stay on the surface.
         const double c = std::abs(std::cos(yaw)), sn = std::abs(std::sin(yaw));
         const double halfX = fp.radius > 0 ? fp.radius : 0.5 * (c * fp.sizeX + sn * fp.sizeY);
@@ -132,8 +113,7 @@ std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owne
             continue;
         }
         // Nothing the robot cannot move may stand there (the file's rule: world::pinnedPose).
-        const world::GoalPin check{e->name, o->name, s.name, local.x(), local.y(), yaw};
-        if (auto pose = world::pinnedPose(scene, check); !pose) {
+        if (auto pose = world::pinnedPose(scene, e->id, o->id, pin); !pose) {
             if (why) *why = QString::fromStdString(pose.error().message);
             continue;
         }
@@ -200,19 +180,8 @@ void GoalsPanel::rebuild() {
     list_->clear();
     for (const auto& g : doc_->world().goals) {
         auto* item = new QTreeWidgetItem(list_);
-        QString sentence = goalSentence(qs(g));
-        for (const auto& [id, pin] : doc_->pins()) {
-            const auto* e = doc_->scene().find(toEntityId(id));
-            const auto* o = doc_->scene().find(toEntityId(pin.owner));
-            if (e && o && g == "(attached_to " + e->name + " " + o->name + ")")
-                sentence += tr(", pinned at (%1, %2), turned %3°, on %4")
-                                .arg(pin.surface_T_item.position.x(), 0, 'f', 3)
-                                .arg(pin.surface_T_item.position.y(), 0, 'f', 3)
-                                .arg(pin.yaw * 180.0 / 3.14159265358979323846, 0, 'f', 0)
-                                .arg(qs(pin.surface));
-        }
-        item->setText(0, sentence);
-        item->setText(1, qs(g));
+        item->setText(0, goalSentence(g, doc_->scene()));
+        item->setText(1, qs(world::goalText(g, doc_->scene())));
     }
     if (current >= 0 && current < list_->topLevelItemCount())
         list_->setCurrentItem(list_->topLevelItem(current));
@@ -264,7 +233,7 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
     // is adding to the item set.
     if (!pending_.isEmpty() && !e->surfaces.empty() && !(additive && isItem) &&
         !pending_.contains(id)) {
-        std::vector<std::string> goals = doc_->world().goals;
+        std::vector<world::Goal> goals = doc_->world().goals;
         QStringList added;
         for (Id item : pending_) {
             const QString why = goalRefusal(scene, item, id);
@@ -273,9 +242,7 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
                 return;
             }
         }
-        Pins pins = doc_->pins();
-        for (Id item : pending_)
-            pins.erase(item); // a new goal replaces the old pin
+        std::optional<world::GoalPin> pin;
         if (pin_->isChecked()) {
             if (pending_.size() != 1) {
                 refuse(tr("Pin one item at a time: one point is one placement."));
@@ -286,28 +253,29 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
                 return;
             }
             QString why;
-            const auto pin = pinAt(scene, pending_.front(), id, *point, &why);
+            pin = pinAt(scene, pending_.front(), id, *point, &why);
             if (!pin) {
                 refuse(why);
                 return;
             }
-            pins[pending_.front()] = *pin;
-            if (auto clash = world::overlappingPins(scene, toGoalPins(scene, pins))) {
+        }
+        for (Id item : pending_) {
+            // A new goal for an item replaces its old placement goal (and its pin).
+            std::erase_if(goals, [&](const world::Goal& g) {
+                return g.isPlacement() && g.item() == toEntityId(item);
+            });
+            world::Goal goal = world::placementGoal(toEntityId(item), e->id);
+            goal.pin = pin;
+            added << qs(world::goalText(goal, scene));
+            goals.push_back(std::move(goal));
+        }
+        if (pin)
+            if (auto clash = world::overlappingPins(scene, goals)) {
                 refuse(qs(*clash));
                 return;
             }
-        }
-        for (Id item : pending_) {
-            const auto* it = scene.find(toEntityId(item));
-            // A new goal for an item replaces its old placement goal.
-            const QString prefix = QStringLiteral("(attached_to %1 ").arg(qs(it->name));
-            std::erase_if(goals, [&](const std::string& g) { return qs(g).startsWith(prefix); });
-            const std::string atom = "(attached_to " + it->name + " " + e->name + ")";
-            goals.push_back(atom);
-            added << qs(atom);
-        }
-        doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), std::move(pins),
-                                                 tr("Goal: %1").arg(added.join(QLatin1Char(' ')))));
+        doc_->undoStack()->push(
+            new GoalsCommand(doc_, std::move(goals), tr("Goal: %1").arg(added.join(QLatin1Char(' ')))));
         pending_.clear();
         emit status(tr("Added %1").arg(added.join(QStringLiteral(", "))));
         rebuild();
@@ -338,25 +306,30 @@ void GoalsPanel::handleClick(quint32 id, Qt::KeyboardModifiers mods,
 
 void GoalsPanel::editCurrent() {
     const int row = list_->indexOfTopLevelItem(list_->currentItem());
-    if (row < 0) return;
-    std::vector<std::string> goals = doc_->world().goals;
+    std::vector<world::Goal> goals = doc_->world().goals;
+    if (row < 0 || row >= int(goals.size())) return;
+    world::Goal& goal = goals[std::size_t(row)];
+    const QString before = qs(world::goalText(goal, doc_->scene()));
     bool ok = false;
     const QString text = QInputDialog::getText(this, tr("Edit goal"), tr("PDDL atom:"),
-                                               QLineEdit::Normal, qs(goals[std::size_t(row)]), &ok)
+                                               QLineEdit::Normal, before, &ok)
                              .trimmed();
-    if (!ok || text.isEmpty() || text.toStdString() == goals[std::size_t(row)]) return;
-    if (!text.startsWith(QLatin1Char('(')) ||
-        text.count(QLatin1Char('(')) != text.count(QLatin1Char(')'))) {
-        refuse(tr("“%1” is not a PDDL atom like (attached_to cube1 table).").arg(text));
+    if (!ok || text.isEmpty() || text == before) return;
+    // The one goal parser: names must be entities, the same rules as the world file's.
+    auto parsed = world::parseGoal(text.toStdString(), doc_->scene());
+    if (!parsed) {
+        refuse(qs(parsed.error().message));
         return;
     }
-    goals[std::size_t(row)] = text.toStdString();
+    // The pin stays with the same placement goal only.
+    if (parsed->predicate == goal.predicate && parsed->args == goal.args) parsed->pin = goal.pin;
+    goal = std::move(*parsed);
     doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), tr("Edit goal")));
 }
 
 void GoalsPanel::moveCurrent(int delta) {
     const int row = list_->indexOfTopLevelItem(list_->currentItem());
-    std::vector<std::string> goals = doc_->world().goals;
+    std::vector<world::Goal> goals = doc_->world().goals;
     const int to = row + delta;
     if (row < 0 || to < 0 || to >= int(goals.size())) return;
     std::swap(goals[std::size_t(row)], goals[std::size_t(to)]);
@@ -366,7 +339,7 @@ void GoalsPanel::moveCurrent(int delta) {
 
 void GoalsPanel::deleteCurrent() {
     const int row = list_->indexOfTopLevelItem(list_->currentItem());
-    std::vector<std::string> goals = doc_->world().goals;
+    std::vector<world::Goal> goals = doc_->world().goals;
     if (row < 0 || row >= int(goals.size())) return;
     goals.erase(goals.begin() + row);
     doc_->undoStack()->push(new GoalsCommand(doc_, std::move(goals), tr("Delete goal")));

@@ -21,8 +21,8 @@ class QTreeWidget;
 
 namespace ts::widgets {
 
-/// "cube1 rests on table-2" for (attached_to cube1 table-2); the atom itself otherwise.
-[[nodiscard]] QString goalSentence(const QString& atom);
+/// "cube1 rests on table-2" for (attached_to cube1 table-2), with its pin; the atom otherwise.
+[[nodiscard]] QString goalSentence(const world::Goal& goal, const world::Scene& scene);
 
 /// Why `item` cannot be put on `owner`, or empty when the goal is acceptable.
 [[nodiscard]] QString goalRefusal(const world::Scene& scene, Id item, Id owner);
@@ -30,9 +30,9 @@ namespace ts::widgets {
 /// The placement of `item` resting on `owner` at the clicked world point (on the top face of
 /// one of owner's surfaces), keeping the item's heading; nullopt with the reason in `why`
 /// when the point is on no surface of owner or the item would overhang its edge there.
-[[nodiscard]] std::optional<PinnedPlacement> pinAt(const world::Scene& scene, Id item, Id owner,
-                                                   const Eigen::Vector3d& world_point,
-                                                   QString* why);
+[[nodiscard]] std::optional<world::GoalPin> pinAt(const world::Scene& scene, Id item, Id owner,
+                                                 const Eigen::Vector3d& world_point,
+                                                 QString* why);
 
 class GoalsPanel : public QWidget {
     Q_OBJECT

@@ -610,7 +610,7 @@ bool MainWindow::saveWorld(const QString& path) {
         return false;
     }
     QStringList unsaved;
-    (void)doc_->goalPins(&unsaved);
+    (void)doc_->plannableGoals(&unsaved);
     for (const QString& why : unsaved)
         log(tr("%1. Not written; the goal is saved without it.").arg(why), true);
     autosave_->removeFile();
@@ -1027,7 +1027,10 @@ void MainWindow::importMeshDialog() {
 void MainWindow::deleteSelection() {
     QString why;
     QUndoCommand* cmd = makeDeleteCommand(doc_, doc_->selection(), &why);
-    if (cmd) doc_->undoStack()->push(cmd);
+    if (!cmd) return;
+    const QString text = cmd->text(); // says which goals go with the entities
+    doc_->undoStack()->push(cmd);
+    statusBar()->showMessage(text, 5000);
 }
 
 void MainWindow::copySelection() {

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <exception>
 
+#include "tamp/solve_request.h"
+
 #if __has_include("tamp/geometric_backend.h")
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
@@ -79,13 +81,14 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
         if (error) *error = tr("A plan is already being computed.");
         return false;
     }
-    auto goal = tamp::parseGoal(world.goals);
-    if (!goal) {
-        if (error) *error = QString::fromStdString(goal.error().format());
+    if (world.goals.empty()) {
+        if (error) *error = tr("The world has no goals. Use “Set goal” to add one.");
         return false;
     }
-    if (goal->empty()) {
-        if (error) *error = tr("The world has no goals. Use “Set goal” to add one.");
+    // The one solve request (engine): the same options as `tamp solve` on this world.
+    auto made = tamp::solveOptions(world);
+    if (!made) {
+        if (error) *error = QString::fromStdString(made.error().format());
         return false;
     }
     auto domain = tamp::loadTiagoDomain();
@@ -100,15 +103,7 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
     running_ = true;
     clock_.start();
     const int serial = ++runSerial_;
-    tamp::SolveOptions options;
-    options.goal = std::move(*goal);
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
-    options.pins = tamp::pinnedGoals(world, options.goal); // world.pins: Document::snapshot()
-#endif
-    options.seed = world.planner.seed;
-    options.optimal = world.planner.optimal;
-    options.timeoutSeconds = world.planner.timeBudget;
-    options.maxIterations = world.planner.maxIterations;
+    tamp::SolveOptions options = std::move(*made);
     options.cancel = cancel_.token();
     options.worldName = worldName.toStdString();
     emit started();

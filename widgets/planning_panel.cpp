@@ -372,12 +372,17 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     case tamp::SolveStatus::Unsolvable:
         text = tr("Unreachable goal: %1").arg(qs(result_->message));
         break;
+    case tamp::SolveStatus::GaveUp:
+        text = tr("Gave up (nothing proved): %1").arg(qs(result_->message));
+        break;
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
     }
     // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
     if (solved && animation_.valid()) {
         const auto end = animation_.at(animation_.duration());
-        for (const auto& [id, pin] : doc_->pins()) {
+        for (const auto& g : doc_->world().goals) {
+            if (!g.pin) continue;
+            const Id id = toId(g.item());
             const auto target = doc_->pinnedWorldPose(id);
             const auto* e = doc_->scene().find(toEntityId(id));
             const auto it = end.items.find(id);

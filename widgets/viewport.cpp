@@ -291,15 +291,10 @@ void Viewport::buildFrame(render::DrawData& out) {
         for (const auto& g : grabbed_)
             options.unpickable.insert(g.id);
     // Pinned goal placements whose goal still stands, as ghosts.
-    for (const auto& [id, pin] : doc_->pins()) {
-        const auto* e = doc_->scene().find(toEntityId(id));
-        const auto* o = doc_->scene().find(toEntityId(pin.owner));
-        const auto pose = doc_->pinnedWorldPose(id);
-        if (!e || !o || !pose) continue;
-        const std::string atom = "(attached_to " + e->name + " " + o->name + ")";
-        const auto& goals = doc_->world().goals;
-        if (std::find(goals.begin(), goals.end(), atom) != goals.end())
-            options.ghosts.emplace_back(id, *pose);
+    for (const auto& g : doc_->world().goals) {
+        if (!g.pin) continue;
+        if (const auto pose = doc_->pinnedWorldPose(toId(g.item())))
+            options.ghosts.emplace_back(toId(g.item()), *pose);
     }
     if (optionsHook_) optionsHook_(options);
     builder_.build(doc_->world(), options, out);

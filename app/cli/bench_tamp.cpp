@@ -13,6 +13,7 @@
 #include "tamp/geometric_backend.h"
 #include "tamp/json.h"
 #include "tamp/loop.h"
+#include "tamp/solve_request.h"
 #include "world/world_file.h"
 #define TS_CLI_HAVE_TAMP 1
 #endif
@@ -61,8 +62,8 @@ int runBench(const ParsedArgs& args) {
                                core::notFound("bundled world '" + name + "' not found"));
         auto doc = world::loadWorld(path);
         if (!doc) return reportError("bench tamp", doc.error());
-        auto goal = tamp::parseGoal(doc->goals);
-        if (!goal) return reportError("bench tamp", goal.error());
+        world::PlannerSettings settings = doc->planner;
+        settings.timeBudget = *timeout;
         WorldFigures f;
         f.world = name;
         for (long long s = 1; s <= *seeds; ++s) {
@@ -70,13 +71,10 @@ int runBench(const ParsedArgs& args) {
             auto backend = tamp::GeometricBackend::create(*doc, *model, std::uint64_t(s));
             if (!backend) return reportError("bench tamp", backend.error());
             auto planner = tamp::makePddlPlanner();
-            tamp::SolveOptions o;
-            o.goal = *goal;
-            o.seed = std::uint64_t(s);
-            o.optimal = doc->planner.optimal;
-            o.timeoutSeconds = *timeout;
+            auto options = tamp::solveOptions(*doc, doc->goals, settings, std::uint64_t(s));
+            if (!options) return reportError("bench tamp", options.error());
+            tamp::SolveOptions& o = *options;
             o.cancel = interruptToken();
-            o.maxIterations = std::max(1, doc->planner.maxIterations);
             o.worldName = path;
             auto r = tamp::solve(**backend, *planner, *domain, o);
             ++f.runs;

@@ -27,7 +27,8 @@ const char* kExitCodeHelp =
     "  0   success\n"
     "  1   bad input (the message names the file, line and what was expected)\n"
     "  2   the problem was proved unsolvable / the goal is unreachable\n"
-    "  3   time or memory limit reached\n"
+    "  3   a limit was reached first: time, memory, or a sampling limit (gave up after\n"
+    "      N iterations or base poses; nothing is proved, the message names the option)\n"
     "  4   cancelled (SIGINT or SIGTERM)\n"
     "  70  internal error (a bug: please report it)\n";
 

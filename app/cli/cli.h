@@ -20,7 +20,7 @@ enum ExitCode : int {
     kExitOk = 0,
     kExitBadInput = 1,   ///< bad input: message names file, line and what was expected
     kExitUnsolvable = 2, ///< the problem was proved unsolvable / the goal unreachable
-    kExitLimit = 3,      ///< time or memory limit reached
+    kExitLimit = 3,      ///< time, memory or sampling limit reached (gave up: nothing proved)
     kExitCancelled = 4,  ///< cancelled (SIGINT / SIGTERM)
     kExitInternal = 70,  ///< internal error (a bug: please report it)
 };

@@ -9,6 +9,7 @@
 #include "collision/scene_collision.h"
 #include "geometry/shape.h"
 #include "world/grid_map.h"
+#include "world/pddl_names.h"
 #include "world/support.h"
 #include "world/world_file.h"
 
@@ -100,8 +101,16 @@ int run(const ParsedArgs& args) {
 
     std::printf("\ngoals:\n");
     if (doc.goals.empty()) std::printf("  (none)\n");
-    for (const auto& g : doc.goals)
-        std::printf("  %s\n", g.c_str());
+    const world::PddlNames symbols(scene);
+    for (const auto& g : doc.goals) {
+        std::string pddl = "(" + g.predicate;
+        for (world::EntityId id : g.args)
+            pddl += " " + symbols.of(id);
+        pddl += ")";
+        const std::string text = world::goalText(g, scene);
+        std::printf("  %s%s%s\n", text.c_str(), pddl == text ? "" : "  planned as ",
+                    pddl == text ? "" : pddl.c_str());
+    }
 
     int problems = 0;
     collision::CollisionWorld cw;

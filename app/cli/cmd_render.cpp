@@ -23,6 +23,7 @@
 #include "robot/tiago.h"
 #include "tamp/execution_record.h"
 #include "tamp/symbolic_state.h"
+#include "world/pddl_names.h"
 #include "world/world_file.h"
 #endif
 
@@ -103,14 +104,11 @@ Eigen::VectorXd configurationAt(const tamp::ExecutionRecord& record, const robot
 Eigen::VectorXd applyRecord(const tamp::ExecutionRecord& record, const robot::RobotModel& model,
                             world::Scene& scene, const world::RobotStart& start, double t,
                             render::DrawData& overlay, int* unknownItems) {
-    std::map<std::string, world::EntityId> byName;
-    scene.forEach([&](const world::Entity& e) {
-        byName[e.name] = e.id;
-        byName[tamp::pddlName(e.name)] = e.id;
-    });
+    // The record names entities by their PDDL symbols, derived as the backend derived them.
+    const world::PddlNames symbols(scene);
     auto entity = [&](const std::string& name) {
-        const auto it = byName.find(name);
-        return it == byName.end() ? world::kWorld : it->second;
+        const auto id = symbols.entity(name);
+        return id && *id != world::kRobotArg ? *id : world::kWorld;
     };
     world::RobotStart s = start;
     s.x = record.initialBase.x;

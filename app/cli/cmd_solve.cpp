@@ -13,6 +13,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/solve_request.h"
 #include "world/world_file.h"
 #define TS_CLI_HAVE_TAMP 1
 #endif
@@ -41,30 +42,48 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     auto seed = args.integer("seed", static_cast<long long>(p.doc.planner.seed));
     if (!seed) return core::fail(core::badInput("--seed expects an integer"));
     if (*seed < 0) return core::fail(core::badInput("--seed must not be negative"));
-    auto timeout = args.number("timeout", p.doc.planner.timeBudget);
+    world::PlannerSettings settings = p.doc.planner;
+    auto timeout = args.number("timeout", settings.timeBudget);
     if (!timeout) return core::fail(core::badInput("--timeout expects a number of seconds"));
-    std::vector<std::string> goals = args.values("goal");
+    settings.timeBudget = *timeout;
+    settings.optimal = settings.optimal || args.has("optimal");
+    for (auto [option, field] : {std::pair{"max-iterations", &settings.maxIterations},
+                                 std::pair{"max-base-poses", &settings.maxBasePoses},
+                                 std::pair{"max-no-plan-rounds", &settings.maxNoPlanRounds}}) {
+        if (!args.value(option)) continue;
+        auto v = args.integer(option, *field);
+        if (!v || *v < 1 || *v > 1'000'000)
+            return core::fail(core::badInput(std::string("--") + option +
+                                             " expects a whole number from 1 to 1000000"));
+        *field = static_cast<int>(*v);
+    }
+    // --goal replaces the world's goals; the same parser as the world file's <goal>.
+    std::vector<world::Goal> goals;
+    for (const auto& text : args.values("goal")) {
+        auto g = world::parseGoal(text, p.doc.scene);
+        if (!g) return core::fail(core::badInput("--goal: " + g.error().message));
+        // A --goal that is one of the world's goals keeps its pinned placement.
+        const auto same = std::ranges::find_if(p.doc.goals, [&](const world::Goal& w) {
+            return w.predicate == g->predicate && w.args == g->args;
+        });
+        if (same != p.doc.goals.end()) g->pin = same->pin;
+        goals.push_back(std::move(*g));
+    }
     if (goals.empty()) goals = p.doc.goals;
     if (goals.empty())
         return core::fail(core::badInput("the world has no <goal> and no --goal was given"));
-    auto goal = tamp::parseGoal(goals);
-    if (!goal) return std::unexpected(goal.error());
-    auto backend = tamp::GeometricBackend::create(p.doc, *model, static_cast<std::uint64_t>(*seed));
+    auto options = tamp::solveOptions(p.doc, goals, settings, static_cast<std::uint64_t>(*seed));
+    if (!options) return std::unexpected(options.error());
+    p.options = std::move(*options);
+    p.options.cancel = interruptToken();
+    p.options.worldName = args.positional.front();
+    auto backend = tamp::GeometricBackend::create(p.doc, *model, p.options.seed);
     if (!backend) return std::unexpected(backend.error());
     p.backend = std::move(*backend);
     p.planner = tamp::makePddlPlanner();
     auto domain = tamp::loadTiagoDomain();
     if (!domain) return std::unexpected(domain.error());
     p.domain = std::move(*domain);
-    p.options.goal = std::move(*goal);
-    // The world's pinned placements of the goals being solved (a --goal may drop some).
-    p.options.pins = tamp::pinnedGoals(p.doc, p.options.goal);
-    p.options.seed = static_cast<std::uint64_t>(*seed);
-    p.options.optimal = args.has("optimal") || p.doc.planner.optimal;
-    p.options.timeoutSeconds = *timeout;
-    p.options.cancel = interruptToken();
-    p.options.maxIterations = std::max(1, p.doc.planner.maxIterations);
-    p.options.worldName = args.positional.front();
     return p;
 }
 
@@ -73,7 +92,8 @@ int exitFor(const tamp::SolveResult& r) {
     case tamp::SolveStatus::Solved:
     case tamp::SolveStatus::Stopped: return kExitOk;
     case tamp::SolveStatus::Unsolvable: return kExitUnsolvable;
-    case tamp::SolveStatus::Timeout: return kExitLimit;
+    case tamp::SolveStatus::Timeout:
+    case tamp::SolveStatus::GaveUp: return kExitLimit;
     case tamp::SolveStatus::Cancelled: return kExitCancelled;
     case tamp::SolveStatus::Failed: return exitCodeFor(r.errorCode);
     }
@@ -197,7 +217,9 @@ CommandSpec solveCommand() {
         "planning), learns facts from every refusal and replans until the goal holds. "
         "Goals default to the world file's <goal> elements; a goal's pinned placement (x, y, "
         "yaw on its <goal>) must be met within 1 cm and 5 degrees. Prints a progress line and, at "
-        "the end, per-iteration and total tables. Exit status 2 when the goal is unreachable.";
+        "the end, per-iteration and total tables. Exit status 2 when the goal is proved "
+        "unreachable, 3 when a limit ran out first (time, iterations, base poses, rounds "
+        "without a plan: nothing is proved, the message says which option raises it).";
     spec.minPositional = 1;
     spec.maxPositional = 1;
     spec.options = {
@@ -205,6 +227,9 @@ CommandSpec solveCommand() {
         {"seed", "N", "random seed (default: the world's)"},
         {"optimal", "", "after FF, search for a cost-optimal plan with A*"},
         {"timeout", "S", "overall time budget in seconds (default: the world's)"},
+        {"max-iterations", "N", "iterations of planning and inference (default: the world's)"},
+        {"max-base-poses", "N", "base poses tried per item before giving up (default: 4-8)"},
+        {"max-no-plan-rounds", "N", "rounds of new poses without a plan (default 6)"},
         {"export-pddl", "DIR", "write every iteration's domain, problem and plan under DIR"},
         {"record", "FILE", "write the execution record (JSON) to FILE"},
         {"quiet", "", "no progress line and no tables, only the final sentence"},

@@ -8,7 +8,8 @@ set(TS_TAMP_SOURCES
   events.cpp
   execution_record.cpp
   task_planner.cpp
-  loop.cpp)
+  loop.cpp
+  solve_request.cpp)
 set(TS_TAMP_DEPS ts::core ts::pddl ts::world ts::collision ts::robot ts::ik ts::motion ts::nav)
 list(APPEND TS_TAMP_SOURCES pddl_planner.cpp geometric_backend.cpp)
 ts_add_module(tamp SOURCES ${TS_TAMP_SOURCES} DEPS ${TS_TAMP_DEPS})

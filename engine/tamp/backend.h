@@ -17,6 +17,7 @@
 #include "core/rng.h"
 #include "tamp/symbolic_state.h"
 #include "tamp/trajectory.h"
+#include "world/goal.h"
 
 namespace ts::tamp {
 
@@ -25,23 +26,16 @@ struct ItemInfo {
     std::string name;
     std::string reference; ///< the support it rests on ("" for furniture on the floor)
     bool graspable = false;
-    bool support = false; ///< has a support surface things can be placed on
+    bool support = false; ///< furniture with a support surface things can be placed on
     Vec3 position;        ///< centre, world frame
     double yaw = 0.0;
     Vec3 size; ///< bounding box extents (m), for the sampler's test box
     /// The turn about the vertical that maps the item's shape onto itself: 2π for none, π
     /// for a box, π/2 for a square box, 0 for any turn (an upright cylinder, a sphere).
     double yawPeriod = 2 * 3.14159265358979323846;
-};
-
-/// A pinned placement of an (attached_to item support) goal (world::GoalPin with PDDL
-/// names): the item's centre and heading in the frame of one of the support's surfaces.
-struct PinnedGoal {
-    std::string item;    ///< PDDL name
-    std::string support; ///< PDDL name
-    std::string surface; ///< the support's surface; empty: its first
-    double x = 0.0, y = 0.0, yaw = 0.0;
-    friend bool operator==(const PinnedGoal&, const PinnedGoal&) = default;
+    /// Has a flat top that can carry an item (an item's "top"): a support in the planner
+    /// when a goal asks for something on it or something rests on it.
+    bool surface = false;
 };
 
 /// How close a pinned item must end to its pin (documented in docs/world-format.md).
@@ -160,12 +154,17 @@ public:
     virtual std::optional<std::string> provablyUnreachable(const std::string& item,
                                                            const std::string& support) const = 0;
 
-    /// Where a pinned goal puts the item (world frame; `support` set, `pinnedFor` = the
-    /// item), or bad input saying why the pin is refused: unknown names or surface, off the
-    /// surface, inside something the robot cannot move. The default refuses every pin.
-    [[nodiscard]] virtual core::Result<ArmPosInfo> resolvePin(const PinnedGoal& pin) const {
+    /// Where the pin of goal (attached_to item support) puts the item (world frame;
+    /// `support` set, `pinnedFor` = the item), or bad input saying why the pin is refused:
+    /// unknown names or surface (empty: the support's first), off the surface, inside
+    /// something the robot cannot move. The default refuses every pin.
+    [[nodiscard]] virtual core::Result<ArmPosInfo>
+    resolvePin(const std::string& item, const std::string& support,
+               const world::GoalPin& pin) const {
+        (void)support;
+        (void)pin;
         return core::fail(
-            core::badInput("this backend cannot place " + pin.item + " at a pinned placement"));
+            core::badInput("this backend cannot place " + item + " at a pinned placement"));
     }
 
     /// Checks in geometry that the scene is collision-free and every goal atom holds.

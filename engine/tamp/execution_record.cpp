@@ -13,6 +13,7 @@ const char* toString(SolveStatus status) {
     case SolveStatus::Cancelled: return "cancelled";
     case SolveStatus::Failed: return "failed";
     case SolveStatus::Stopped: return "stopped";
+    case SolveStatus::GaveUp: return "gave-up";
     }
     return "?";
 }
@@ -212,7 +213,8 @@ core::Result<ExecutionRecord> ExecutionRecord::fromJson(const Json& j) {
     std::string st = j["status"].asString();
     r.status = SolveStatus::Failed;
     for (auto s : {SolveStatus::Solved, SolveStatus::Unsolvable, SolveStatus::Timeout,
-                   SolveStatus::Cancelled, SolveStatus::Failed, SolveStatus::Stopped})
+                   SolveStatus::Cancelled, SolveStatus::Failed, SolveStatus::Stopped,
+                   SolveStatus::GaveUp})
         if (st == toString(s)) r.status = s;
     r.message = j["message"].asString();
     const Json& t = j["totals"];

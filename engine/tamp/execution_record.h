@@ -18,7 +18,9 @@
 namespace ts::tamp {
 
 /// Stopped: ended on request after planning (SolveOptions::stopAfterIteration).
-enum class SolveStatus { Solved, Unsolvable, Timeout, Cancelled, Failed, Stopped };
+/// Unsolvable: proved (relaxed reachability, no surface, a surface too small, enclosed).
+/// GaveUp: a sampling or iteration limit ran out; nothing is proved ("gave-up" in records).
+enum class SolveStatus { Solved, Unsolvable, Timeout, Cancelled, Failed, Stopped, GaveUp };
 [[nodiscard]] const char* toString(SolveStatus status);
 
 struct IterationRecord {

@@ -19,7 +19,9 @@
 #include "nav/grid_planner.h"
 #include "nav/path_follower.h"
 #include "robot/tiago.h"
+#include "world/goal.h"
 #include "world/grid_map.h"
+#include "world/pddl_names.h"
 #include "world/support.h"
 
 namespace ts::tamp {
@@ -72,8 +74,7 @@ struct GeometricBackend::Impl {
     Eigen::VectorXd q;
     core::Rng ikRng, rrtRng;
     std::uint64_t rrtCounter = 0;
-    std::map<std::string, world::EntityId> byPddl;
-    std::map<std::uint32_t, std::string> pddlOf;
+    world::PddlNames symbols; // the entities' PDDL names, fixed at creation
     std::optional<world::EntityId> held;
     Isometry3d gripper_T_held = Isometry3d::Identity();
     robot::FrameId grasp = -1;
@@ -122,13 +123,12 @@ struct GeometricBackend::Impl {
 
     // --- names -------------------------------------------------------------------------
     [[nodiscard]] std::string nameOf(world::EntityId id) const {
-        auto it = pddlOf.find(world::toIndex(id));
-        return it == pddlOf.end() ? std::string() : it->second;
+        return id == world::kRobotArg ? std::string() : symbols.of(id);
     }
     [[nodiscard]] std::optional<world::EntityId> entity(const std::string& pddl) const {
-        auto it = byPddl.find(pddl);
-        if (it == byPddl.end()) return std::nullopt;
-        return it->second;
+        auto id = symbols.entity(pddl);
+        if (!id || *id == world::kRobotArg) return std::nullopt;
+        return id;
     }
     std::string obstacleName(ik::ObstacleKey key) const {
         return nameOf(world::EntityId(static_cast<std::uint32_t>(key)));
@@ -484,14 +484,7 @@ GeometricBackend::create(const world::WorldDocument& document, robot::RobotModel
         if (!f) return core::fail(f.error());
         impl->grasp = *f;
     }
-    std::map<std::string, int> used;
-    document.scene.forEach([&](const world::Entity& e) {
-        if (e.kind == world::EntityKind::Frame) return;
-        std::string n = pddlName(e.name);
-        if (used[n]++ > 0) n += "_" + std::to_string(used[n]);
-        impl->byPddl[n] = e.id;
-        impl->pddlOf[world::toIndex(e.id)] = n;
-    });
+    impl->symbols = world::PddlNames(document.scene);
     impl->sc = std::make_unique<collision::SceneCollision>(impl->scene, impl->cw);
     // Self-collision on, with the model's checked link pairs (robot module).
     ik::RobotCollisionOptions rco;
@@ -528,7 +521,8 @@ WorldSnapshot GeometricBackend::snapshot() const {
             if (p && p->kind != world::EntityKind::Frame) it.reference = m.nameOf(e.parent);
         }
         it.graspable = e.graspable && e.kind == world::EntityKind::Item;
-        it.support = !e.surfaces.empty();
+        it.support = !e.surfaces.empty() && e.kind != world::EntityKind::Item;
+        it.surface = !e.surfaces.empty();
         geometry::Pose pose = m.scene.globalPose(e.id);
         it.position = {pose.position.x(), pose.position.y(), pose.position.z()};
         it.yaw = pose.yaw();
@@ -907,24 +901,25 @@ std::optional<std::string> GeometricBackend::provablyUnreachable(const std::stri
     return std::nullopt;
 }
 
-core::Result<ArmPosInfo> GeometricBackend::resolvePin(const PinnedGoal& pin) const {
+core::Result<ArmPosInfo> GeometricBackend::resolvePin(const std::string& item,
+                                                      const std::string& support,
+                                                      const world::GoalPin& pin) const {
     const Impl& m = *impl_;
-    auto iid = m.entity(pin.item);
-    auto sid = m.entity(pin.support);
-    if (!iid) return core::fail(core::badInput("'" + pin.item + "' is not in the world"));
-    if (!sid) return core::fail(core::badInput("'" + pin.support + "' is not in the world"));
-    const world::Entity* ie = m.scene.find(*iid);
+    auto iid = m.entity(item);
+    auto sid = m.entity(support);
+    if (!iid) return core::fail(core::badInput("'" + item + "' is not in the world"));
+    if (!sid) return core::fail(core::badInput("'" + support + "' is not in the world"));
     const world::Entity* se = m.scene.find(*sid);
-    if (!ie || !se) return core::fail(core::badInput("unknown item or support"));
-    world::GoalPin gp{ie->name, se->name, pin.surface, pin.x, pin.y, pin.yaw};
+    if (!se) return core::fail(core::badInput("unknown support"));
+    world::GoalPin gp = pin;
     if (gp.surface.empty() && !se->surfaces.empty()) gp.surface = se->surfaces.front().name;
-    auto pose = world::pinnedPose(m.scene, gp);
+    auto pose = world::pinnedPose(m.scene, *iid, *sid, gp);
     if (!pose) return std::unexpected(pose.error());
-    return ArmPosInfo{pin.support,
+    return ArmPosInfo{support,
                       {pose->position.x(), pose->position.y(), pose->position.z()},
                       pose->yaw(),
                       false,
-                      pin.item};
+                      item};
 }
 
 GoalCheck GeometricBackend::checkGoal(const std::vector<Atom>& goal) const {
@@ -955,17 +950,6 @@ GoalCheck GeometricBackend::checkGoal(const std::vector<Atom>& goal) const {
         return {false, m.nameOf(c.a) + " collides with " + m.nameOf(c.b)};
     }
     return {true, {}};
-}
-
-std::vector<PinnedGoal> pinnedGoals(const world::WorldDocument& document,
-                                    const std::vector<Atom>& goals) {
-    std::vector<PinnedGoal> out;
-    for (const auto& pin : document.pins) {
-        PinnedGoal g{pddlName(pin.item), pddlName(pin.owner), pin.surface, pin.x, pin.y, pin.yaw};
-        const Atom attached{"attached_to", {g.item, g.support}};
-        if (std::ranges::find(goals, attached) != goals.end()) out.push_back(std::move(g));
-    }
-    return out;
 }
 
 } // namespace ts::tamp

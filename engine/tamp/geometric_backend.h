@@ -23,15 +23,9 @@
 #include "core/result.h"
 #include "robot/robot_model.h"
 #include "tamp/backend.h"
-#include "world/world_file.h"
+#include "world/world_document.h"
 
 namespace ts::tamp {
-
-/// The document's pins with PDDL names (pddlName of the entity names), for
-/// SolveOptions::pins; only those whose (attached_to item owner) is among `goals` (PDDL atoms
-/// as parseGoal reads them).
-[[nodiscard]] std::vector<PinnedGoal> pinnedGoals(const world::WorldDocument& document,
-                                                  const std::vector<Atom>& goals);
 
 struct GeometricOptions {
     bool topGrasp = true;
@@ -65,7 +59,9 @@ public:
     std::optional<std::string> provablyUnreachable(const std::string& item,
                                                    const std::string& support) const override;
     /// The pose world::pinnedPose gives in the scene as it is now.
-    [[nodiscard]] core::Result<ArmPosInfo> resolvePin(const PinnedGoal& pin) const override;
+    [[nodiscard]] core::Result<ArmPosInfo> resolvePin(const std::string& item,
+                                                      const std::string& support,
+                                                      const world::GoalPin& pin) const override;
     [[nodiscard]] GoalCheck checkGoal(const std::vector<Atom>& goal) const override;
 
     /// The scene as it is now (items moved by the executed actions).

@@ -24,6 +24,7 @@ const char* toString(Verdict verdict) {
     case Verdict::Replan: return "replan";
     case Verdict::RetryPlace: return "retry place";
     case Verdict::Unsolvable: return "unsolvable";
+    case Verdict::GaveUp: return "gave up";
     }
     return "?";
 }
@@ -34,6 +35,16 @@ Inference unsolvable(std::string reason) {
     Inference inf;
     inf.verdict = Verdict::Unsolvable;
     inf.reason = std::move(reason);
+    return inf;
+}
+
+/// A base-pose limit ran out: the message says how many were tried and how to raise it.
+Inference gaveUp(std::string what, int tried) {
+    Inference inf;
+    inf.verdict = Verdict::GaveUp;
+    inf.reason = "gave up after " + std::to_string(tried) + " base poses: " + std::move(what) +
+                 "; the limit is " + std::to_string(tried) +
+                 " base poses per item, raise it with --max-base-poses";
     return inf;
 }
 
@@ -97,9 +108,9 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         }
         auto it = memory.armPathBases.find(obj);
         int tried = it == memory.armPathBases.end() ? 0 : it->second;
-        if (tried + 1 >= kMaxArmPathBases)
-            return unsolvable("no arm path for " + call.toString() + " from " +
-                              std::to_string(tried + 1) + " base poses (" + failure.reason + ")");
+        if (tried + 1 >= memory.baseLimit(kMaxArmPathBases))
+            return gaveUp("no arm path for " + call.toString() + " (" + failure.reason + ")",
+                          tried + 1);
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string("no arm path to ") + (pick ? "pick " : "place ") + obj +
@@ -126,11 +137,11 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         if (failure.kind == FailureKind::IkCollidesWithReference) {
             auto it = memory.referenceBases.find(obj);
             int tried = it == memory.referenceBases.end() ? 0 : it->second;
-            if (tried + 1 >= kMaxReferenceBases)
-                return unsolvable(std::string("every IK solution to ") +
-                                  (pick ? "grasp " : "place ") + obj + (pick ? " on " : " onto ") +
-                                  ref + spot + " collides with " + ref + " (from " +
-                                  std::to_string(tried + 1) + " base poses)");
+            if (tried + 1 >= memory.baseLimit(kMaxReferenceBases))
+                return gaveUp(std::string("every IK solution to ") + (pick ? "grasp " : "place ") +
+                                  obj + (pick ? " on " : " onto ") + ref + spot +
+                                  " collides with " + ref,
+                              tried + 1);
         }
         Inference inf;
         moveBaseAway(inf, ref, base);
@@ -150,10 +161,11 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         }
         auto it = memory.noIkBases.find(obj);
         int tried = it == memory.noIkBases.end() ? 0 : it->second;
-        if (tried + 1 >= kMaxNoIkBases)
-            return unsolvable(std::string("no IK solution to ") + (pick ? "grasp " : "place ") +
-                              obj + (pick ? " on " : " onto ") + ref + spot + " from " +
-                              std::to_string(tried + 1) + " base poses: " + failure.reason);
+        if (tried + 1 >= memory.baseLimit(kMaxNoIkBases))
+            return gaveUp(std::string("no IK solution to ") + (pick ? "grasp " : "place ") + obj +
+                              (pick ? " on " : " onto ") + ref + spot + " (" + failure.reason +
+                              ")",
+                          tried + 1);
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string("no IK to ") + (pick ? "pick " : "place ") + obj + spot +

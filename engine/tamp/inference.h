@@ -69,6 +69,7 @@ enum class Verdict {
     Replan,     ///< learned something: ask the task planner again
     RetryPlace, ///< place again at a new position on the same surface, no replanning
     Unsolvable, ///< the goal cannot be reached: `reason` says why
+    GaveUp,     ///< a sampling limit ran out (base poses per item): nothing is proved
 };
 [[nodiscard]] const char* toString(Verdict verdict);
 
@@ -88,6 +89,12 @@ struct InferenceMemory {
     std::map<std::string, int> referenceBases; ///< item → base poses whose IK hit the reference
     std::map<std::string, int> armPathBases;   ///< item → base poses with no arm path to it
     int doubleBlocks = 0;
+    /// > 0: the base poses tried per item before giving up, for every failure kind
+    /// (instead of kMaxNoIkBases, kMaxReferenceBases, kMaxArmPathBases).
+    int maxBasePoses = 0;
+    [[nodiscard]] int baseLimit(int fallback) const {
+        return maxBasePoses > 0 ? maxBasePoses : fallback;
+    }
 };
 
 /// The response to a failed action. `call` is the plan step as the planner wrote it.

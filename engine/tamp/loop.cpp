@@ -12,13 +12,18 @@
 
 namespace ts::tamp {
 
-core::Result<SymbolicState> buildSymbolicState(const WorldSnapshot& world) {
+core::Result<SymbolicState> buildSymbolicState(const WorldSnapshot& world,
+                                               const std::vector<Atom>& goal) {
     SymbolicState s;
-    std::set<std::string> referenced;
+    std::set<std::string> referenced, destinations;
     for (const auto& it : world.items)
         if (!it.reference.empty()) referenced.insert(it.reference);
+    for (const auto& g : goal)
+        if (g.positive && g.predicate == "attached_to" && g.args.size() == 2)
+            destinations.insert(g.args[1]);
     for (const auto& it : world.items) {
-        bool support = it.support || referenced.contains(it.name);
+        const bool support = it.support || referenced.contains(it.name) ||
+                             (it.surface && destinations.contains(it.name));
         if (auto st = s.addItem(it.name, it.graspable, support); !st)
             return std::unexpected(st.error());
     }
@@ -87,38 +92,69 @@ std::optional<std::string> pinMiss(const ItemInfo& it, const ArmPosInfo& pin) {
     return std::nullopt;
 }
 
-core::Result<std::vector<PinnedPosition>> addPinnedPositions(SymbolicState& state,
-                                                             const WorldSnapshot& world,
-                                                             const std::vector<PinnedGoal>& pins,
-                                                             const Backend& backend,
-                                                             const std::vector<Atom>& goal) {
-    std::vector<PinnedPosition> out;
-    for (const PinnedGoal& pin : pins) {
-        const Atom attached{"attached_to", {pin.item, pin.support}};
-        const std::string what = "the pinned placement of " + pin.item + " on " + pin.support;
-        if (std::ranges::find(goal, attached) == goal.end())
-            return core::fail(core::badInput(what + " has no goal " + attached.toString()));
-        if (std::ranges::any_of(out, [&](const PinnedPosition& p) { return p.item == pin.item; }))
-            return core::fail(core::badInput(pin.item + " has two pinned placements"));
-        auto info = backend.resolvePin(pin);
+core::Result<std::vector<Atom>>
+addPinnedPositions(SymbolicState& state, const WorldSnapshot& world,
+                   const std::map<std::string, world::GoalPin>& pins, const Backend& backend,
+                   const std::vector<Atom>& goal) {
+    std::vector<Atom> out;
+    for (const auto& [item, pin] : pins) {
+        const auto attached = std::ranges::find_if(goal, [&](const Atom& g) {
+            return g.positive && g.predicate == "attached_to" && g.args.size() == 2 &&
+                   g.args[0] == item;
+        });
+        if (attached == goal.end())
+            return core::fail(core::badInput("the pinned placement of " + item +
+                                             " has no goal (attached_to " + item + " ...)"));
+        const std::string& support = attached->args[1];
+        const std::string what = "the pinned placement of " + item + " on " + support;
+        auto info = backend.resolvePin(item, support, pin);
         if (!info) return core::fail(core::badInput(what + " is refused: " + info.error().message));
-        info->support = pin.support;
-        info->pinnedFor = pin.item;
+        info->support = support;
+        info->pinnedFor = item;
         info->sampled = false;
-        std::string name = "pinned_" + pin.item + "_pos";
+        std::string name = "pinned_" + item + "_pos";
         if (state.hasObject(name)) name = state.freshName(name);
         if (auto st = state.addArmPos(name, *info); !st) return std::unexpected(st.error());
-        const auto it = std::ranges::find(world.items, pin.item, &ItemInfo::name);
-        const bool there = state.holds(attached) && it != world.items.end() && !pinMiss(*it, *info);
+        const auto it = std::ranges::find(world.items, item, &ItemInfo::name);
+        const bool there = state.holds(*attached) && it != world.items.end() && !pinMiss(*it, *info);
         if (there) {
-            state.set({"obj_at", {pin.item, state.positionOf(pin.item)}}, false);
-            state.set({"obj_at", {pin.item, name}}, true);
+            state.set({"obj_at", {item, state.positionOf(item)}}, false);
+            state.set({"obj_at", {item, name}}, true);
         } else {
-            state.set({"free_pos", {pin.support, name}}, true);
+            state.set({"free_pos", {support, name}}, true);
         }
-        out.push_back({pin.item, pin.support, name, *info});
+        out.push_back({"obj_at", {item, name}});
     }
     return out;
+}
+
+namespace {
+
+/// The state the loop starts from: the backend's world as symbols, the goal checked against
+/// the domain, the pins' positions. `goal` gets the pins' obj_at atoms.
+core::Result<SymbolicState> startState(const WorldSnapshot& world, const Backend& backend,
+                                       const SolveOptions& options, std::vector<Atom>& goal,
+                                       std::vector<Atom>& pinAtoms) {
+    auto state = buildSymbolicState(world, options.goal);
+    if (!state) return std::unexpected(state.error());
+    if (auto st = state->validateGoal(options.goal); !st)
+        return core::fail(core::badInput(st.error().message));
+    goal = options.goal;
+    auto pins = addPinnedPositions(*state, world, options.pins, backend, options.goal);
+    if (!pins) return std::unexpected(pins.error());
+    pinAtoms = *pins;
+    goal.insert(goal.end(), pins->begin(), pins->end());
+    return state;
+}
+
+} // namespace
+
+core::Result<std::string> initialProblem(const Backend& backend, const SolveOptions& options,
+                                         const std::string& problemName) {
+    std::vector<Atom> goal, pinAtoms;
+    auto state = startState(backend.snapshot(), backend, options, goal, pinAtoms);
+    if (!state) return std::unexpected(state.error());
+    return state->problemText(goal, problemName);
 }
 
 namespace {
@@ -134,7 +170,9 @@ public:
          const SolveOptions& options, const EventSink& sink)
         : backend_(backend), planner_(planner), domain_(domain), options_(options), sink_(sink),
           deadline_(options.timeoutSeconds, options.cancel),
-          sampler_(core::Rng(options.seed).fork("tamp.sampler")) {}
+          sampler_(core::Rng(options.seed).fork("tamp.sampler")) {
+        memory_.maxBasePoses = options.maxBasePoses;
+    }
 
     SolveResult run() {
         SolveResult result = runInner();
@@ -170,7 +208,7 @@ private:
     int iteration_ = 0;
     int learnedCount_ = 0;
     std::vector<Atom> goal_; ///< options_.goal plus (obj_at item pin) per pinned placement
-    std::vector<PinnedPosition> pins_;
+    std::vector<Atom> pinAtoms_; ///< (obj_at item pinned_item_pos) per pin
     bool replanAfterStep_ = false; ///< a step was rerouted off another item's pin
     double clock_ = 0.0;           // trajectory time axis
 
@@ -454,27 +492,33 @@ private:
         return std::string(toString(f.kind)) + (f.reason.empty() ? "" : ": " + f.reason);
     }
 
-    /// Adds the pins' position objects and goals; a refused pin ends the run as bad input.
-    std::optional<SolveResult> setUpPins(const WorldSnapshot& world) {
-        auto pins = addPinnedPositions(state_, world, options_.pins, backend_, options_.goal);
-        if (!pins) return finish(SolveStatus::Failed, pins.error().message, pins.error().code);
-        for (const PinnedPosition& p : *pins) {
-            const Atom at{"obj_at", {p.item, p.position}};
-            goal_.push_back(at);
-            record_.goal.push_back(at.toString());
-        }
-        pins_ = std::move(*pins);
-        return std::nullopt;
+    /// "; what stood in the way: grasping cube collides with wall_w; ..." from the refusals
+    /// of the iterations so far (each reason once, the latest last), or "" when none.
+    std::string culprits() const {
+        std::vector<std::string> seen;
+        for (const auto& it : record_.iterations)
+            if (!it.failure.empty()) {
+                std::erase(seen, it.failure);
+                seen.push_back(it.failure);
+            }
+        if (seen.empty()) return {};
+        constexpr std::size_t kShown = 3;
+        std::string s = "; what stood in the way: ";
+        const std::size_t from = seen.size() > kShown ? seen.size() - kShown : 0;
+        for (std::size_t i = from; i < seen.size(); ++i)
+            s += (i == from ? "" : "; ") + seen[i];
+        return s;
     }
 
     /// Every pinned item within tolerance of its pin, in the backend's geometry.
     GoalCheck checkPins() const {
-        if (pins_.empty()) return {true, {}};
+        if (pinAtoms_.empty()) return {true, {}};
         const WorldSnapshot now = backend_.snapshot();
-        for (const PinnedPosition& p : pins_) {
-            const auto it = std::ranges::find(now.items, p.item, &ItemInfo::name);
-            if (it == now.items.end()) return {false, p.item + " is gone"};
-            if (auto miss = pinMiss(*it, p.info)) return {false, *miss};
+        for (const Atom& p : pinAtoms_) {
+            const auto it = std::ranges::find(now.items, p.args[0], &ItemInfo::name);
+            if (it == now.items.end()) return {false, p.args[0] + " is gone"};
+            if (const ArmPosInfo* info = state_.armPos(p.args[1]))
+                if (auto miss = pinMiss(*it, *info)) return {false, *miss};
         }
         return {true, {}};
     }
@@ -491,13 +535,11 @@ private:
         record_.initialBase = world.base;
         for (const auto& it : world.items)
             record_.initialItems.push_back({it.name, it.reference, it.position, it.yaw});
-        auto built = buildSymbolicState(world);
+        auto built = startState(world, backend_, options_, goal_, pinAtoms_);
         if (!built) return finish(SolveStatus::Failed, built.error().message, built.error().code);
         state_ = std::move(*built);
-        if (auto st = state_.validateGoal(options_.goal); !st)
-            return finish(SolveStatus::Failed, st.error().message, core::ErrorCode::BadInput);
-        goal_ = options_.goal;
-        if (auto bad = setUpPins(world)) return *bad;
+        for (const Atom& at : pinAtoms_)
+            record_.goal.push_back(at.toString());
         for (const auto& g : options_.goal) {
             if (g.predicate != "attached_to" || !g.positive) continue;
             const std::string &item = g.args[0], &support = g.args[1];
@@ -530,9 +572,11 @@ private:
                               "the goal holds symbolically but not in geometry: " + check.reason);
             }
             if (iteration_ >= options_.maxIterations)
-                return finish(SolveStatus::Unsolvable, "no solution within " +
-                                                           std::to_string(options_.maxIterations) +
-                                                           " iterations of planning and inference");
+                return finish(SolveStatus::GaveUp,
+                              "gave up after " + std::to_string(iteration_) +
+                                  " iterations of planning and inference" + culprits() +
+                                  "; the limit is " + std::to_string(options_.maxIterations) +
+                                  " iterations, raise it with --max-iterations");
             ++iteration_;
             emit(event(EventKind::IterationStarted));
             IterationRecord it;
@@ -581,9 +625,11 @@ private:
                     return finish(SolveStatus::Stopped,
                                   "stopped after iteration " + std::to_string(iteration_));
                 if (++noPlanRounds > options_.maxNoPlanRounds)
-                    return finish(SolveStatus::Unsolvable, "the task planner found no plan after " +
-                                                               std::to_string(noPlanRounds) +
-                                                               " rounds of sampling new poses");
+                    return finish(SolveStatus::GaveUp,
+                                  "gave up after " + std::to_string(noPlanRounds) +
+                                      " rounds of new poses without a plan" + culprits() +
+                                      "; the limit is " + std::to_string(options_.maxNoPlanRounds) +
+                                      " rounds, raise it with --max-no-plan-rounds");
                 if (noPlanRounds >= 2 && !state_.blockFacts().empty()) {
                     // Block facts can chain into a cycle (A blocks B blocks C blocks A, each
                     // at other positions), which no new pose breaks: restart from the
@@ -599,9 +645,10 @@ private:
                 auto names = sample(requests, true);
                 if (names.empty()) {
                     if (auto s = stopped()) return *s;
-                    return finish(SolveStatus::Unsolvable,
-                                  "the task planner found no plan and no new base pose or "
-                                  "place position could be sampled");
+                    return finish(SolveStatus::GaveUp,
+                                  "gave up: the task planner found no plan and no new base pose "
+                                  "or place position could be sampled" +
+                                      culprits());
                 }
                 continue;
             }
@@ -629,9 +676,11 @@ private:
                     if (replanAfterStep_) break;
                     continue;
                 }
-                if (inf->verdict == Verdict::Unsolvable) {
+                if (inf->verdict == Verdict::Unsolvable || inf->verdict == Verdict::GaveUp) {
                     if (auto s = stopped()) return *s;
-                    return finish(SolveStatus::Unsolvable, inf->reason);
+                    return finish(inf->verdict == Verdict::GaveUp ? SolveStatus::GaveUp
+                                                                  : SolveStatus::Unsolvable,
+                                  inf->reason);
                 }
                 learn(*inf);
                 sample(inf->samples);

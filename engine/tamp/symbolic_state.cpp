@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "tamp/symbolic_state.h"
 
+#include "world/pddl_names.h"
+
 #include <algorithm>
 #include <cctype>
 
@@ -96,16 +98,7 @@ core::Result<ActionCall> parseActionCall(std::string_view text) {
 }
 
 std::string pddlName(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        unsigned char u = static_cast<unsigned char>(c);
-        if (std::isalnum(u) || c == '-' || c == '_')
-            out += static_cast<char>(std::tolower(u));
-        else
-            out += '_';
-    }
-    if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "o" + out;
-    return out;
+    return world::pddlSafeName(name);
 }
 
 const std::map<std::string, std::vector<Type>>& domainPredicates() {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "world/furniture.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -164,6 +165,69 @@ std::optional<SupportSurface> topSurfaceOf(const Entity& entity) {
     const Eigen::Vector3d size = box.size();
     return SupportSurface{"top", geometry::Pose::fromXyz(c.x(), c.y(), box.max.z()), size.x(),
                           size.y(), 0.0};
+}
+
+std::optional<SupportSurface> flatTopSurfaceOf(const Entity& entity) {
+    constexpr double kFlat = 2e-3; // m: how far below the top a face point may lie
+    geometry::Aabb box;
+    for (const auto& s : entity.shapes)
+        box.extend(geometry::shapeAabb(s.shape, s.entity_T_shape));
+    if (box.empty()) return std::nullopt;
+    const double top = box.max.z();
+    geometry::Aabb face; // the flat face's extent in x/y (z = top)
+    for (const auto& s : entity.shapes) {
+        const geometry::Aabb b = geometry::shapeAabb(s.shape, s.entity_T_shape);
+        if (b.max.z() < top - kFlat) continue; // ends below the top: does not matter
+        const Eigen::Matrix3d r = s.entity_T_shape.orientation.toRotationMatrix();
+        auto vertical = [&](int axis) { return std::abs(r.col(axis).z()) > 1.0 - 1e-6; };
+        if (std::holds_alternative<geometry::Box>(s.shape)) {
+            if (!vertical(0) && !vertical(1) && !vertical(2)) return std::nullopt;
+            face.extend(b);
+        } else if (const auto* c = std::get_if<geometry::Cylinder>(&s.shape)) {
+            if (!vertical(2)) return std::nullopt;
+            // The inscribed square of the disc: a footprint inside it is fully supported.
+            const Eigen::Vector3d p = s.entity_T_shape.position;
+            const double h = c->radius / std::sqrt(2.0);
+            face.extend(Eigen::Vector3d(p.x() - h, p.y() - h, top));
+            face.extend(Eigen::Vector3d(p.x() + h, p.y() + h, top));
+        } else if (const auto* m = std::get_if<geometry::Mesh>(&s.shape)) {
+            if (!m->data) return std::nullopt;
+            geometry::Aabb tri;
+            double area = 0.0;
+            for (const auto& t : m->data->triangles) {
+                std::array<Eigen::Vector3d, 3> v;
+                bool high = true;
+                for (int k = 0; k < 3; ++k) {
+                    v[k] = s.entity_T_shape * m->data->vertices[t[k]];
+                    high = high && v[k].z() >= top - kFlat;
+                }
+                if (!high) continue;
+                area += 0.5 * std::abs((v[1] - v[0]).head<2>().x() * (v[2] - v[0]).head<2>().y() -
+                                       (v[1] - v[0]).head<2>().y() * (v[2] - v[0]).head<2>().x());
+                for (const auto& p : v)
+                    tri.extend(p);
+            }
+            if (tri.empty()) return std::nullopt;
+            const Eigen::Vector3d ts = tri.size();
+            if (area < 0.5 * ts.x() * ts.y()) return std::nullopt;
+            face.extend(tri);
+        } else {
+            return std::nullopt; // sphere, capsule: no flat top
+        }
+    }
+    const Eigen::Vector3d size = face.size();
+    if (face.empty() || size.x() < 0.01 || size.y() < 0.01) return std::nullopt;
+    const Eigen::Vector3d c = face.centre();
+    return SupportSurface{"top", geometry::Pose::fromXyz(c.x(), c.y(), top), size.x(), size.y(),
+                          0.0};
+}
+
+void refreshTopSurface(Entity& entity, bool carries) {
+    if (entity.furniture != FurnitureType::None) return;
+    entity.surfaces.clear();
+    auto top = entity.kind == EntityKind::Furniture || carries ? topSurfaceOf(entity)
+                                                               : flatTopSurfaceOf(entity);
+    if (top) entity.surfaces.push_back(*top);
 }
 
 } // namespace ts::world

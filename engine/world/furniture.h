@@ -33,4 +33,16 @@ namespace ts::world {
 /// top in the entity frame). Used for boxes written as plain thesis `<object>`s.
 [[nodiscard]] std::optional<SupportSurface> topSurfaceOf(const Entity& entity);
 
+/// The top face of an entity as support surface "top" when that face is flat: every shape
+/// that reaches the entity's highest point ends there in a horizontal face (a box standing on
+/// one of its faces, an upright cylinder, a mesh whose highest triangles form a flat face
+/// covering at least half of their bounding rectangle). nullopt for a rounded or slanted top
+/// (sphere, capsule, a box on its edge) or a top face narrower than 1 cm.
+[[nodiscard]] std::optional<SupportSurface> flatTopSurfaceOf(const Entity& entity);
+
+/// Sets the surfaces of a plain object (not a table or shelf) from its shapes: furniture and
+/// an entity something rests on (`carries`) offer topSurfaceOf, any other entity its
+/// flatTopSurfaceOf when it has one. The loader and the editor both use it.
+void refreshTopSurface(Entity& entity, bool carries);
+
 } // namespace ts::world

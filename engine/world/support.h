@@ -77,4 +77,13 @@ struct SampleOptions {
 /// half the height): the z to use in a surface frame so the entity rests on it.
 [[nodiscard]] double restingOffset(const Entity& entity);
 
+/// Items resting on nothing: not on the floor and on no support surface (within tolerance).
+/// Used by `tamp check`.
+struct FloatingItem {
+    EntityId id{};
+    std::string name;
+    double gap = 0.0; ///< distance from the item's bottom down to the closest surface (m)
+};
+[[nodiscard]] std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance = 0.005);
+
 } // namespace ts::world

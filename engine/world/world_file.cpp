@@ -111,10 +111,11 @@ struct Pending {
     int fileIndex = 0;
 };
 
-struct PendingPin {
+// A <goal>, read once every entity is known (its names resolve to ids then).
+struct PendingGoal {
     const XMLElement* el = nullptr;
-    GoalPin pin;
-    bool hasSurface = false;
+    std::string text;
+    std::optional<GoalPin> pin; ///< surface empty when the attribute is absent
 };
 
 bool readPose(const Ctx& ctx, const XMLElement* parent, const std::string& name,
@@ -469,56 +470,16 @@ void readPlanner(const Ctx& ctx, const XMLElement* el, PlannerSettings& ps) {
     }
 }
 
-// A goal atom: "(pred arg ...)" or "(not (pred ...))"; returns the symbols after predicates.
-bool checkAtom(std::string_view text, std::vector<std::string>& symbols, std::string& why) {
-    int depth = 0;
-    bool sawParen = false;
-    std::string token;
-    bool expectPredicate = false;
-    auto flush = [&]() {
-        if (token.empty()) return;
-        if (expectPredicate)
-            expectPredicate = false;
-        else
-            symbols.push_back(token);
-        token.clear();
-    };
-    for (char c : text) {
-        if (c == '(') {
-            flush();
-            ++depth;
-            sawParen = true;
-            expectPredicate = true;
-        } else if (c == ')') {
-            flush();
-            if (--depth < 0) {
-                why = "unbalanced ')'";
-                return false;
-            }
-        } else if (std::isspace(static_cast<unsigned char>(c))) {
-            flush();
-        } else {
-            if (depth == 0) {
-                why = "text outside the parentheses";
-                return false;
-            }
-            token += c;
-        }
+// A <goal>: its text and the attributes surface/x/y/yaw of a pinned placement.
+void readGoal(const Ctx& ctx, const XMLElement* el, std::vector<PendingGoal>& goals) {
+    const char* text = el->GetText();
+    PendingGoal g;
+    g.el = el;
+    g.text = text ? std::string(trim(text)) : std::string();
+    if (g.text.empty()) {
+        ctx.error(el, "", "empty <goal>");
+        return;
     }
-    if (depth != 0) {
-        why = "unbalanced '('";
-        return false;
-    }
-    if (!sawParen) {
-        why = "a goal is a PDDL atom such as (attached_to cube1 table-2)";
-        return false;
-    }
-    return true;
-}
-
-// Attributes surface/x/y/yaw on a <goal>: a pinned placement of an attached_to goal.
-void readGoalPin(const Ctx& ctx, const XMLElement* el, const std::string& atom,
-                 std::vector<PendingPin>& pins) {
     bool any = false;
     for (const tinyxml2::XMLAttribute* a = el->FirstAttribute(); a; a = a->Next()) {
         static const std::set<std::string_view> known = {"surface", "x", "y", "yaw"};
@@ -527,36 +488,26 @@ void readGoalPin(const Ctx& ctx, const XMLElement* el, const std::string& atom,
         else
             ctx.warning(el, "", std::string("<goal> attribute '") + a->Name() + "' ignored");
     }
-    if (!any) return;
-    const auto args = attachedToArgs(atom);
-    if (!args) {
-        ctx.error(el, "",
-                  "goal '" + atom +
-                      "': a pinned placement (surface, x, y, yaw) needs a goal "
-                      "(attached_to ITEM SURFACE-OWNER)");
-        return;
-    }
-    const std::string entity = "goal '" + atom + "'";
-    NumberReader nr{ctx, entity};
-    PendingPin pp;
-    pp.el = el;
-    pp.pin.item = args->first;
-    pp.pin.owner = args->second;
-    const auto x = nr.required(el, "x");
-    const auto y = nr.required(el, "y");
-    pp.pin.yaw = nr.getOr(el, "yaw", 0.0);
-    if (const char* surface = el->Attribute("surface")) {
-        pp.pin.surface = trim(surface);
-        pp.hasSurface = true;
-        if (pp.pin.surface.empty()) {
-            ctx.error(el, entity, "<goal> attribute 'surface' is empty");
-            return;
+    if (any) {
+        const std::string entity = "goal '" + g.text + "'";
+        NumberReader nr{ctx, entity};
+        GoalPin pin;
+        const auto x = nr.required(el, "x");
+        const auto y = nr.required(el, "y");
+        pin.yaw = nr.getOr(el, "yaw", 0.0);
+        if (const char* surface = el->Attribute("surface")) {
+            pin.surface = trim(surface);
+            if (pin.surface.empty()) {
+                ctx.error(el, entity, "<goal> attribute 'surface' is empty");
+                return;
+            }
         }
+        if (!nr.ok || !x || !y) return;
+        pin.x = *x;
+        pin.y = *y;
+        g.pin = std::move(pin);
     }
-    if (!nr.ok || !x || !y) return;
-    pp.pin.x = *x;
-    pp.pin.y = *y;
-    pins.push_back(std::move(pp));
+    goals.push_back(std::move(g));
 }
 
 // Kahn's algorithm choosing the lowest index among ready nodes: parents before children,
@@ -631,7 +582,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
 
     MeshCache meshes;
     std::vector<Pending> pending;
-    std::vector<PendingPin> pins;
+    std::vector<PendingGoal> goals;
     bool sawRobot = false, sawPlanner = false;
     for (const XMLElement* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
         const std::string_view tag = el->Name();
@@ -655,18 +606,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
             sawPlanner = true;
             readPlanner(ctx, el, doc.planner);
         } else if (tag == "goal") {
-            const char* text = el->GetText();
-            const std::string atom = text ? std::string(trim(text)) : std::string();
-            std::vector<std::string> symbols;
-            std::string why;
-            if (atom.empty()) {
-                ctx.error(el, "", "empty <goal>");
-            } else if (!checkAtom(atom, symbols, why)) {
-                ctx.error(el, "", "goal '" + atom + "': " + why);
-            } else {
-                doc.goals.push_back(atom); // names are checked once all entities are known
-                readGoalPin(ctx, el, atom, pins);
-            }
+            readGoal(ctx, el, goals);
         } else {
             ctx.warning(el, "", "unknown element <" + std::string(tag) + "> ignored");
         }
@@ -744,9 +684,10 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
         Pending& p = pending[i];
         if (parent[i] && !added[*parent[i]]) continue; // the parent had an error
         Entity& e = p.entity;
-        if (e.furniture == FurnitureType::None && e.surfaces.empty() &&
-            (e.kind == EntityKind::Furniture || referenced[i]))
-            if (auto top = topSurfaceOf(e)) e.surfaces.push_back(*top);
+        // Furniture and what something rests on offer their top; any other entity does when
+        // its top is flat (a tray, a box, an upright cylinder can carry an item).
+        if (e.furniture == FurnitureType::None && e.surfaces.empty())
+            refreshTopSurface(e, referenced[i]);
         if (parent[i]) {
             const Entity* pe = doc.scene.find(ids[*parent[i]]);
             e.parent = pe->id;
@@ -775,43 +716,49 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
         added[i] = true;
     }
 
-    // Goal arguments should name entities (or the robot's symbols); unknown names warn only,
-    // since the domain may have its own constants.
-    for (const auto& g : doc.goals) {
-        std::vector<std::string> symbols;
-        std::string why;
-        (void)checkAtom(g, symbols, why);
-        for (const auto& s : symbols)
-            if (!doc.scene.find(s) && s != "robot" && !s.starts_with('?'))
-                ctx.warning(root, "", "goal '" + g + "' names '" + s + "', which is not an entity");
-    }
-
-    // Pinned placements: names must exist (unlike plain goal symbols) and the pose must fit.
-    for (const PendingPin& pp : pins) {
-        GoalPin pin = pp.pin;
-        const Entity* owner = doc.scene.find(pin.owner);
-        if (owner && !pp.hasSurface && !owner->surfaces.empty())
-            pin.surface = owner->surfaces.front().name;
-        if (std::ranges::any_of(doc.pins, [&](const GoalPin& q) { return q.item == pin.item; })) {
-            ctx.error(pp.el, "",
-                      "goal '(attached_to " + pin.item + " " + pin.owner + ")': " + pin.item +
-                          " already has a pinned placement");
+    // Goals: every name must be an entity (or the robot); a pin needs a placement goal on an
+    // entity with that surface, at most one per item, clear of what the robot cannot move.
+    for (const PendingGoal& pg : goals) {
+        auto goal = parseGoal(pg.text, doc.scene);
+        if (!goal) {
+            ctx.error(pg.el, "", goal.error().message);
             continue;
         }
-        auto pose = pinnedPose(doc.scene, pin);
-        if (!pose) {
-            ctx.error(pp.el, "",
-                      "pinned placement of " + pin.item + " on " + pin.owner + ": " +
-                          pose.error().message);
-            continue;
+        if (pg.pin) {
+            const std::string quoted = "goal '" + pg.text + "': ";
+            if (!goal->isPlacement() || goal->owner() == kRobotArg) {
+                ctx.error(pg.el, "",
+                          quoted + "a pinned placement (surface, x, y, yaw) needs a goal "
+                                   "(attached_to ITEM SURFACE-OWNER)");
+                continue;
+            }
+            GoalPin pin = *pg.pin;
+            const Entity* owner = doc.scene.find(goal->owner());
+            if (pin.surface.empty() && owner && !owner->surfaces.empty())
+                pin.surface = owner->surfaces.front().name;
+            const std::string item = argName(goal->item(), doc.scene);
+            if (std::ranges::any_of(doc.goals, [&](const Goal& q) {
+                    return q.pin && q.item() == goal->item();
+                })) {
+                ctx.error(pg.el, "", quoted + item + " already has a pinned placement");
+                continue;
+            }
+            auto pose = pinnedPose(doc.scene, goal->item(), goal->owner(), pin);
+            if (!pose) {
+                ctx.error(pg.el, "",
+                          "pinned placement of " + item + " on " +
+                              argName(goal->owner(), doc.scene) + ": " + pose.error().message);
+                continue;
+            }
+            goal->pin = std::move(pin);
+            std::vector<Goal> with = doc.goals;
+            with.push_back(*goal);
+            if (auto clash = overlappingPins(doc.scene, with)) {
+                ctx.error(pg.el, "", *clash);
+                continue;
+            }
         }
-        std::vector<GoalPin> with = doc.pins;
-        with.push_back(pin);
-        if (auto clash = overlappingPins(doc.scene, with)) {
-            ctx.error(pp.el, "", *clash);
-            continue;
-        }
-        doc.pins.push_back(std::move(pin));
+        doc.goals.push_back(std::move(*goal));
     }
 
     // Overlapping furniture (a warning: shelves against each other are legitimate when they
@@ -1057,22 +1004,15 @@ std::string saveWorldToString(const WorldDocument& doc) {
         if (e.kind != defaultKind && e.kind != EntityKind::Frame)
             child(el, "kind")->SetAttribute("kind", toString(e.kind));
     }
-    std::set<std::size_t> pinWritten;
-    for (const auto& g : doc.goals) {
+    for (const Goal& g : doc.goals) {
         XMLElement* el = child(root, "goal");
-        if (const auto args = attachedToArgs(g))
-            for (std::size_t i = 0; i < doc.pins.size(); ++i) {
-                const GoalPin& pin = doc.pins[i];
-                if (pin.item != args->first || pin.owner != args->second || pinWritten.contains(i))
-                    continue;
-                pinWritten.insert(i);
-                el->SetAttribute("surface", pin.surface.c_str());
-                setNum(el, "x", pin.x);
-                setNum(el, "y", pin.y);
-                setNum(el, "yaw", pin.yaw);
-                break;
-            }
-        el->SetText(g.c_str());
+        if (g.pin) {
+            el->SetAttribute("surface", g.pin->surface.c_str());
+            setNum(el, "x", g.pin->x);
+            setNum(el, "y", g.pin->y);
+            setNum(el, "yaw", g.pin->yaw);
+        }
+        el->SetText(goalText(g, scene).c_str());
     }
     tinyxml2::XMLPrinter printer;
     x.Print(&printer);
@@ -1081,144 +1021,6 @@ std::string saveWorldToString(const WorldDocument& doc) {
 
 core::Status saveWorld(const WorldDocument& doc, const std::string& path) {
     return core::writeFileAtomic(path, saveWorldToString(doc));
-}
-
-std::optional<std::pair<std::string, std::string>> attachedToArgs(std::string_view atom) {
-    std::vector<std::string> tokens;
-    std::string cur;
-    for (char c : atom) {
-        if (c == '(' || c == ')' || std::isspace(static_cast<unsigned char>(c))) {
-            if (!cur.empty()) tokens.push_back(std::move(cur));
-            cur.clear();
-            if (c == '(' || c == ')') tokens.emplace_back(1, c);
-        } else {
-            cur += c;
-        }
-    }
-    if (!cur.empty()) tokens.push_back(std::move(cur));
-    if (tokens.size() != 5 || tokens[0] != "(" || tokens[4] != ")") return std::nullopt;
-    std::string predicate = tokens[1];
-    for (char& c : predicate)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (predicate != "attached_to") return std::nullopt;
-    return std::pair{tokens[2], tokens[3]};
-}
-
-core::Result<geometry::Pose> pinnedPose(const Scene& scene, const GoalPin& pin) {
-    auto bad = [](std::string why) { return core::fail(core::badInput(std::move(why))); };
-    if (!std::isfinite(pin.x) || !std::isfinite(pin.y) || !std::isfinite(pin.yaw))
-        return bad("the pose is not finite");
-    const Entity* item = scene.find(pin.item);
-    if (!item) return bad("'" + pin.item + "' is not an entity");
-    const Entity* owner = scene.find(pin.owner);
-    if (!owner) return bad("'" + pin.owner + "' is not an entity");
-    if (item->shapes.empty()) return bad(pin.item + " has no shape to place");
-    if (item->id == owner->id) return bad(pin.item + " cannot rest on itself");
-    if (scene.isAncestor(item->id, owner->id))
-        return bad(pin.owner + " rests on " + pin.item + ": " + pin.item + " cannot go onto it");
-    const SupportSurface* surface = owner->surface(pin.surface);
-    if (!surface) {
-        std::string list;
-        for (const auto& s : owner->surfaces)
-            list += (list.empty() ? "" : ", ") + s.name;
-        return bad(pin.owner + " has no support surface '" + pin.surface + "'" +
-                   (list.empty() ? std::string(" (it has none)") : " (it has: " + list + ")"));
-    }
-    const Footprint fp = footprintOf(*item);
-    const double c = std::abs(std::cos(pin.yaw)), s = std::abs(std::sin(pin.yaw));
-    const double halfX = fp.radius > 0 ? fp.radius : 0.5 * (c * fp.sizeX + s * fp.sizeY);
-    const double halfY = fp.radius > 0 ? fp.radius : 0.5 * (s * fp.sizeX + c * fp.sizeY);
-    constexpr double kSlack = 1e-6;
-    if (std::abs(pin.x) + halfX > 0.5 * surface->sizeX + kSlack ||
-        std::abs(pin.y) + halfY > 0.5 * surface->sizeY + kSlack)
-        return bad(pin.item + " at (" + num(pin.x) + ", " + num(pin.y) +
-                   ") overhangs the edge of " + pin.owner + " (" + pin.surface + ", " +
-                   num(surface->sizeX) + " x " + num(surface->sizeY) + " m)");
-    if (surface->clearance > 0 && fp.height > surface->clearance)
-        return bad(pin.item + " (" + num(fp.height) + " m tall) does not fit below the " +
-                   num(surface->clearance) + " m above " + pin.owner + " (" + pin.surface + ")");
-    const auto world_T_surface = scene.surfacePose(owner->id, pin.surface);
-    if (!world_T_surface) return bad(pin.owner + " has no pose");
-    const geometry::Pose world_T_item =
-        *world_T_surface * geometry::Pose::fromXyzYaw(pin.x, pin.y, restingOffset(*item), pin.yaw);
-    // Bounding boxes at the pin, shrunk a little so resting on the top face is not a touch.
-    std::vector<geometry::Aabb> boxes;
-    for (const auto& sh : item->shapes)
-        boxes.push_back(
-            geometry::shapeAabb(sh.shape, world_T_item * sh.entity_T_shape).inflated(-2e-3));
-    std::string blocker;
-    scene.forEach([&](const Entity& e) {
-        if (!blocker.empty() || e.id == item->id || scene.isAncestor(item->id, e.id)) return;
-        if (e.kind == EntityKind::Frame) return;
-        if (e.kind == EntityKind::Item && e.graspable) return; // the planner moves it
-        const geometry::Pose world_T_e = scene.globalPose(e.id);
-        for (const auto& sh : e.shapes) {
-            const geometry::Aabb b = geometry::shapeAabb(sh.shape, world_T_e * sh.entity_T_shape);
-            for (const auto& box : boxes)
-                if (box.intersects(b)) {
-                    blocker = e.name;
-                    return;
-                }
-        }
-    });
-    if (!blocker.empty())
-        return bad(pin.item + " there would be inside " + blocker +
-                   ", which the robot cannot move");
-    return world_T_item;
-}
-
-namespace {
-// The item's shape bounds at its pin, shrunk a little so neighbours may touch.
-std::vector<geometry::Aabb> pinnedBoxes(const Scene& scene, const GoalPin& pin) {
-    std::vector<geometry::Aabb> out;
-    const Entity* item = scene.find(pin.item);
-    auto pose = pinnedPose(scene, pin);
-    if (!item || !pose) return out;
-    for (const auto& sh : item->shapes)
-        out.push_back(geometry::shapeAabb(sh.shape, *pose * sh.entity_T_shape).inflated(-2e-3));
-    return out;
-}
-} // namespace
-
-std::optional<std::string> overlappingPins(const Scene& scene, const std::vector<GoalPin>& pins) {
-    std::vector<std::vector<geometry::Aabb>> boxes;
-    for (const auto& p : pins)
-        boxes.push_back(pinnedBoxes(scene, p));
-    for (std::size_t j = 1; j < pins.size(); ++j)
-        for (std::size_t i = 0; i < j; ++i)
-            for (const auto& a : boxes[i])
-                for (const auto& b : boxes[j])
-                    if (a.intersects(b))
-                        return "the pinned placements of " + pins[i].item + " and " + pins[j].item +
-                               " overlap: both cannot stand there";
-    return std::nullopt;
-}
-
-std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance) {
-    std::vector<FloatingItem> out;
-    RestingTolerance tol;
-    tol.height = tolerance;
-    scene.forEach([&](const Entity& e) {
-        if (e.kind != EntityKind::Item || e.shapes.empty()) return;
-        const geometry::Aabb box = scene.worldAabb(e.id);
-        if (box.min.z() <= tolerance) return; // on the floor
-        if (surfaceUnder(scene, e.id, tol)) return;
-        // Gap down to the highest surface below the item's centre (or the floor).
-        double best = box.min.z();
-        const Eigen::Vector3d c = box.centre();
-        for (const auto& ref : allSurfaces(scene)) {
-            if (scene.isAncestor(e.id, ref.owner)) continue;
-            const auto pose = scene.surfacePose(ref.owner, ref.surface);
-            const SupportSurface* s = scene.find(ref.owner)->surface(ref.surface);
-            const Eigen::Vector3d local = pose->inverse() * c;
-            if (std::abs(local.x()) > 0.5 * s->sizeX || std::abs(local.y()) > 0.5 * s->sizeY)
-                continue;
-            const double gap = box.min.z() - pose->position.z();
-            if (gap > -tolerance && gap < best) best = gap;
-        }
-        out.push_back({e.id, e.name, best});
-    });
-    return out;
 }
 
 } // namespace ts::world

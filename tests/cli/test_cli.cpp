@@ -200,3 +200,88 @@ TEST(Cli, SolveOfAPinInsideAnObjectIsBadInputWithTheLine) {
 }
 
 } // namespace
+
+namespace {
+std::string tabletop() {
+    return std::string(TS_SOURCE_DIR) + "/worlds/tabletop.xml";
+}
+
+std::filesystem::path writeWorld(const std::string& name, const std::string& xml) {
+    const auto dir = std::filesystem::temp_directory_path() / ("ts_cli_" + name);
+    std::filesystem::create_directories(dir);
+    const auto path = dir / (name + ".xml");
+    std::ofstream(path) << xml;
+    return path;
+}
+} // namespace
+
+// Issue 19 item 7: a negated goal is refused at once as bad input, not run to exit 70.
+TEST(Cli, ANegatedGoalIsBadInputAtOnce) {
+    const CliRun r =
+        tamp("solve " + tabletop() + " --quiet --goal \"(not (attached_to cylinder1 table-1))\"");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("negated goals are not supported"), std::string::npos) << r.out;
+}
+
+// Issue 15: a goal naming a missing entity is an error of `tamp check`, with file:line.
+TEST(Cli, CheckRefusesAGoalNamingAMissingEntityWithTheLine) {
+    const auto world = writeWorld("ghost", R"(<world version="1">
+  <table name="t"><size width="1" depth="1" height="0.7"/></table>
+  <goal>(attached_to ghost t)</goal>
+</world>
+)");
+    const CliRun r = tamp("check " + world.string());
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("ghost.xml:3"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("'ghost' is not an entity"), std::string::npos) << r.out;
+    std::filesystem::remove_all(world.parent_path());
+}
+
+// Issue 15: names that collide as PDDL symbols; check says how each goal is planned.
+TEST(Cli, CheckShowsHowAGoalIsPlanned) {
+    auto text = [] {
+        std::ifstream in(tabletop());
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    }();
+    for (auto [from, to] : {std::pair{"\"cube1\"", "\"cylinder\""},
+                            std::pair{"\"cylinder1\"", "\"Cylinder\""},
+                            std::pair{"(attached_to cylinder1 ", "(attached_to Cylinder "}})
+        text.replace(text.find(from), std::string(from).size(), to);
+    const auto world = writeWorld("renamed", text);
+    const CliRun r = tamp("check " + world.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("(attached_to Cylinder table-2)  planned as (attached_to cylinder_2 "
+                         "table-2)"),
+              std::string::npos)
+        << r.out;
+    std::filesystem::remove_all(world.parent_path());
+}
+
+// Issue 19 item 8: a run that stops at a sampling or iteration limit proved nothing: exit 3,
+// the limit and the option to raise it; bad limits are bad input.
+TEST(Cli, GivingUpExitsThreeNamingTheLimitAndTheOption) {
+    std::string walls;
+    for (const char* w :
+         {R"(<object><name name="wall_w"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.23" y="0.12" z="0.06"/>)",
+          R"(<object><name name="wall_e"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.07" y="0.12" z="0.06"/>)",
+          R"(<object><name name="wall_n"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.21" z="0.06"/>)",
+          R"(<object><name name="wall_s"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.03" z="0.06"/>)"})
+        walls += std::string(w) +
+                 R"(<reference ref="table-1"/><shape shape="box"/><graspable graspable="false"/></object>
+)";
+    const auto world = writeWorld("boxed", R"(<world version="1">
+<planner seed="1" top_grasp="false" max_iterations="50"/>
+<table name="table-1"><size width="0.8" depth="0.6" height="0.72"/><position x="1"/></table>
+<table name="table-2"><size width="0.8" depth="0.6" height="0.72"/><position x="0" y="1.5"/><orientation yaw="1.5707963"/></table>
+<object><name name="cube1"/><size x="0.05" y="0.05" z="0.05"/><position x="-0.15" y="0.12" z="0.025"/><reference ref="table-1"/><shape shape="box"/><graspable graspable="true"/></object>
+)" + walls + R"(<goal>(attached_to cube1 table-2)</goal>
+</world>
+)");
+    CliRun r = tamp("solve " + world.string() + " --quiet --max-iterations 2 --timeout 200");
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_NE(r.out.find("gave-up: gave up"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("raise it with --max-"), std::string::npos) << r.out;
+    r = tamp("solve " + world.string() + " --quiet --max-base-poses 0");
+    EXPECT_EQ(r.code, 1) << r.out;
+    std::filesystem::remove_all(world.parent_path());
+}

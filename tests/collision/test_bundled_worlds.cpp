@@ -95,7 +95,7 @@ TEST(BundledWorld, LibraryMatchesTheThesis) {
     EXPECT_EQ(perShelf["shelf-8"], 2);
     EXPECT_TRUE(doc->scene.find("table-2"));
     for (const auto& g : doc->goals)
-        EXPECT_NE(g.find("table-2"), std::string::npos);
+        EXPECT_EQ(g.owner(), *doc->scene.idOf("table-2"));
 }
 
 TEST(BundledWorld, HamperedDisablesTopGrasps) {

@@ -75,6 +75,21 @@ std::string xmlOf(const Document& d) {
     return world::saveWorldToString(d.world());
 }
 
+/// The document's goals as goal text, with the entities' current names.
+std::vector<std::string> goalTexts(const Document& d) {
+    std::vector<std::string> out;
+    for (const auto& g : d.world().goals)
+        out.push_back(world::goalText(g, d.scene()));
+    return out;
+}
+
+/// The number of pinned goals.
+std::size_t pinCount(const Document& d) {
+    return std::size_t(std::ranges::count_if(d.world().goals, [](const world::Goal& g) {
+        return g.pin.has_value();
+    }));
+}
+
 Id idOf(const Document& d, const char* name) {
     return toId(*d.scene().idOf(name));
 }
@@ -136,8 +151,10 @@ private slots:
         props.colour = {0.1, 0.2, 0.3, 1.0};
         props.graspable = false;
         checkRoundTrip(doc, new PropertiesCommand(&doc, box, props, QStringLiteral("Edit")));
-        checkRoundTrip(
-            doc, new GoalsCommand(&doc, {"(attached_to ball table)"}, QStringLiteral("Goal")));
+        checkRoundTrip(doc, new GoalsCommand(&doc,
+                                             {world::placementGoal(toEntityId(ball),
+                                                                   toEntityId(table))},
+                                             QStringLiteral("Goal")));
         world::RobotStart r;
         r.x = -0.5;
         r.yaw = 0.3;
@@ -533,11 +550,11 @@ private slots:
         QCOMPARE(goals->pendingItems(), QVector<Id>{cube});
         goals->handleClick(table2, Qt::NoModifier);
         QVERIFY(goals->lastRefusal().isEmpty());
-        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
+        QCOMPARE(goalTexts(*doc), std::vector<std::string>{"(attached_to cube1 table-2)"});
         doc->undoStack()->undo();
         QVERIFY(doc->world().goals.empty());
         doc->undoStack()->redo();
-        QCOMPARE(goalSentence(QStringLiteral("(attached_to cube1 table-2)")),
+        QCOMPARE(goalSentence(doc->world().goals.front(), doc->scene()),
                  QStringLiteral("cube1 rests on table-2"));
         // Too small a destination is refused.
         QVERIFY(goalRefusal(doc->scene(), table1, table2).contains(QStringLiteral("furniture")));
@@ -573,8 +590,8 @@ private slots:
         QCOMPARE(goals->pendingItems(), QVector<Id>{cube});
         QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(spot));
         QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
-        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
-        QVERIFY(doc->pins().empty());
+        QCOMPARE(goalTexts(*doc), std::vector<std::string>{"(attached_to cube1 table-2)"});
+        QCOMPARE(pinCount(*doc), std::size_t(0));
         const QImage unpinned = view->renderImage(view->size());
 
         // With "pin exact placement": the same clicks pin the cube at the point clicked.
@@ -582,17 +599,18 @@ private slots:
         QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(cubeCentre));
         QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(spot));
         QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
-        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cube1 table-2)"});
-        QCOMPARE(doc->pins().size(), std::size_t(1));
-        const PinnedPlacement pin = doc->pins().at(cube);
-        QCOMPARE(pin.owner, table2);
+        QCOMPARE(goalTexts(*doc), std::vector<std::string>{"(attached_to cube1 table-2)"});
+        QCOMPARE(pinCount(*doc), std::size_t(1));
+        QVERIFY(doc->pinnedGoalOf(cube) != nullptr);
+        const world::GoalPin pin = *doc->pinnedGoalOf(cube)->pin;
+        QCOMPARE(doc->pinnedGoalOf(cube)->owner(), toEntityId(table2));
         QCOMPARE(pin.surface, std::string("top"));
         const auto pinned = doc->pinnedWorldPose(cube);
         QVERIFY(pinned.has_value());
         // A pixel of a 1100-pixel view is about 5 mm at this distance.
         const double err = (pinned->position - spot).head<2>().norm();
         QVERIFY2(err < 0.02, qPrintable(QString::number(err)));
-        QVERIFY(std::abs(pin.surface_T_item.position.z() - 0.025) < 1e-9); // resting on the top
+        QVERIFY(std::abs(pinned->position.z() - (top->position.z() + 0.025)) < 1e-9); // on the top
         // The ghost: the view differs around the pinned spot, and only there.
         const QImage ghosted = view->renderImage(view->size());
         const QPoint px = pixelOf(*pinned * Eigen::Vector3d(0, 0, 0.0));
@@ -600,19 +618,19 @@ private slots:
         QCOMPARE(ghosted.pixel(5, 5), unpinned.pixel(5, 5));
         // Undo drops the pin (the goal stays), redo brings it back.
         doc->undoStack()->undo();
-        QVERIFY(doc->pins().empty());
+        QCOMPARE(pinCount(*doc), std::size_t(0));
         QCOMPARE(doc->world().goals.size(), std::size_t(1));
         doc->undoStack()->redo();
-        QCOMPARE(doc->pins().at(cube), pin);
+        QCOMPARE(*doc->pinnedGoalOf(cube)->pin, pin);
         // A click off the top refuses the pin with the reason.
         QTest::mouseClick(view, Qt::LeftButton, {}, pixelOf(cubeCentre));
         QTest::mouseClick(view, Qt::LeftButton, {},
                           pixelOf(*top * Eigen::Vector3d(0.299, 0.399, 0.0)));
         QVERIFY(!goals->lastRefusal().isEmpty());
-        QCOMPARE(doc->pins().at(cube), pin);
+        QCOMPARE(*doc->pinnedGoalOf(cube)->pin, pin);
         // Deleting the goal drops its pin.
         doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
-        QVERIFY(doc->pins().empty());
+        QCOMPARE(pinCount(*doc), std::size_t(0));
         window.setQuestionHandler([](const QString&, const QString&, QMessageBox::StandardButtons) {
             return QMessageBox::Discard;
         });
@@ -636,14 +654,14 @@ private slots:
         goals->handleClick(cube, Qt::NoModifier);
         goals->handleClick(table2, Qt::NoModifier, *top * Eigen::Vector3d(-0.2, 0.1, 0.0));
         QVERIFY2(goals->lastRefusal().isEmpty(), qPrintable(goals->lastRefusal()));
-        QCOMPARE(doc->pins().size(), std::size_t(1));
-        const PinnedPlacement pin = doc->pins().at(cube);
+        QCOMPARE(pinCount(*doc), std::size_t(1));
+        const world::GoalPin pin = *doc->pinnedGoalOf(cube)->pin;
         // A second item pinned onto the same spot is refused: both cannot stand there.
         goals->handleClick(idOf(*doc, "cylinder1"), Qt::NoModifier);
         goals->handleClick(table2, Qt::NoModifier, *top * Eigen::Vector3d(-0.21, 0.1, 0.0));
         QVERIFY2(goals->lastRefusal().contains(QStringLiteral("overlap")),
                  qPrintable(goals->lastRefusal()));
-        QCOMPARE(doc->pins().size(), std::size_t(1));
+        QCOMPARE(pinCount(*doc), std::size_t(1));
         goals->cancelPending();
 
         // Saved on the goal element, back on load, and a second save is the same file.
@@ -659,26 +677,25 @@ private slots:
                  saved.constData());
         Document reloaded;
         QVERIFY(reloaded.load(path).has_value());
-        QCOMPARE(reloaded.pins().size(), std::size_t(1));
-        const PinnedPlacement back = reloaded.pins().at(idOf(reloaded, "cube1"));
-        QCOMPARE(back.owner, idOf(reloaded, "table-2"));
-        QCOMPARE(back.surface, pin.surface);
-        QCOMPARE(back.yaw, pin.yaw);
-        QVERIFY(back.surface_T_item == pin.surface_T_item);
+        QCOMPARE(pinCount(reloaded), std::size_t(1));
+        const world::Goal* back = reloaded.pinnedGoalOf(idOf(reloaded, "cube1"));
+        QVERIFY(back != nullptr);
+        QCOMPARE(back->owner(), toEntityId(idOf(reloaded, "table-2")));
+        QVERIFY(*back->pin == pin);
         QCOMPARE(QByteArray::fromStdString(reloaded.toXml()), saved);
         QVERIFY(!reloaded.isModified());
         // Undo semantics are unchanged: undoing the goal drops the pin from the next save.
         doc->undoStack()->undo();
-        QVERIFY(doc->pins().empty());
+        QCOMPARE(pinCount(*doc), std::size_t(0));
         QVERIFY(doc->toXml().find("<goal surface=") == std::string::npos);
         doc->undoStack()->redo();
-        QCOMPARE(doc->pins().at(cube), pin);
+        QCOMPARE(*doc->pinnedGoalOf(cube)->pin, pin);
 
         // The worker plans the reloaded world; the cube ends at its pin.
         if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
         QVERIFY(window.loadWorld(path));
         doc = window.document();
-        QCOMPARE(doc->pins().size(), std::size_t(1));
+        QCOMPARE(pinCount(*doc), std::size_t(1));
         PlanningPanel* panel = window.planningPanel();
         QSignalSpy done(panel->controller(), &PlanningController::finished);
         QVERIFY(panel->plan());
@@ -742,7 +759,7 @@ private slots:
         doc->undoStack()->push(new GoalsCommand(doc, {}, QStringLiteral("clear")));
         window.goalsPanel()->handleClick(idOf(*doc, "cylinder1"), Qt::NoModifier);
         window.goalsPanel()->handleClick(idOf(*doc, "table-2"), Qt::NoModifier);
-        QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cylinder1 table-2)"});
+        QCOMPARE(goalTexts(*doc), std::vector<std::string>{"(attached_to cylinder1 table-2)"});
         const std::string before = xmlOf(*doc);
         PlanningPanel* panel = window.planningPanel();
         QSignalSpy done(panel->controller(), &PlanningController::finished);
@@ -847,7 +864,7 @@ private slots:
                 (void)doc;
                 return std::unique_ptr<tamp::Backend>(std::move(b));
             });
-        w->goals = {"(attached_to cylinder1 table-2)"};
+        w->goals = {world::parseGoal("(attached_to cylinder1 table-2)", w->scene).value()};
         for (int run = 0; run < 2; ++run) {
             QSignalSpy done(&controller, &PlanningController::finished);
             QString why;

@@ -21,6 +21,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/solve_request.h"
 #include "tamp/task_planner.h"
 #include "world/world_file.h"
 
@@ -74,19 +75,16 @@ const Solved& solved() {
         auto backend = tamp::GeometricBackend::create(out.doc, out.model, kSeed);
         auto planner = tamp::makePddlPlanner();
         auto domain = tamp::loadTiagoDomain();
-        auto goal = tamp::parseGoal(out.doc.goals);
-        if (!backend || !planner || !domain || !goal) {
+        auto made = tamp::solveOptions(out.doc, out.doc.goals, out.doc.planner, kSeed);
+        if (!backend || !planner || !domain || !made) {
             out.why = !backend  ? backend.error().format()
                       : !domain ? domain.error().format()
-                      : !goal   ? goal.error().format()
+                      : !made   ? made.error().format()
                                 : "no PDDL planner";
             return out;
         }
-        tamp::SolveOptions options;
-        options.goal = std::move(*goal);
-        options.seed = kSeed;
+        tamp::SolveOptions options = std::move(*made);
         options.timeoutSeconds = 120;
-        options.maxIterations = out.doc.planner.maxIterations;
         options.worldName = "tabletop";
         out.result = tamp::solve(**backend, *planner, *domain, options);
         return out;

@@ -69,18 +69,19 @@ public:
     }
 
     /// A pin lies at (x, y) from the support's centre, 0.45 m above it (as sampled spots).
-    core::Result<ArmPosInfo> resolvePin(const PinnedGoal& pin) const override {
-        if (auto r = refusedPins.find(pin.item); r != refusedPins.end())
+    core::Result<ArmPosInfo> resolvePin(const std::string& item, const std::string& support,
+                                        const world::GoalPin& pin) const override {
+        if (auto r = refusedPins.find(item); r != refusedPins.end())
             return core::fail(core::badInput(r->second));
         for (const auto& it : world.items)
-            if (it.name == pin.support)
+            if (it.name == support)
                 return ArmPosInfo{
-                    pin.support,
+                    support,
                     {it.position.x + pin.x, it.position.y + pin.y, it.position.z + 0.45},
                     pin.yaw,
                     false,
-                    pin.item};
-        return core::fail(core::badInput("no support " + pin.support));
+                    item};
+        return core::fail(core::badInput("no support " + support));
     }
 
     ActionOutcome pick(const PickRequest& r, const core::Deadline&) override {

@@ -10,6 +10,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/solve_request.h"
 #include "world/support.h"
 #include "world/world_file.h"
 
@@ -43,8 +44,7 @@ TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     auto backend = GeometricBackend::create(f->doc, f->model, seed);
     ASSERT_TRUE(backend) << backend.error().format();
     auto planner = makePddlPlanner();
-    SolveOptions o;
-    o.goal = parseGoal(f->doc.goals).value();
+    SolveOptions o = solveOptions(f->doc).value();
     o.seed = seed;
     o.timeoutSeconds = 120;
     auto r = solve(**backend, *planner, f->domain, o,
@@ -125,22 +125,22 @@ TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
 TEST(Geometric, PinnedTabletopEndsAtThePin) {
     auto f = load("tabletop-pinned.xml");
     if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
-    ASSERT_EQ(f->doc.pins.size(), 1u);
+    ASSERT_EQ(f->doc.goals.size(), 1u);
+    ASSERT_TRUE(f->doc.goals.front().pin);
     const std::uint64_t seed = 1;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
     auto backend = GeometricBackend::create(f->doc, f->model, seed);
     ASSERT_TRUE(backend) << backend.error().format();
     auto planner = makePddlPlanner();
-    SolveOptions o;
-    o.goal = parseGoal(f->doc.goals).value();
-    o.pins = pinnedGoals(f->doc, o.goal);
+    SolveOptions o = solveOptions(f->doc).value();
     ASSERT_EQ(o.pins.size(), 1u);
     o.seed = seed;
     o.timeoutSeconds = 120;
     auto r = solve(**backend, *planner, f->domain, o,
                    [](const Event& e) { std::printf("%s\n", describe(e).c_str()); });
     ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
-    const auto want = world::pinnedPose(f->doc.scene, f->doc.pins.front());
+    const auto want = world::pinnedPose(f->doc.scene, f->doc.goals.front().item(),
+                                        f->doc.goals.front().owner(), *f->doc.goals.front().pin);
     ASSERT_TRUE(want);
     const world::Scene& scene = (*backend)->scene();
     const auto cube = scene.idOf("cube1");
@@ -175,9 +175,7 @@ TEST(Geometric, AnItemOnThePinIsMovedAway) {
     auto backend = GeometricBackend::create(f->doc, f->model, seed);
     ASSERT_TRUE(backend) << backend.error().format();
     auto planner = makePddlPlanner();
-    SolveOptions o;
-    o.goal = parseGoal(f->doc.goals).value();
-    o.pins = pinnedGoals(f->doc, o.goal);
+    SolveOptions o = solveOptions(f->doc).value();
     o.seed = seed;
     o.timeoutSeconds = 120;
     auto r = solve(**backend, *planner, f->domain, o,
@@ -188,7 +186,8 @@ TEST(Geometric, AnItemOnThePinIsMovedAway) {
         for (const auto& l : it.learned)
             learnedBlock |= l.starts_with("(block cylinder1 cube1 ");
     EXPECT_TRUE(learnedBlock);
-    const auto want = world::pinnedPose(f->doc.scene, f->doc.pins.front());
+    const auto want = world::pinnedPose(f->doc.scene, f->doc.goals.front().item(),
+                                        f->doc.goals.front().owner(), *f->doc.goals.front().pin);
     ASSERT_TRUE(want);
     const world::Scene& scene = (*backend)->scene();
     EXPECT_LT((scene.globalPose(*scene.idOf("cube1")).position - want->position).norm(),
@@ -213,13 +212,13 @@ TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     auto planner = makePddlPlanner();
-    for (const auto& [pin, why] : std::vector<std::pair<PinnedGoal, std::string>>{
-             {{"cube1", "table-2", "top", 0.5, 0.0, 0.0}, "overhangs the edge"},
-             {{"cube1", "table-2", "top", 0.2, 0.1, 0.0}, "inside lamp"},
-             {{"cube1", "table-2", "board-2", 0.0, 0.0, 0.0}, "no support surface 'board-2'"}}) {
+    for (const auto& [pin, why] : std::vector<std::pair<world::GoalPin, std::string>>{
+             {{"top", 0.5, 0.0, 0.0}, "overhangs the edge"},
+             {{"top", 0.2, 0.1, 0.0}, "inside lamp"},
+             {{"board-2", 0.0, 0.0, 0.0}, "no support surface 'board-2'"}}) {
         SolveOptions o;
         o.goal = {{"attached_to", {"cube1", "table-2"}}};
-        o.pins = {pin};
+        o.pins = {{"cube1", pin}};
         o.timeoutSeconds = 30;
         auto r = solve(**backend, *planner, f->domain, o);
         EXPECT_EQ(r.status, SolveStatus::Failed);
@@ -231,7 +230,7 @@ TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
         EXPECT_TRUE(r.record.iterations.empty());
     }
     // A pin where a graspable item stands is accepted (the planner moves the item).
-    auto ok = (*backend)->resolvePin({"cube1", "table-1", "top", 0.05, 0.0, 0.0});
+    auto ok = (*backend)->resolvePin("cube1", "table-1", {"top", 0.05, 0.0, 0.0});
     ASSERT_TRUE(ok) << ok.error().format();
     EXPECT_NEAR(ok->position.x, 1.05, 1e-9);
     EXPECT_NEAR(ok->position.z, 0.72 + 0.025, 1e-9);

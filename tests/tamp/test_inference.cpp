@@ -58,7 +58,7 @@ TEST(Inference, ReferenceCollisionRulesOutTheBasePose) {
     EXPECT_EQ(inf.samples[0], (SampleRequest{SampleRequest::Kind::BasePose, "table-1", {}}));
 }
 
-TEST(Inference, PickHittingTheReferenceFromManyBasePosesIsUnsolvable) {
+TEST(Inference, PickHittingTheReferenceFromManyBasePosesGivesUp) {
     auto s = hampered();
     InferenceMemory m;
     m.referenceBases["c"] = kMaxReferenceBases - 2;
@@ -66,7 +66,7 @@ TEST(Inference, PickHittingTheReferenceFromManyBasePosesIsUnsolvable) {
     EXPECT_EQ(inf.verdict, Verdict::Replan);
     m.referenceBases["c"] = kMaxReferenceBases - 1;
     inf = inferFromFailure(kPickC, {FailureKind::IkCollidesWithReference, "", {}}, s, m);
-    EXPECT_EQ(inf.verdict, Verdict::Unsolvable);
+    EXPECT_EQ(inf.verdict, Verdict::GaveUp);
     EXPECT_NE(inf.reason.find("collides with table-1"), std::string::npos) << inf.reason;
 }
 
@@ -118,13 +118,27 @@ TEST(Inference, PlaceWithoutIkRetriesTenTimesThenMovesTheBase) {
     EXPECT_EQ(inf.learned[0].toString(), "(not (base_close_to table-2 ik_base))");
 }
 
-TEST(Inference, NoIkFromManyBasePosesIsUnsolvable) {
+TEST(Inference, NoIkFromManyBasePosesGivesUp) {
     auto s = hampered();
     InferenceMemory m;
     m.noIkBases["c"] = kMaxNoIkBases - 1;
     auto inf = inferFromFailure(kPickC, {FailureKind::NoIk, "out of reach", {}}, s, m);
-    EXPECT_EQ(inf.verdict, Verdict::Unsolvable);
+    EXPECT_EQ(inf.verdict, Verdict::GaveUp);
     EXPECT_NE(inf.reason.find("no IK solution to grasp c"), std::string::npos) << inf.reason;
+}
+
+// --max-base-poses raises every base-pose limit.
+TEST(Inference, TheBasePoseLimitCanBeRaised) {
+    auto s = hampered();
+    InferenceMemory m;
+    m.maxBasePoses = 20;
+    m.noIkBases["c"] = kMaxNoIkBases - 1;
+    auto inf = inferFromFailure(kPickC, {FailureKind::NoIk, "out of reach", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::Replan);
+    m.noIkBases["c"] = 19;
+    inf = inferFromFailure(kPickC, {FailureKind::NoIk, "out of reach", {}}, s, m);
+    EXPECT_EQ(inf.verdict, Verdict::GaveUp);
+    EXPECT_NE(inf.reason.find("the limit is 20 base poses"), std::string::npos) << inf.reason;
 }
 
 TEST(Inference, MoveBaseWithoutPathFalsifiesBasePath) {
@@ -164,7 +178,7 @@ TEST(Inference, ArmPathFailureBeforeAnythingMovedTriesAnotherBaseUpToTheLimit) {
         ++memory.armPathBases["c"];
     }
     auto last = inferFromFailure(kPickC, noPath, s, memory);
-    EXPECT_EQ(last.verdict, Verdict::Unsolvable);
+    EXPECT_EQ(last.verdict, Verdict::GaveUp);
     EXPECT_NE(last.reason.find("base poses"), std::string::npos) << last.reason;
 }
 

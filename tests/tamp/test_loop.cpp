@@ -155,12 +155,18 @@ TEST(Loop, PlaceWithoutIkTriesNewPositionsWithoutReplanning) {
     EXPECT_TRUE(learned(r.events).empty());
 }
 
-TEST(Loop, PickHittingTheReferenceFromEveryBasePoseEndsUnsolvable) {
+// Issue 19 item 8: running out of base poses proves nothing: its own outcome, with the limit.
+TEST(Loop, PickHittingTheReferenceFromEveryBasePoseGivesUp) {
     auto b = hamperedWorld();
     b.script.push_back({"pick", "c", {FailureKind::IkCollidesWithReference, "", {}}, 1000});
     BruteForcePlanner p;
     auto r = run(b, p, goalC());
-    ASSERT_EQ(r.result.status, SolveStatus::Unsolvable) << r.result.message;
+    ASSERT_EQ(r.result.status, SolveStatus::GaveUp) << r.result.message;
+    EXPECT_NE(r.result.message.find("gave up after " + std::to_string(kMaxReferenceBases) +
+                                    " base poses"),
+              std::string::npos)
+        << r.result.message;
+    EXPECT_NE(r.result.message.find("--max-base-poses"), std::string::npos) << r.result.message;
     EXPECT_NE(r.result.message.find("collides with table-1"), std::string::npos)
         << r.result.message;
     EXPECT_EQ(std::count(b.calls.begin(), b.calls.end(), "pick c"), kMaxReferenceBases);
@@ -238,13 +244,13 @@ TEST(Loop, ArmPathFailureBeforeAnythingMovedIsRetriedFromAnotherBase) {
     EXPECT_EQ(b.supportOf["c"], "table-2");
 }
 
-TEST(Loop, ArmPathFailureFromEveryBaseEndsUnsolvable) {
+TEST(Loop, ArmPathFailureFromEveryBaseGivesUp) {
     auto b = hamperedWorld();
     b.script.push_back(
         {"pick", "c", {FailureKind::NoArmPath, "RRTConnect found no path", {}}, 100});
     BruteForcePlanner p;
     auto r = run(b, p, goalC());
-    EXPECT_EQ(r.result.status, SolveStatus::Unsolvable);
+    EXPECT_EQ(r.result.status, SolveStatus::GaveUp);
     EXPECT_NE(r.result.message.find("base poses"), std::string::npos) << r.result.message;
 }
 
@@ -277,12 +283,12 @@ TEST(Loop, ProvablyUnreachableGoalsEndAtOnceWithASentence) {
     EXPECT_NE(r.result.message.find("not graspable"), std::string::npos);
 }
 
-TEST(Loop, NoRoomOnTheGoalSurfaceIsUnsolvable) {
+TEST(Loop, NoRoomOnTheGoalSurfaceGivesUp) {
     auto b = hamperedWorld();
     b.noRoom = {"table-1", "table-2"};
     BruteForcePlanner p;
     auto r = run(b, p, goalC());
-    EXPECT_EQ(r.result.status, SolveStatus::Unsolvable);
+    EXPECT_EQ(r.result.status, SolveStatus::GaveUp);
     EXPECT_NE(r.result.message.find("could be sampled"), std::string::npos) << r.result.message;
 }
 

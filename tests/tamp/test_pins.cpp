@@ -24,13 +24,13 @@ MockBackend twoTables() {
     return b;
 }
 
-const PinnedGoal kPin{"c", "table-2", "top", 0.1, -0.05, 0.4};
+const world::GoalPin kPin{"top", 0.1, -0.05, 0.4};
 const Vec3 kPinAt{3.1, -0.05, 0.825}; // the mock's resolvePin: support centre + (x, y, 0.45)
 
 SolveOptions pinnedC() {
     SolveOptions o;
     o.goal = {{"attached_to", {"c", "table-2"}}};
-    o.pins = {kPin};
+    o.pins = {{"c", kPin}};
     o.seed = 3;
     return o;
 }
@@ -95,12 +95,13 @@ TEST(Pins, AnItemInTheWayIsMovedFirst) {
     }
 }
 
-TEST(Pins, AnUnreachablePinEndsUnsolvableWithTheReason) {
+// Reaching the pin from kMaxNoIkBases base poses and failing proves nothing: a give-up.
+TEST(Pins, AnUnreachablePinGivesUpWithTheReason) {
     auto b = twoTables();
     b.script.push_back({"place", "c", {FailureKind::NoIk, "out of reach", {}}, 1000});
     BruteForcePlanner p;
     auto r = run(b, p, pinnedC());
-    EXPECT_EQ(r.status, SolveStatus::Unsolvable);
+    EXPECT_EQ(r.status, SolveStatus::GaveUp);
     EXPECT_NE(r.message.find("at its pinned placement"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find(std::to_string(kMaxNoIkBases) + " base poses"), std::string::npos)
         << r.message;
@@ -127,21 +128,16 @@ TEST(Pins, ARefusedPinIsBadInput) {
     EXPECT_TRUE(p.problems.empty());
 }
 
-TEST(Pins, APinNeedsItsAttachedToGoalAndOnePerItem) {
+TEST(Pins, APinNeedsItsAttachedToGoal) {
     auto b = twoTables();
     BruteForcePlanner p;
     auto o = pinnedC();
-    o.pins.front().support = "table-1";
+    o.pins = {{"d", kPin}};
     auto r = run(b, p, o);
     EXPECT_EQ(r.status, SolveStatus::Failed);
     EXPECT_EQ(r.errorCode, core::ErrorCode::BadInput);
-    EXPECT_NE(r.message.find("has no goal (attached_to c table-1)"), std::string::npos)
+    EXPECT_NE(r.message.find("has no goal (attached_to d ...)"), std::string::npos)
         << r.message;
-    o = pinnedC();
-    o.pins.push_back(kPin);
-    r = run(b, p, o);
-    EXPECT_EQ(r.status, SolveStatus::Failed);
-    EXPECT_NE(r.message.find("two pinned placements"), std::string::npos) << r.message;
 }
 
 TEST(Pins, AnItemAlreadyAtItsPinNeedsNoAction) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "world/goal.h"
 #include "world/support.h"
 #include "world/world_file.h"
 
@@ -26,6 +27,17 @@ std::string world(const std::string& goals) {
     return std::string(kHead) + goals + "</world>\n";
 }
 
+std::vector<std::string> texts(const WorldDocument& doc) {
+    std::vector<std::string> out;
+    for (const auto& g : doc.goals)
+        out.push_back(goalText(g, doc.scene));
+    return out;
+}
+
+EntityId id(const WorldDocument& doc, const char* name) {
+    return doc.scene.idOf(name).value();
+}
+
 TEST(GoalPins, ReadSaveReloadIsAFixedPoint) {
     const std::string xml = world("<goal>(attached_to cup1 table-1)</goal>\n"
                                   "<goal surface=\"top\" x=\"0.1\" y=\"0.05\" "
@@ -35,10 +47,12 @@ TEST(GoalPins, ReadSaveReloadIsAFixedPoint) {
     ASSERT_TRUE(r.document) << r.errors.front().format();
     const WorldDocument& doc = *r.document;
     ASSERT_EQ(doc.goals.size(), 3u);
-    ASSERT_EQ(doc.pins.size(), 2u);
-    EXPECT_EQ(doc.pins[0], (GoalPin{"cube1", "table-2", "top", 0.1, 0.05, 0.3}));
+    EXPECT_FALSE(doc.goals[0].pin);
+    EXPECT_EQ(doc.goals[1].pin, (GoalPin{"top", 0.1, 0.05, 0.3}));
+    EXPECT_EQ(doc.goals[1].item(), id(doc, "cube1"));
+    EXPECT_EQ(doc.goals[1].owner(), id(doc, "table-2"));
     // No surface attribute: the owner's first surface; no yaw: 0.
-    EXPECT_EQ(doc.pins[1], (GoalPin{"long1", "table-2", "top", -0.2, 0.0, 0.0}));
+    EXPECT_EQ(doc.goals[2].pin, (GoalPin{"top", -0.2, 0.0, 0.0}));
 
     const std::string once = saveWorldToString(doc);
     EXPECT_NE(once.find("surface=\"top\" x=\"0.1\" y=\"0.05\" yaw=\"0.3\""), std::string::npos)
@@ -46,28 +60,27 @@ TEST(GoalPins, ReadSaveReloadIsAFixedPoint) {
     EXPECT_NE(once.find("<goal>(attached_to cup1 table-1)</goal>"), std::string::npos) << once;
     auto again = loadWorldFromString(once, "again.xml");
     ASSERT_TRUE(again) << again.error().format();
-    EXPECT_EQ(again->pins, doc.pins);
-    EXPECT_EQ(again->goals, doc.goals);
+    EXPECT_EQ(texts(*again), texts(doc));
+    for (std::size_t i = 0; i < doc.goals.size(); ++i)
+        EXPECT_EQ(again->goals[i].pin, doc.goals[i].pin);
     EXPECT_EQ(saveWorldToString(*again), once);
 }
 
-TEST(GoalPins, OldFilesHaveNoPinsAndAPinWithoutItsGoalIsNotSaved) {
+TEST(GoalPins, OldFilesHaveNoPins) {
     auto doc = loadWorldFromString(world("<goal>(attached_to cube1 table-2)</goal>\n"));
     ASSERT_TRUE(doc);
-    EXPECT_TRUE(doc->pins.empty());
-    doc->pins.push_back({"cube1", "table-1", "top", 0.1, 0.1, 0.0}); // its goal says table-2
+    ASSERT_EQ(doc->goals.size(), 1u);
+    EXPECT_FALSE(doc->goals.front().pin);
     const std::string text = saveWorldToString(*doc);
-    EXPECT_EQ(text.find("yaw=\"0\">(attached_to"), std::string::npos) << text;
-    auto back = loadWorldFromString(text);
-    ASSERT_TRUE(back);
-    EXPECT_TRUE(back->pins.empty());
+    EXPECT_NE(text.find("<goal>(attached_to cube1 table-2)</goal>"), std::string::npos) << text;
 }
 
 TEST(GoalPins, PoseIsInTheSurfaceFrameRestingOnTheTop) {
     auto doc = loadWorldFromString(world("<goal>(attached_to cube1 table-2)</goal>\n"));
     ASSERT_TRUE(doc);
-    const GoalPin pin{"cube1", "table-2", "top", 0.1, 0.05, 0.3};
-    auto pose = pinnedPose(doc->scene, pin);
+    const GoalPin pin{"top", 0.1, 0.05, 0.3};
+    const EntityId cube1 = id(*doc, "cube1"), table2 = id(*doc, "table-2");
+    auto pose = pinnedPose(doc->scene, cube1, table2, pin);
     ASSERT_TRUE(pose) << pose.error().format();
     // Surface x → world +y, surface y → world −x (the table is turned by +90°).
     EXPECT_NEAR(pose->position.x(), -0.05, 1e-12);
@@ -79,18 +92,24 @@ TEST(GoalPins, PoseIsInTheSurfaceFrameRestingOnTheTop) {
     ASSERT_TRUE(scene.setGlobalPose(scene.find("cube1")->id, *pose));
     EXPECT_TRUE(restingOn(scene, scene.find("cube1")->id, {scene.find("table-2")->id, "top"}));
     // A graspable item where the pin is, is the planner's to move, not an error.
-    EXPECT_TRUE(pinnedPose(doc->scene, {"cube1", "table-2", "top", 0.1, 0.1, 0.0}));
+    EXPECT_TRUE(pinnedPose(doc->scene, cube1, table2, {"top", 0.1, 0.1, 0.0}));
     // Side by side is fine, overlapping is not (0.025 + 0.1 m half extents along x).
-    const GoalPin cube{"cube1", "table-2", "top", 0.0, 0.0, 0.0};
-    EXPECT_FALSE(overlappingPins(doc->scene, {cube, {"long1", "table-2", "top", 0.13, 0.0, 0.0}}));
-    EXPECT_TRUE(overlappingPins(doc->scene, {cube, {"long1", "table-2", "top", 0.12, 0.0, 0.0}}));
+    auto pinned = [&](const char* item, double x) {
+        Goal g = placementGoal(id(*doc, item), table2);
+        g.pin = GoalPin{"top", x, 0.0, 0.0};
+        return g;
+    };
+    EXPECT_FALSE(overlappingPins(doc->scene, {pinned("cube1", 0.0), pinned("long1", 0.13)}));
+    EXPECT_TRUE(overlappingPins(doc->scene, {pinned("cube1", 0.0), pinned("long1", 0.12)}));
 }
 
 TEST(GoalPins, InvalidPinsAreErrorsWithFileAndLine) {
     // Line 8 is the first line after kHead.
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"<goal x=\"0\" y=\"0\">(holding robot cube1)</goal>", "needs a goal (attached_to"},
-        {"<goal x=\"0\" y=\"0\">(not (attached_to cube1 table-2))</goal>", "needs a goal"},
+        {"<goal x=\"0\" y=\"0\">(attached_to cube1 robot)</goal>", "needs a goal (attached_to"},
+        {"<goal x=\"0\" y=\"0\">(not (attached_to cube1 table-2))</goal>",
+         "negated goals are not supported"},
         {"<goal x=\"0.1\">(attached_to cube1 table-2)</goal>", "needs attribute 'y'"},
         {"<goal x=\"nan\" y=\"0\">(attached_to cube1 table-2)</goal>", "not a finite number"},
         {"<goal x=\"0\" y=\"inf\">(attached_to cube1 table-2)</goal>", "not a finite number"},
@@ -154,20 +173,12 @@ TEST(GoalPins, UnknownGoalAttributesWarn) {
     auto r = loadWorldReportFromString(
         world("<goal colour=\"red\">(attached_to cube1 table-2)</goal>\n"));
     ASSERT_TRUE(r.document);
-    EXPECT_TRUE(r.document->pins.empty());
+    ASSERT_EQ(r.document->goals.size(), 1u);
+    EXPECT_FALSE(r.document->goals.front().pin);
     bool warned = false;
     for (const auto& w : r.warnings)
         warned |= w.message.find("attribute 'colour' ignored") != std::string::npos;
     EXPECT_TRUE(warned);
-}
-
-TEST(GoalPins, AttachedToArgs) {
-    EXPECT_EQ(attachedToArgs("(attached_to a b)"), (std::pair<std::string, std::string>{"a", "b"}));
-    EXPECT_EQ(attachedToArgs(" ( ATTACHED_TO  a\tb ) "),
-              (std::pair<std::string, std::string>{"a", "b"}));
-    EXPECT_FALSE(attachedToArgs("(attached_to a)"));
-    EXPECT_FALSE(attachedToArgs("(not (attached_to a b))"));
-    EXPECT_FALSE(attachedToArgs("(obj_at a b)"));
 }
 
 } // namespace

@@ -134,7 +134,9 @@ TEST(WorldFile, FullDocumentAndCanonicalRoundTrip) {
     });
     EXPECT_EQ(again->planner, doc->planner);
     EXPECT_EQ(again->robot, doc->robot);
-    EXPECT_EQ(again->goals, doc->goals);
+    ASSERT_EQ(again->goals.size(), doc->goals.size());
+    for (std::size_t i = 0; i < doc->goals.size(); ++i)
+        EXPECT_EQ(goalText(again->goals[i], again->scene), goalText(doc->goals[i], doc->scene));
 }
 
 TEST(WorldFile, SaveIsAtomicAndReloads) {
