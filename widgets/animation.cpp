@@ -36,7 +36,8 @@ void Animation::setRecord(std::shared_ptr<const tamp::ExecutionRecord> record,
     start_.clear();
     centreOffset_.clear();
     // The record names entities by their PDDL symbols, derived as the backend derived them.
-    for (const auto& [symbol, id] : world::PddlNames(scene).bySymbol())
+    const world::PddlNames symbols(scene);
+    for (const auto& [symbol, id] : symbols.bySymbol())
         byName_[symbol] = toId(id);
     scene.forEach([&](const world::Entity& e) {
         const Id id = toId(e.id);

@@ -19,6 +19,7 @@ namespace {
 QString qs(const std::string& s) {
     return QString::fromStdString(s);
 }
+} // namespace
 
 QString goalSentence(const world::Goal& goal, const world::Scene& scene) {
     auto name = [&](std::size_t i) {
