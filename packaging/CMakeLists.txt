@@ -5,6 +5,9 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION "${TS_DATA_DEST}/a
         PATTERN ".gitkeep" EXCLUDE)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/worlds/" DESTINATION "${TS_DATA_DEST}/worlds"
         FILES_MATCHING PATTERN "*.xml")
+# The user guide and its screenshots: Help ▸ User Guide shows them (core::findDataFile).
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${TS_DATA_DEST}/docs"
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 install(FILES tamp-studio.desktop DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
 install(FILES tamp-studio.svg
         DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")

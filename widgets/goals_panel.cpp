@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "goals_panel.h"
 
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -172,15 +172,40 @@ GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
     list_->setColumnCount(2);
     list_->setHeaderLabels({tr("Goal"), tr("PDDL")});
     list_->setRootIsDecorated(false);
-    list_->header()->setStretchLastSection(true);
+    // The sentence gets the width and wraps; the PDDL column keeps a readable width.
+    list_->setWordWrap(true);
+    list_->setTextElideMode(Qt::ElideNone);
+    list_->header()->setStretchLastSection(false);
+    list_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    list_->header()->setSectionResizeMode(1, QHeaderView::Interactive);
+    list_->header()->resizeSection(1, 110);
+    list_->header()->setMinimumSectionSize(60);
+    // Every row says all of itself in a tooltip, however narrow the dock.
+    connect(list_->model(), &QAbstractItemModel::dataChanged, this,
+            [this](const QModelIndex& from, const QModelIndex& to) {
+                for (int r = from.row(); r <= to.row(); ++r) {
+                    QTreeWidgetItem* item = list_->topLevelItem(r);
+                    if (item == nullptr) continue;
+                    const QString tip = item->text(1).isEmpty()
+                                            ? item->text(0)
+                                            : item->text(0) + QLatin1Char('\n') + item->text(1);
+                    for (int c = 0; c < 2; ++c)
+                        if (item->toolTip(c) != tip) item->setToolTip(c, tip);
+                }
+            });
     connect(list_, &QTreeWidget::itemDoubleClicked, this, [this] { editCurrent(); });
     v->addWidget(list_, 1);
-    auto* row = new QHBoxLayout;
+    // Two rows of two, so no button is clipped at the dock's default width.
+    auto* row = new QGridLayout;
+    int buttons = 0;
     auto button = [&](const QString& text, const char* name, auto fn) {
         auto* b = new QPushButton(text);
         b->setObjectName(QString::fromLatin1(name));
+        b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        b->setMinimumWidth(b->fontMetrics().horizontalAdvance(text) + 24);
         connect(b, &QPushButton::clicked, this, fn);
-        row->addWidget(b);
+        row->addWidget(b, buttons / 2, buttons % 2);
+        ++buttons;
     };
     button(tr("Edit"), "goalEdit", [this] { editCurrent(); });
     button(tr("Up"), "goalUp", [this] { moveCurrent(-1); });

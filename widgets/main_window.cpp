@@ -4,12 +4,14 @@
 #include <cctype>
 #include <limits>
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -19,8 +21,10 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
+#include <QKeyEvent>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QPlainTextEdit>
@@ -30,10 +34,13 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTextBrowser>
+#include <QTextEdit>
 #include <QTime>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoView>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include "autosave.h"
@@ -62,6 +69,67 @@ QString qs(const std::string& s) {
 }
 
 const QString kWorldFilter = QObject::tr("World files (*.xml);;All files (*)");
+
+/// A pose for new furniture: facing the robot like table-1 of the bundled worlds, on the
+/// first spot in front of it (then further out and to the sides) whose footprint, with a
+/// margin, overlaps no entity and not the robot's base.
+geometry::Pose freeFurnitureSpot(const world::Scene& scene, const world::RobotStart& robot,
+                                 const world::Entity& furniture) {
+    constexpr double kMargin = 0.15;      // free floor kept around the new furniture
+    constexpr double kRobotRadius = 0.35; // the base with a little room
+    world::Scene trial = scene;
+    world::Entity probe = furniture;
+    probe.name = "__placement_probe__";
+    probe.parent = world::kWorld;
+    probe.parentSurface.clear();
+    const auto id = trial.add(probe);
+    const Eigen::Vector2d forward(std::cos(robot.yaw), std::sin(robot.yaw));
+    const Eigen::Vector2d left(-forward.y(), forward.x());
+    const Eigen::Vector2d base(robot.x, robot.y);
+    auto poseAt = [&](const Eigen::Vector2d& p) {
+        return geometry::Pose::fromXyzYaw(p.x(), p.y(), 0.0, robot.yaw);
+    };
+    if (!id) return poseAt(base + 1.2 * forward);
+    (void)trial.setGlobalPose(*id, geometry::Pose::fromXyzYaw(0, 0, 0, robot.yaw));
+    const geometry::Aabb own = trial.worldAabb(*id);
+    const Eigen::Vector2d half = 0.5 * own.size().head<2>();
+    // Half the footprint's extent along the robot's forward and left directions.
+    const double alongF = std::abs(forward.x()) * half.x() + std::abs(forward.y()) * half.y();
+    const double alongL = std::abs(left.x()) * half.x() + std::abs(left.y()) * half.y();
+    auto freeAt = [&](const Eigen::Vector2d& centre) {
+        (void)trial.setGlobalPose(*id, poseAt(centre));
+        const geometry::Aabb b = trial.worldAabb(*id);
+        const Eigen::Vector2d lo = b.min.head<2>().array() - kMargin;
+        const Eigen::Vector2d hi = b.max.head<2>().array() + kMargin;
+        // The robot's base as a square around its centre.
+        if (lo.x() < base.x() + kRobotRadius && hi.x() > base.x() - kRobotRadius &&
+            lo.y() < base.y() + kRobotRadius && hi.y() > base.y() - kRobotRadius)
+            return false;
+        bool clear = true;
+        trial.forEach([&](const world::Entity& e) {
+            if (!clear || e.id == *id) return;
+            const geometry::Aabb o = trial.worldAabb(e.id);
+            if (o.empty()) return;
+            if (lo.x() < o.max.x() && hi.x() > o.min.x() && lo.y() < o.max.y() &&
+                hi.y() > o.min.y())
+                clear = false;
+        });
+        return clear;
+    };
+    const double near = kRobotRadius + kMargin + 0.2 + alongF;
+    for (int ring = 0; ring < 12; ++ring) {
+        const double ahead = near + 0.5 * ring;
+        for (int side : {0, 1, -1, 2, -2, 3, -3}) {
+            const Eigen::Vector2d c =
+                base + ahead * forward + side * (2 * alongL + 2 * kMargin + 0.1) * left;
+            if (freeAt(c)) return poseAt(c);
+        }
+    }
+    // A crowded floor: beyond everything, in front of the robot.
+    const geometry::Aabb all = scene.bounds();
+    const double beyond = all.empty() ? near : (all.size().head<2>().norm() + alongF + kMargin);
+    return poseAt(base + beyond * forward);
+}
 
 bool isWorldFile(const QString& path) {
     return QFileInfo(path).suffix().compare(QStringLiteral("xml"), Qt::CaseInsensitive) == 0;
@@ -111,6 +179,8 @@ MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
                                                 .arg(p.z(), 0, 'f', 3)
                                           : QString());
             });
+    connect(viewport_, &Viewport::setGoalModeLeft, this,
+            [this] { actSetGoal_->setChecked(false); });
     connect(viewport_, &Viewport::message, this, [this](const QString& m) {
         statusBar()->showMessage(m, 5000);
         log(m);
@@ -123,6 +193,9 @@ MainWindow::MainWindow(QWidget* parent, bool restore) : QMainWindow(parent) {
     connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openWorld);
     connect(recent_, &RecentFiles::changed, this, [this] { recent_->populate(recentMenu_); });
     recent_->populate(recentMenu_);
+
+    // Undo and redo reach the document wherever the focus is (see eventFilter).
+    qApp->installEventFilter(this);
 
     resize(1280, 800);
     if (restore) restoreSettings();
@@ -350,12 +423,30 @@ void MainWindow::buildDocks() {
     logDock->setMinimumHeight(80);
     tabifyDockWidget(planDock, logDock);
     planDock->raise();
-    // The 3-D view gets most of the window by default (applied once the layout exists).
+    // The 3-D view gets at least half the window in each direction by default (applied
+    // once the layout exists): the side docks share at most 45 % of the width, the planning
+    // dock about a third of the height, less on short screens.
     defaultLayout_ = [this, treeDock, propDock, planDock, paletteDock] {
-        resizeDocks({treeDock, propDock}, {270, 300}, Qt::Horizontal);
-        resizeDocks({planDock}, {height() / 3}, Qt::Vertical);
-        resizeDocks({treeDock, paletteDock}, {height() / 2, 110}, Qt::Vertical);
+        const int w = width(), h = height();
+        resizeDocks({treeDock, propDock},
+                    {std::min(270, w * 21 / 100), std::min(300, w * 24 / 100)}, Qt::Horizontal);
+        const int chrome =
+            h - centralWidget()->height() - (planDock->isVisible() ? planDock->height() : 0);
+        const int room = h - chrome - h / 2 - 12; // what the view can give up and keep half
+        resizeDocks({planDock}, {std::clamp(h * 36 / 100, 120, std::max(120, room))}, Qt::Vertical);
+        resizeDocks({treeDock, paletteDock}, {h / 2, 110}, Qt::Vertical);
     };
+    // Collapsing the planning dock gives its height to the view; expanding restores it.
+    connect(planning_, &PlanningPanel::collapsedChanged, this, [this, planDock](bool collapsed) {
+        if (collapsed) {
+            if (planDock->height() > planDock->minimumSizeHint().height() + 40)
+                expandedPlanningHeight_ = planDock->height();
+            planDock->setMaximumHeight(planDock->minimumSizeHint().height() + 4);
+        } else {
+            planDock->setMaximumHeight(QWIDGETSIZE_MAX);
+            resizeDocks({planDock}, {std::max(expandedPlanningHeight_, 200)}, Qt::Vertical);
+        }
+    });
 }
 
 void MainWindow::buildMenus() {
@@ -446,6 +537,15 @@ void MainWindow::buildMenus() {
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("menuHelp"));
+    QAction* guide = help->addAction(tr("&User Guide"), this, &MainWindow::showUserGuide);
+    guide->setObjectName(QStringLiteral("actionUserGuide"));
+    guide->setShortcut(QKeySequence::HelpContents);
+    addAction(guide);
+    QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+    keys->setObjectName(QStringLiteral("actionShortcuts"));
+    keys->setShortcut(QKeySequence(tr("Ctrl+/")));
+    addAction(keys);
+    help->addSeparator();
     QAction* about = help->addAction(tr("&About tamp-studio"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
 }
@@ -473,8 +573,11 @@ void MainWindow::restoreSettings() {
     const QSettings s;
     if (s.contains(QStringLiteral("window/geometry")))
         restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-    if (s.contains(QStringLiteral("window/state")))
-        restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    // The dock sizes are restored at the first show, when the window has its restored size:
+    // restored earlier, they are fitted into the default size and come back distorted.
+    pendingState_ = s.value(QStringLiteral("window/state")).toByteArray();
+    expandedPlanningHeight_ = s.value(QStringLiteral("window/planningHeight"), 0).toInt();
+    pendingCollapsed_ = s.value(QStringLiteral("window/planningCollapsed"), false).toBool();
     actGridSnap_->setChecked(s.value(QStringLiteral("view/gridSnap"), false).toBool());
 }
 
@@ -482,6 +585,8 @@ void MainWindow::saveSettings() const {
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(QStringLiteral("window/planningCollapsed"), planning_->collapsed());
+    s.setValue(QStringLiteral("window/planningHeight"), expandedPlanningHeight_);
     s.setValue(QStringLiteral("view/gridSnap"), actGridSnap_->isChecked());
 }
 
@@ -578,7 +683,10 @@ bool MainWindow::openWorld(const QString& path) {
 bool MainWindow::loadWorld(const QString& path) {
     const QFileInfo info(path);
     if (!info.isFile()) {
-        error(tr("Open world"), tr("Cannot open “%1”: no such file.").arg(path));
+        error(tr("Open world"),
+              info.isDir() ? tr("Cannot open “%1”: it is a folder, not a world file.").arg(path)
+              : info.exists() ? tr("Cannot open “%1”: not a regular file.").arg(path)
+                              : tr("Cannot open “%1”: no such file.").arg(path));
         recent_->remove(path);
         return false;
     }
@@ -713,7 +821,12 @@ void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     if (!shownOnce_) {
         shownOnce_ = true;
-        if (!layoutRestored_ && defaultLayout_) defaultLayout_();
+        if (layoutRestored_ && restoreState(pendingState_)) {
+            if (pendingCollapsed_) planning_->setCollapsed(true);
+        } else if (defaultLayout_) {
+            defaultLayout_();
+        }
+        pendingState_.clear();
     }
 }
 
@@ -757,10 +870,27 @@ void MainWindow::dropEvent(QDropEvent* event) {
     }
 }
 
+QString MainWindow::documentFolder() const {
+    if (!doc_->filePath().isEmpty()) {
+        const QString dir = QFileInfo(doc_->filePath()).absolutePath();
+        if (QFileInfo(dir).isDir()) return dir;
+    }
+    return lastFolder();
+}
+
+QString MainWindow::saveFileName(const QString& title, const QString& fileName,
+                                 const QString& filter) {
+    const QString start = QDir(documentFolder()).filePath(fileName);
+    if (saveFile_) return saveFile_(title, start, filter);
+    return QFileDialog::getSaveFileName(this, title, start, filter);
+}
+
 void MainWindow::exportPng() {
-    QString path = QFileDialog::getSaveFileName(
-        this, tr("Export viewport"), QDir(lastFolder()).filePath(QStringLiteral("view.png")),
-        tr("PNG images (*.png)"));
+    const QString base = doc_->filePath().isEmpty()
+                             ? QStringLiteral("view")
+                             : QFileInfo(doc_->filePath()).completeBaseName();
+    const QString path = saveFileName(tr("Export viewport"), base + QStringLiteral("-view.png"),
+                                      tr("PNG images (*.png)"));
     if (path.isEmpty()) return;
     const QImage img = viewport_->renderImage(viewport_->size());
     if (img.isNull() || !img.save(path, "PNG"))
@@ -770,13 +900,14 @@ void MainWindow::exportPng() {
 }
 
 void MainWindow::exportDialog(int kind) {
-    const auto result = planning_->result();
+    const auto result = planning_->resultStale() ? nullptr : planning_->result();
     const QString base = doc_->filePath().isEmpty()
                              ? QStringLiteral("world")
                              : QFileInfo(doc_->filePath()).completeBaseName();
     try {
         if (kind == 0 || kind == 1) {
             core::Result<PddlPair> pddl = core::fail(core::badInput("nothing to export"));
+            QString name = base + QStringLiteral(".pddl");
             if (kind == 0) {
                 // The first iteration of a run on this very world is exactly what the planner saw.
                 if (result && !result->record.iterations.empty() && !doc_->undoStack()->canUndo() &&
@@ -786,18 +917,24 @@ void MainWindow::exportDialog(int kind) {
                     pddl = currentStatePddl(doc_->snapshot(), tamp::pddlName(base.toStdString()));
             } else {
                 if (!result) {
-                    error(tr("Export"), tr("Plan first: the timeline is empty."));
+                    error(tr("Export"), planning_->resultStale()
+                                            ? tr("The plan is out of date: plan again first.")
+                                            : tr("Plan first: the timeline is empty."));
                     return;
                 }
-                pddl = iterationPddl(result->record, std::max(0, planning_->selectedIteration()));
+                const int index = std::max(0, planning_->selectedIteration());
+                pddl = iterationPddl(result->record, index);
+                // Its own name: it must not overwrite the current-state export.
+                name = QStringLiteral("%1-iteration-%2.pddl").arg(base).arg(index + 1);
             }
             if (!pddl) {
                 error(tr("Export PDDL"), qs(pddl.error().format()));
                 return;
             }
-            const QString path = QFileDialog::getSaveFileName(
-                this, tr("Export PDDL problem"),
-                QDir(lastFolder()).filePath(base + QStringLiteral(".pddl")), tr("PDDL (*.pddl)"));
+            const QString path =
+                saveFileName(kind == 0 ? tr("Export PDDL problem of the current state")
+                                       : tr("Export PDDL problem of the iteration"),
+                             name, tr("PDDL (*.pddl)"));
             if (path.isEmpty()) return;
             auto written = writePddl(*pddl, path.toStdString());
             if (!written)
@@ -807,15 +944,16 @@ void MainWindow::exportDialog(int kind) {
             return;
         }
         if (!result) {
-            error(tr("Export"), tr("Plan first: there is no result to export."));
+            error(tr("Export"), planning_->resultStale()
+                                    ? tr("The plan is out of date: plan again first.")
+                                    : tr("Plan first: there is no result to export."));
             return;
         }
         const bool plan = kind == 2;
-        const QString path = QFileDialog::getSaveFileName(
-            this, plan ? tr("Export plan") : tr("Export execution record"),
-            QDir(lastFolder())
-                .filePath(base + (plan ? QStringLiteral(".plan") : QStringLiteral(".json"))),
-            plan ? tr("Plans (*.plan *.txt)") : tr("JSON (*.json)"));
+        const QString path =
+            saveFileName(plan ? tr("Export plan") : tr("Export execution record"),
+                         base + (plan ? QStringLiteral(".plan") : QStringLiteral("-record.json")),
+                         plan ? tr("Plans (*.plan *.txt)") : tr("JSON (*.json)"));
         if (path.isEmpty()) return;
         const auto st = plan ? writePlan(result->record, path.toStdString())
                              : result->record.write(path.toStdString());
@@ -959,9 +1097,7 @@ Id MainWindow::addPrimitive(Primitive kind) {
         entity.local = spot.value_or(geometry::Pose{});
         entity.local.position.z() = world::restingOffset(entity);
     } else if (furniture) {
-        const geometry::Aabb b = scene.bounds();
-        const double x = b.empty() ? 0.0 : b.max.x() + 0.8;
-        entity.local = geometry::Pose::fromXyz(x, 0.0, 0.0);
+        entity.local = freeFurnitureSpot(scene, doc_->world().robot, entity);
     } else {
         const geometry::Aabb b = scene.bounds();
         const double x = b.empty() ? 0.5 : b.max.x() + 0.3;
@@ -1043,7 +1179,7 @@ void MainWindow::cutSelection() {
     if (clipboard_.empty()) return;
     QString why;
     if (QUndoCommand* cmd = makeDeleteCommand(doc_, doc_->selection(), &why)) {
-        cmd->setText(tr("Cut"));
+        cmd->setText(tr("Cut %1").arg(selectionName()));
         doc_->undoStack()->push(cmd);
     }
 }
@@ -1052,9 +1188,12 @@ void MainWindow::paste() {
     if (clipboard_.empty()) return;
     ++pasteCount_;
     QString why;
+    const QString what = clipboard_.size() == 1
+                             ? qs(clipboard_.front().name)
+                             : tr("%n entities", nullptr, int(clipboard_.size()));
     QUndoCommand* cmd = makePasteCommand(
-        doc_, clipboard_, Eigen::Vector3d(0.08 * pasteCount_, 0.08 * pasteCount_, 0.0), tr("Paste"),
-        &why);
+        doc_, clipboard_, Eigen::Vector3d(0.08 * pasteCount_, 0.08 * pasteCount_, 0.0),
+        tr("Paste %1").arg(what), &why);
     if (cmd == nullptr) {
         error(tr("Paste"), why);
         return;
@@ -1066,8 +1205,9 @@ void MainWindow::duplicateSelection() {
     auto copies = copyEntities(*doc_, doc_->selection());
     if (copies.empty()) return;
     QString why;
+    const QString what = selectionName();
     QUndoCommand* cmd = makePasteCommand(doc_, std::move(copies), Eigen::Vector3d(0.08, 0.08, 0.0),
-                                         tr("Duplicate"), &why);
+                                         tr("Duplicate %1").arg(what), &why);
     if (cmd == nullptr) {
         error(tr("Duplicate"), why);
         return;
@@ -1075,11 +1215,139 @@ void MainWindow::duplicateSelection() {
     doc_->undoStack()->push(cmd);
 }
 
+QString MainWindow::selectionName() const {
+    QStringList names;
+    for (Id id : doc_->selection())
+        if (const auto* e = doc_->scene().find(toEntityId(id))) names << qs(e->name);
+    return names.size() == 1 ? names.front() : tr("%n entities", nullptr, int(names.size()));
+}
+
 void MainWindow::selectAll() {
     QVector<Id> all;
     for (auto id : doc_->scene().ids())
         all.push_back(toId(id));
     doc_->setSelection(all);
+}
+
+QString MainWindow::userGuidePath() {
+    const std::string path = core::findDataFile("docs/user-guide.md");
+    return path.empty() ? QString() : QFileInfo(qs(path)).absoluteFilePath();
+}
+
+void MainWindow::showUserGuide() {
+    const QString path = userGuidePath();
+    if (path.isEmpty()) {
+        error(tr("User guide"),
+              tr("The user guide is not installed (docs/user-guide.md in the data folders)."));
+        return;
+    }
+    // Shown in the application (Markdown with its screenshots), so it works offline and
+    // without a desktop's file associations.
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(QStringLiteral("userGuideDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("tamp-studio user guide"));
+    auto* v = new QVBoxLayout(dialog);
+    auto* browser = new QTextBrowser;
+    browser->setObjectName(QStringLiteral("userGuide"));
+    browser->setOpenExternalLinks(true);
+    browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
+    v->addWidget(browser);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    QPushButton* external =
+        buttons->addButton(tr("Open in the desktop viewer"), QDialogButtonBox::ActionRole);
+    connect(external, &QPushButton::clicked, dialog,
+            [path] { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    v->addWidget(buttons);
+    dialog->resize(860, std::min(900, std::max(480, height() - 40)));
+    dialog->show();
+}
+
+QString MainWindow::shortcutSheet() const {
+    QString html = QStringLiteral("<table cellspacing=\"4\">");
+    auto row = [&html](const QString& keys, const QString& what) {
+        html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                    .arg(keys.toHtmlEscaped(), what.toHtmlEscaped());
+    };
+    auto section = [&html](const QString& title) {
+        html += QStringLiteral("<tr><td colspan=\"2\"><br><u>%1</u></td></tr>")
+                    .arg(title.toHtmlEscaped());
+    };
+    section(tr("Menus and toolbar"));
+    // Every action with a shortcut, from the actions themselves, so the sheet cannot drift.
+    for (const QAction* a : actions()) {
+        if (a->shortcuts().isEmpty()) continue;
+        QStringList keys;
+        for (const QKeySequence& k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText);
+        row(keys.join(QStringLiteral(", ")), a->text().remove(QLatin1Char('&')));
+    }
+    for (const QAction* a : menuBar()->findChildren<QAction*>()) {
+        if (a->shortcut().isEmpty() || actions().contains(const_cast<QAction*>(a))) continue;
+        row(a->shortcut().toString(QKeySequence::NativeText), a->text().remove(QLatin1Char('&')));
+    }
+    section(tr("3-D view"));
+    row(tr("Left click"), tr("select (Ctrl/Shift: add or toggle)"));
+    row(tr("Left drag"), tr("move the selection; from empty floor: rubber-band selection"));
+    row(tr("Drag an arrow or the ring"), tr("move along that axis / turn about z"));
+    row(tr("Right drag / Alt+left drag"), tr("orbit"));
+    row(tr("Middle drag / Shift+right drag"), tr("pan"));
+    row(tr("Wheel"), tr("zoom"));
+    row(tr("Arrows (Shift: ×10)"), tr("nudge the selection 1 cm (10 cm)"));
+    row(tr("PgUp / PgDn"), tr("raise / lower"));
+    row(tr("[ / ]"), tr("turn 15° left / right"));
+    row(tr("Esc"), tr("leave set-goal mode; clear the selection"));
+    section(tr("Text fields"));
+    row(QKeySequence(QKeySequence::Undo).toString(QKeySequence::NativeText),
+        tr("undoes the typing while a name is being typed; elsewhere the last edit"));
+    html += QStringLiteral("</table>");
+    return html;
+}
+
+void MainWindow::showShortcuts() {
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(QStringLiteral("shortcutsDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Keyboard shortcuts"));
+    auto* v = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser;
+    text->setObjectName(QStringLiteral("shortcutSheet"));
+    text->setHtml(shortcutSheet());
+    v->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    v->addWidget(buttons);
+    dialog->resize(560, 620);
+    dialog->show();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    // A focused spin box or list would take Ctrl+Z for itself (or swallow it), so the undo
+    // shortcut did nothing until the 3-D view was clicked. Undo and redo go to the document
+    // everywhere in this window, except in a line edit whose text is being typed (modified
+    // since it was last set), where they undo the typing.
+    if (event->type() == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const bool undoKey = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) ||
+                             actRedo_->shortcuts().contains(QKeySequence(key->keyCombination()));
+        auto* w = qobject_cast<QWidget*>(watched);
+        if (undoKey && w && w->window() == this) {
+            bool typing = false;
+            if (auto* edit = qobject_cast<QLineEdit*>(w))
+                typing = !edit->isReadOnly() && edit->isModified() &&
+                         qobject_cast<QAbstractSpinBox*>(edit->parentWidget()) == nullptr;
+            else if (auto* text = qobject_cast<QPlainTextEdit*>(w))
+                typing = !text->isReadOnly();
+            else if (auto* rich = qobject_cast<QTextEdit*>(w))
+                typing = !rich->isReadOnly();
+            if (!typing) {
+                event->ignore(); // not taken by the widget: the window's shortcut fires
+                return true;
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::showAbout() {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include <QByteArray>
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QString>
@@ -73,6 +74,14 @@ public:
     using MessageFn = std::function<void(const QString& title, const QString& text)>;
     void setQuestionHandler(QuestionFn fn) { ask_ = std::move(fn); }
     void setErrorHandler(MessageFn fn) { showError_ = std::move(fn); }
+    /// Save-file dialog hook (tests): returns the chosen path, "" for cancel.
+    using SaveFileFn =
+        std::function<QString(const QString& title, const QString& start, const QString& filter)>;
+    void setSaveFileHandler(SaveFileFn fn) { saveFile_ = std::move(fn); }
+    /// Where the user guide is (the installed docs, else the source tree's); "" if absent.
+    [[nodiscard]] static QString userGuidePath();
+    /// The keyboard shortcuts as a table (the Help menu's sheet).
+    [[nodiscard]] QString shortcutSheet() const;
 
     /// Appends a line to the log dock (thread-safe: queued to the GUI thread).
     void log(const QString& line, bool warning = false);
@@ -80,6 +89,8 @@ public:
 
 public slots:
     void showAbout();
+    void showUserGuide();
+    void showShortcuts();
     void undo();
     void redo();
     void deleteSelection();
@@ -90,6 +101,7 @@ public slots:
     void selectAll();
 
 protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
@@ -115,10 +127,14 @@ private:
     void error(const QString& title, const QString& text);
     QMessageBox::StandardButton question(const QString& title, const QString& text,
                                          QMessageBox::StandardButtons buttons);
+    QString saveFileName(const QString& title, const QString& fileName, const QString& filter);
+    /// The folder a file dialog starts in: the world file's, else the last one used.
+    [[nodiscard]] QString documentFolder() const;
     void exportPng();
     void exportDialog(int kind);
     void plannerSettingsDialog();
     void rememberFolder(const QString& path);
+    [[nodiscard]] QString selectionName() const;
     [[nodiscard]] QString lastFolder() const;
 
     Document* doc_ = nullptr;
@@ -141,8 +157,12 @@ private:
     std::function<void()> defaultLayout_;
     bool shownOnce_ = false;
     bool layoutRestored_ = false;
+    QByteArray pendingState_;       ///< saved dock layout, applied at the first show
+    bool pendingCollapsed_ = false; ///< saved "planning dock collapsed"
+    int expandedPlanningHeight_ = 0;
     QuestionFn ask_;
     MessageFn showError_;
+    SaveFileFn saveFile_;
 
     QAction* actNew_ = nullptr;
     QAction* actOpen_ = nullptr;

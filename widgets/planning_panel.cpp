@@ -15,7 +15,10 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
+#include <QTabWidget>
+#include <QToolButton>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "commands.h"
@@ -54,6 +57,42 @@ QString phaseOf(const tamp::Event& ev) {
 }
 } // namespace
 
+// ---- iteration outcomes --------------------------------------------------------------
+
+IterationOutcome iterationOutcome(const tamp::IterationRecord& it) {
+    using Kind = IterationOutcome::Kind;
+    if (!it.failedAction.empty()) {
+        const QString why = it.failure.empty() ? qs(it.failedAction) : qs(it.failure);
+        return {Kind::Failed, QObject::tr("failed: %1").arg(why)};
+    }
+    if (!it.plan.empty()) return {Kind::Executed, QObject::tr("executed")};
+    if (it.planStatus == tamp::PlanStatus::Solved)
+        return {Kind::NothingToDo, QObject::tr("nothing to do: the goal holds")};
+    // No task plan from what is known so far: the loop samples more positions and retries.
+    QString text;
+    switch (it.planStatus) {
+    case tamp::PlanStatus::Timeout:
+        text = QObject::tr("no plan: the task planner timed out");
+        break;
+    case tamp::PlanStatus::Cancelled: text = QObject::tr("no plan: cancelled"); break;
+    case tamp::PlanStatus::Failed: text = QObject::tr("no plan: the task planner failed"); break;
+    default: text = QObject::tr("no plan yet"); break;
+    }
+    if (!it.sampled.empty())
+        text += QObject::tr(" — sampled %n position(s)", nullptr, int(it.sampled.size()));
+    return {Kind::NoPlan, text};
+}
+
+QColor outcomeColour(IterationOutcome::Kind kind) {
+    switch (kind) {
+    case IterationOutcome::Kind::Executed: return {0x2e, 0x8b, 0x3a};    // green: it ran
+    case IterationOutcome::Kind::Failed: return {0xc0, 0x39, 0x2b};      // red: geometry said no
+    case IterationOutcome::Kind::NothingToDo: return {0x2e, 0x8b, 0x3a}; // green
+    case IterationOutcome::Kind::NoPlan: break;
+    }
+    return {0x8a, 0x8f, 0x98}; // grey: only the task search ran, nothing was tried
+}
+
 // ---- SolverChart ---------------------------------------------------------------------
 
 SolverChart::SolverChart(QWidget* parent) : QWidget(parent) {
@@ -61,9 +100,10 @@ SolverChart::SolverChart(QWidget* parent) : QWidget(parent) {
     setMinimumHeight(90);
 }
 
-void SolverChart::setData(const std::vector<double>& seconds, const std::vector<bool>& failed) {
+void SolverChart::setData(const std::vector<double>& seconds,
+                          const std::vector<IterationOutcome::Kind>& outcomes) {
     seconds_ = seconds;
-    failed_ = failed;
+    outcomes_ = outcomes;
     update();
 }
 
@@ -110,8 +150,8 @@ void SolverChart::paintEvent(QPaintEvent*) {
     for (int i = 0; i < n; ++i) {
         const double h = area.height() * seconds_[std::size_t(i)] / top;
         const QRectF bar(area.left() + i * slot + slot * 0.15, area.bottom() - h, slot * 0.7, h);
-        QColor c = (i < int(failed_.size()) && failed_[std::size_t(i)]) ? QColor(0xd9, 0x6b, 0x2b)
-                                                                        : QColor(0x3b, 0x7d, 0xd8);
+        QColor c = i < int(outcomes_.size()) ? outcomeColour(outcomes_[std::size_t(i)])
+                                             : QColor(0x3b, 0x7d, 0xd8);
         if (i == highlighted_) c = c.darker(140);
         p.fillRect(bar, c);
         if (slot > 14)
@@ -139,23 +179,33 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     applyButton_->setObjectName(QStringLiteral("applyButton"));
     applyButton_->setEnabled(false);
     applyButton_->setToolTip(tr("Move the items to their final poses (one undoable step)"));
-    buttons->addWidget(planButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addStretch(1);
-    buttons->addWidget(applyButton_);
-    v->addLayout(buttons);
-    status_ = new QLabel(tr("Set goals, then press Plan."));
-    status_->setObjectName(QStringLiteral("planStatus"));
-    status_->setWordWrap(true);
-    v->addWidget(status_);
     budget_ = new QProgressBar;
     budget_->setRange(0, 1000);
     budget_->setValue(0);
     budget_->setFormat(tr("elapsed"));
-    v->addWidget(budget_);
+    collapse_ = new QToolButton;
+    collapse_->setObjectName(QStringLiteral("collapseButton"));
+    collapse_->setCheckable(true);
+    collapse_->setAutoRaise(true);
+    collapse_->setArrowType(Qt::DownArrow);
+    collapse_->setToolTip(tr("Hide the timeline and the live plan (the dock shrinks to its "
+                             "buttons, the 3-D view grows)"));
+    connect(collapse_, &QToolButton::toggled, this, &PlanningPanel::setCollapsed);
+    // One row for the run: the buttons, the budget between them, the collapse arrow.
+    buttons->addWidget(planButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(budget_, 1);
+    buttons->addWidget(applyButton_);
+    buttons->addWidget(collapse_);
+    v->addLayout(buttons);
+    status_ = new QLabel(tr("Set goals, then press Plan."));
+    status_->setObjectName(QStringLiteral("planStatus"));
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    v->addWidget(status_);
 
     // The animation controls sit under the status, so they stay visible however small the
-    // dock is; below them the live plan and facts, then the timeline beside its chart.
+    // dock is; below them two tabs: the timeline beside its chart, and the live plan and facts.
     auto* anim = new QHBoxLayout;
     playButton_ = new QPushButton(tr("Play"));
     playButton_->setObjectName(QStringLiteral("playButton"));
@@ -176,7 +226,6 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     anim->addWidget(timeLabel_);
     v->addLayout(anim);
 
-    auto* split = new QSplitter(Qt::Vertical);
     auto* live = new QWidget;
     auto* lg = new QGridLayout(live);
     lg->setContentsMargins(0, 0, 0, 0);
@@ -188,14 +237,13 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     facts_->setObjectName(QStringLiteral("learnedFacts"));
     lg->addWidget(plan_, 1, 0);
     lg->addWidget(facts_, 1, 1);
-    split->addWidget(live);
 
     timeline_ = new QTreeWidget;
     timeline_->setObjectName(QStringLiteral("timeline"));
     timeline_->setRootIsDecorated(false);
     timeline_->setColumnCount(6);
     timeline_->setHeaderLabels(
-        {tr("#"), tr("Plan"), tr("Solver"), tr("Failed action"), tr("Learned"), tr("Sampled")});
+        {tr("#"), tr("Outcome"), tr("Solver"), tr("Failed action"), tr("Learned"), tr("Sampled")});
     timeline_->header()->setSectionResizeMode(QHeaderView::Interactive);
     connect(timeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         showTimelineRow(item ? timeline_->indexOfTopLevelItem(item) : -1);
@@ -206,16 +254,18 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     history->addWidget(chart_);
     history->setStretchFactor(0, 3);
     history->setStretchFactor(1, 2);
-    split->addWidget(history);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
+    tabs_ = new QTabWidget;
+    tabs_->setObjectName(QStringLiteral("planningTabs"));
+    tabs_->setDocumentMode(true);
+    tabs_->addTab(history, tr("Timeline"));
+    tabs_->addTab(live, tr("Live plan and facts"));
     // The panes share the height by their stretch, not by the lists' tall size hints.
     for (QWidget* w : {static_cast<QWidget*>(plan_), static_cast<QWidget*>(facts_),
                        static_cast<QWidget*>(timeline_), static_cast<QWidget*>(chart_)}) {
-        w->setMinimumHeight(40);
+        w->setMinimumHeight(60);
         w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
     }
-    v->addWidget(split, 1);
+    v->addWidget(tabs_, 1);
     for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
                        static_cast<QWidget*>(slider_)})
         w->setEnabled(false);
@@ -245,20 +295,13 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     });
     playTimer_.setInterval(33);
     connect(&playTimer_, &QTimer::timeout, this, &PlanningPanel::tick);
-    // A different world invalidates the result shown.
+    // A result belongs to the world and the edit state it was computed for: another world
+    // (open, new, revert, recover: the undo history starts over) forgets it, an edit marks it
+    // out of date, undoing back to that state makes it current again.
     connect(doc_, &Document::worldReset, this, [this] {
-        if (controller_.running()) return;
-        if (result_ && !doc_->undoStack()->count()) {
-            result_.reset();
-            record_.reset();
-            animation_.clear();
-            timeline_->clear();
-            chart_->setData({}, {});
-            applyButton_->setEnabled(false);
-            emit resultAvailable(false);
-            if (viewport_) viewport_->refresh();
-        }
+        if (doc_->undoStack()->count() == 0) clearResult();
     });
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, &PlanningPanel::updateStale);
     viewport_->setHooks([this](WorldDrawOptions& o) { options(o); },
                         [this](render::DrawData& d) { overlay(d); });
 }
@@ -273,17 +316,16 @@ bool PlanningPanel::plan() {
     QString why;
     before_ = doc_->snapshot();
     const QString name = doc_->filePath().isEmpty() ? doc_->displayName() : doc_->filePath();
-    livePlan_.clear();
-    liveAction_ = -1;
-    culprits_.clear();
-    plan_->clear();
-    facts_->clear();
+    // A new run replaces the old result at once: nothing of it stays applicable.
+    clearResult();
     if (!controller_.start(before_, name, &why)) {
         status_->setText(tr("Cannot plan: %1").arg(why));
         emit message(tr("Cannot plan: %1").arg(why), true);
         return false;
     }
-    pause();
+    resultIndex_ = doc_->undoStack()->index();
+    discardRun_ = false;
+    tabs_->setCurrentIndex(1); // watch the live plan while it runs
     planButton_->setEnabled(false);
     cancelButton_->setEnabled(true);
     status_->setText(tr("Planning…"));
@@ -293,6 +335,80 @@ bool PlanningPanel::plan() {
                      .arg(before_.planner.seed),
                  false);
     return true;
+}
+
+void PlanningPanel::setCollapsed(bool collapsed) {
+    if (collapse_->isChecked() != collapsed) {
+        collapse_->setChecked(collapsed); // comes back here through toggled()
+        return;
+    }
+    tabs_->setVisible(!collapsed);
+    collapse_->setArrowType(collapsed ? Qt::RightArrow : Qt::DownArrow);
+    emit collapsedChanged(collapsed);
+}
+
+bool PlanningPanel::collapsed() const {
+    return collapse_->isChecked();
+}
+
+void PlanningPanel::clearResult() {
+    if (controller_.running()) {
+        discardRun_ = true;
+        controller_.cancel();
+    }
+    pause();
+    const bool had = result_ != nullptr;
+    result_.reset();
+    record_.reset();
+    animation_.clear();
+    stale_ = false;
+    resultText_.clear();
+    livePlan_.clear();
+    liveAction_ = -1;
+    culprits_.clear();
+    selectedIteration_ = -1;
+    plan_->clear();
+    facts_->clear();
+    timeline_->clear();
+    chart_->setData({}, {});
+    chart_->setHighlighted(-1);
+    budget_->setValue(0);
+    budget_->setFormat(tr("elapsed"));
+    time_ = 0.0;
+    updateTimeLabel();
+    {
+        const QSignalBlocker block(slider_);
+        slider_->setValue(0);
+    }
+    if (!controller_.running()) status_->setText(tr("Set goals, then press Plan."));
+    enableResultControls();
+    if (had) emit resultAvailable(false);
+    if (viewport_) viewport_->refresh();
+}
+
+void PlanningPanel::updateStale() {
+    if (!result_) return;
+    const bool stale = doc_->undoStack()->index() != resultIndex_;
+    if (stale == stale_) return;
+    stale_ = stale;
+    if (stale_) pause();
+    status_->setText(stale_ ? tr("Out of date: the world was edited after this plan was made. "
+                                 "Plan again (or undo the edits to see it).\n%1")
+                                  .arg(resultText_)
+                            : resultText_);
+    enableResultControls();
+    if (viewport_) viewport_->refresh();
+}
+
+void PlanningPanel::enableResultControls() {
+    const bool current = result_ && !stale_;
+    const bool animatable = current && animation_.valid() && animation_.duration() > 0;
+    for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
+                       static_cast<QWidget*>(slider_)})
+        w->setEnabled(animatable);
+    // Apply only what changes the world: a solved run with at least one action.
+    applyButton_->setEnabled(current && result_->status == tamp::SolveStatus::Solved &&
+                             !result_->record.executedPlan.empty() && animation_.valid());
 }
 
 void PlanningPanel::cancel() {
@@ -346,6 +462,12 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     planButton_->setEnabled(true);
     cancelButton_->setEnabled(false);
     emit runningChanged(false);
+    if (discardRun_) {
+        // The run was for a world that is no longer open.
+        discardRun_ = false;
+        status_->setText(tr("Set goals, then press Plan."));
+        return;
+    }
     if (!result) {
         status_->setText(tr("Planning could not run: %1").arg(error));
         emit message(tr("Planning could not run: %1").arg(error), true);
@@ -356,13 +478,16 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     animation_.setRecord(record_, before_.scene, before_.robot,
                          viewport_ ? viewport_->robotDrawer() : nullptr);
     const bool solved = result_->status == tamp::SolveStatus::Solved;
+    const bool nothingToDo = solved && result_->record.executedPlan.empty();
     QString text;
     switch (result_->status) {
     case tamp::SolveStatus::Solved:
-        text = tr("Solved in %1 s: %n action(s), %2 iteration(s).", nullptr,
-                  int(result_->record.executedPlan.size()))
-                   .arg(result_->record.totals.wall, 0, 'f', 2)
-                   .arg(result_->record.totals.iterations);
+        text = nothingToDo ? tr("The goal already holds: nothing to do (checked in %1 s).")
+                                 .arg(result_->record.totals.wall, 0, 'f', 2)
+                           : tr("Solved in %1 s: %n action(s), %2 iteration(s).", nullptr,
+                                int(result_->record.executedPlan.size()))
+                                 .arg(result_->record.totals.wall, 0, 'f', 2)
+                                 .arg(result_->record.totals.iterations);
         break;
     case tamp::SolveStatus::Cancelled:
         text = tr("Cancelled: the loop stopped %1 ms after Cancel.")
@@ -375,7 +500,7 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
     }
     // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
-    if (solved && animation_.valid()) {
+    if (solved && !nothingToDo && animation_.valid()) {
         const auto end = animation_.at(animation_.duration());
         for (const auto& [id, pin] : doc_->pins()) {
             const auto target = doc_->pinnedWorldPose(id);
@@ -388,34 +513,39 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
                 tr("%1 ended %2 m from its pinned placement.").arg(qs(e->name)).arg(d, 0, 'f', 3);
         }
     }
+    resultText_ = text;
+    stale_ = false;
+    tabs_->setCurrentIndex(0);
     status_->setText(text);
     emit message(text, !solved);
     fillTimeline();
-    const bool animatable = animation_.duration() > 0;
-    for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
-                       static_cast<QWidget*>(slider_)})
-        w->setEnabled(animatable);
-    applyButton_->setEnabled(solved);
+    enableResultControls();
     emit resultAvailable(true);
     setTime(animation_.duration());
+    // Edits made while the worker ran: the result is already out of date.
+    updateStale();
 }
 
 void PlanningPanel::fillTimeline() {
     timeline_->clear();
     std::vector<double> seconds;
-    std::vector<bool> failed;
-    if (!result_) return;
+    std::vector<IterationOutcome::Kind> outcomes;
+    if (!result_) {
+        chart_->setData({}, {});
+        return;
+    }
     for (const auto& it : result_->record.iterations) {
         auto* row = new QTreeWidgetItem(timeline_);
         row->setText(0, QString::number(it.index));
         QStringList plan;
         for (const auto& a : it.plan)
             plan << qs(a);
-        row->setText(1,
-                     it.plan.empty()
-                         ? tr("(no plan: %1)").arg(QString::fromUtf8(tamp::toString(it.planStatus)))
-                         : tr("%n step(s)", nullptr, int(it.plan.size())));
-        row->setToolTip(1, plan.join(QLatin1Char('\n')));
+        const IterationOutcome outcome = iterationOutcome(it);
+        row->setText(1, outcome.text);
+        row->setForeground(1, outcomeColour(outcome.kind));
+        row->setToolTip(1, plan.isEmpty() ? outcome.text
+                                          : tr("%n step(s):", nullptr, int(plan.size())) +
+                                                QLatin1Char('\n') + plan.join(QLatin1Char('\n')));
         row->setText(2, tr("%1 %2 s").arg(qs(it.solver)).arg(it.seconds, 0, 'f', 3));
         row->setText(3, it.failedAction.empty() ? tr("—") : qs(it.failedAction));
         row->setToolTip(3, qs(it.failure));
@@ -429,9 +559,9 @@ void PlanningPanel::fillTimeline() {
             sampled << qs(s);
         row->setText(5, sampled.join(QStringLiteral(" ")));
         seconds.push_back(it.seconds);
-        failed.push_back(!it.failedAction.empty() || it.plan.empty());
+        outcomes.push_back(outcome.kind);
     }
-    chart_->setData(seconds, failed);
+    chart_->setData(seconds, outcomes);
     for (int c = 0; c < timeline_->columnCount(); ++c)
         timeline_->resizeColumnToContents(c);
 }
@@ -441,9 +571,7 @@ void PlanningPanel::showTimelineRow(int row) {
     chart_->setHighlighted(row);
     if (result_ && row >= 0 && row < int(result_->record.iterations.size())) {
         const auto& it = result_->record.iterations[std::size_t(row)];
-        status_->setText(tr("Iteration %1: %2")
-                             .arg(it.index)
-                             .arg(it.failure.empty() ? tr("plan ran through") : qs(it.failure)));
+        status_->setText(tr("Iteration %1: %2").arg(it.index).arg(iterationOutcome(it).text));
     }
     if (viewport_) viewport_->refresh();
 }
@@ -505,6 +633,7 @@ void PlanningPanel::updateTimeLabel() {
 }
 
 void PlanningPanel::options(WorldDrawOptions& o) const {
+    if (stale_) return;
     if (!animation_.valid()) {
         for (const auto& c : culprits_)
             if (const auto id = animation_.entityOf(c)) o.selected.insert(id);
@@ -517,7 +646,7 @@ void PlanningPanel::options(WorldDrawOptions& o) const {
 }
 
 void PlanningPanel::overlay(render::DrawData& out) {
-    if (!animation_.valid()) return;
+    if (!animation_.valid() || stale_) return;
     const auto f = animation_.at(time_);
     for (const auto& [id, pose] : f.items)
         if (const auto* e = doc_->scene().find(toEntityId(id)))
@@ -549,7 +678,8 @@ void PlanningPanel::overlay(render::DrawData& out) {
 }
 
 bool PlanningPanel::applyResult() {
-    if (!result_ || result_->status != tamp::SolveStatus::Solved || !animation_.valid())
+    if (!result_ || stale_ || result_->status != tamp::SolveStatus::Solved ||
+        result_->record.executedPlan.empty() || !animation_.valid())
         return false;
     const auto f = animation_.at(animation_.duration());
     world::WorldDocument after = doc_->snapshot();

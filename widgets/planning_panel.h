@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include <QColor>
 #include <QElapsedTimer>
 #include <QPointer>
 #include <QTimer>
@@ -25,18 +26,33 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QSlider;
+class QTabWidget;
+class QToolButton;
 class QTreeWidget;
 
 namespace ts::widgets {
 
 class Viewport;
 
-/// Bars of solver seconds per iteration (the thesis's timing tables as a picture).
+/// What one iteration of the loop did, in the words and colour the timeline shows.
+struct IterationOutcome {
+    enum class Kind { NoPlan, Executed, Failed, NothingToDo };
+    Kind kind = Kind::NoPlan;
+    QString text; ///< "no plan yet — sampled 2 positions", "executed", "failed: IK hits cube3"
+};
+[[nodiscard]] IterationOutcome iterationOutcome(const tamp::IterationRecord& it);
+/// The timeline's and the chart's colour for an outcome.
+[[nodiscard]] QColor outcomeColour(IterationOutcome::Kind kind);
+
+/// Bars of solver seconds per iteration (the thesis's timing tables as a picture), coloured
+/// by what the iteration did.
 class SolverChart : public QWidget {
     Q_OBJECT
 public:
     explicit SolverChart(QWidget* parent = nullptr);
-    void setData(const std::vector<double>& seconds, const std::vector<bool>& failed);
+    void setData(const std::vector<double>& seconds,
+                 const std::vector<IterationOutcome::Kind>& outcomes);
+    [[nodiscard]] const std::vector<IterationOutcome::Kind>& outcomes() const { return outcomes_; }
     void setHighlighted(int index);
     [[nodiscard]] QSize sizeHint() const override { return {300, 120}; }
 
@@ -45,7 +61,7 @@ protected:
 
 private:
     std::vector<double> seconds_;
-    std::vector<bool> failed_;
+    std::vector<IterationOutcome::Kind> outcomes_;
     int highlighted_ = -1;
 };
 
@@ -60,6 +76,10 @@ public:
     [[nodiscard]] std::shared_ptr<const tamp::SolveResult> result() const { return result_; }
     [[nodiscard]] double time() const { return time_; }
     [[nodiscard]] int selectedIteration() const { return selectedIteration_; }
+    /// True when the world was edited after the run shown started: the result no longer
+    /// describes it (no Apply, no animation over the edited world).
+    [[nodiscard]] bool resultStale() const { return result_ && stale_; }
+    [[nodiscard]] bool collapsed() const;
 
 public slots:
     bool plan();
@@ -71,16 +91,24 @@ public slots:
     /// Writes the world's final state (item poses and supports, robot base) as one command.
     bool applyResult();
     void showTimelineRow(int row);
+    /// Forgets the result shown (and cancels and discards a run in progress): another world
+    /// was opened.
+    void clearResult();
+    /// Collapsed: only the buttons, the status and the animation controls show.
+    void setCollapsed(bool collapsed);
 
 signals:
     void runningChanged(bool running);
     void message(const QString& text, bool warning);
     void resultAvailable(bool available);
+    void collapsedChanged(bool collapsed);
 
 private:
     void onProgress(const tamp::Event& ev);
     void onFinished(std::shared_ptr<const tamp::SolveResult> result, const QString& error);
     void fillTimeline();
+    void updateStale();
+    void enableResultControls();
     void tick();
     void updateTimeLabel();
     void options(WorldDrawOptions& o) const;
@@ -108,12 +136,18 @@ private:
     QSlider* slider_ = nullptr;
     QComboBox* speed_ = nullptr;
     QLabel* timeLabel_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
+    QToolButton* collapse_ = nullptr;
     QTimer elapsedTimer_;
     QTimer playTimer_;
     QElapsedTimer playClock_;
     double playStart_ = 0.0;
     double time_ = 0.0;
     int selectedIteration_ = -1;
+    int resultIndex_ = 0; ///< undo-stack index of the world the result was computed for
+    bool stale_ = false;
+    bool discardRun_ = false; ///< the run in progress belongs to a world no longer open
+    QString resultText_;
     int currentIteration_ = 0;
     std::vector<std::string> livePlan_;
     int liveAction_ = -1;

@@ -167,19 +167,19 @@ PropertiesPanel::PropertiesPanel(Document* doc, QWidget* parent) : QWidget(paren
 
     connect(name_, &QLineEdit::editingFinished, this, &PropertiesPanel::editName);
     connect(kind_, &QComboBox::activated, this, [this](int index) {
-        editProperty(tr("Change kind"), {}, [index](world::Entity& e) {
+        editProperty(tr("Change kind of %1"), {}, [index](world::Entity& e) {
             e.kind = index == 0 ? world::EntityKind::Item : world::EntityKind::Furniture;
             if (e.kind == world::EntityKind::Furniture) e.graspable = false;
         });
     });
     connect(graspable_, &QCheckBox::clicked, this, [this](bool on) {
-        editProperty(on ? tr("Make graspable") : tr("Make not graspable"), {},
+        editProperty(on ? tr("Make %1 graspable") : tr("Make %1 not graspable"), {},
                      [on](world::Entity& e) { e.graspable = on; });
     });
     connect(colour_, &QPushButton::clicked, this, &PropertiesPanel::pickColour);
     for (int i = 0; i < 3; ++i) {
         connect(size_[i], &QDoubleSpinBox::valueChanged, this, [this, i](double value) {
-            editProperty(tr("Resize"), QStringLiteral("size%1-%2").arg(i).arg(editSerial_),
+            editProperty(tr("Resize %1"), QStringLiteral("size%1-%2").arg(i).arg(editSerial_),
                          [i, value](world::Entity& e) {
                              if (e.furniture == world::FurnitureType::Table) {
                                  double* f[3] = {&e.table.width, &e.table.depth, &e.table.height};
@@ -216,7 +216,7 @@ PropertiesPanel::PropertiesPanel(Document* doc, QWidget* parent) : QWidget(paren
         });
     }
     connect(boards_, &QSpinBox::valueChanged, this, [this](int n) {
-        editProperty(tr("Change boards"), QStringLiteral("boards-%1").arg(editSerial_),
+        editProperty(tr("Change boards of %1"), QStringLiteral("boards-%1").arg(editSerial_),
                      [n](world::Entity& e) { e.shelf.boards = n; });
     });
     connect(local_, &PoseEditor::edited, this, &PropertiesPanel::editLocalPose);
@@ -380,7 +380,9 @@ void PropertiesPanel::editProperty(const QString& text, const QString& key,
             return;
         }
     }
-    doc_->undoStack()->push(new PropertiesCommand(doc_, current_, std::move(after), text, key));
+    // The undo label names the entity ("Resize cube1"); `text` has a %1 for it.
+    doc_->undoStack()->push(
+        new PropertiesCommand(doc_, current_, std::move(after), text.arg(qs(e->name)), key));
 }
 
 void PropertiesPanel::editLocalPose(int field) {
@@ -418,7 +420,7 @@ void PropertiesPanel::pickColour() {
         QColor::fromRgbF(float(e->colour.r), float(e->colour.g), float(e->colour.b));
     const QColor c = QColorDialog::getColor(start, this, tr("Colour of %1").arg(qs(e->name)));
     if (!c.isValid()) return;
-    editProperty(tr("Change colour"), {}, [c](world::Entity& ent) {
+    editProperty(tr("Change colour of %1"), {}, [c](world::Entity& ent) {
         ent.colour = {c.redF(), c.greenF(), c.blueF(), ent.colour.a};
     });
 }

@@ -196,6 +196,18 @@ Eigen::AlignedBox3d Viewport::sceneBox() const {
     const auto& r = doc_->world().robot;
     box.extend(Eigen::Vector3d(r.x - 0.3, r.y - 0.3, 0.0));
     box.extend(Eigen::Vector3d(r.x + 0.3, r.y + 0.3, 1.2));
+    // The robot as drawn at its start (head, tucked arm): its link frames with a margin for
+    // the link's own size, so the framed view never cuts it off.
+    if (robotDrawer_ && robotDrawer_->loaded()) {
+        render::DrawData robot;
+        robotDrawer_->append(robotDrawer_->startConfiguration(r), 0, 0, robot);
+        const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.12);
+        for (const auto& item : robot.items) {
+            const Eigen::Vector3d p = item.world_T_shape.translation();
+            box.extend(p - margin);
+            box.extend(p + margin);
+        }
+    }
     return box;
 }
 
@@ -234,6 +246,34 @@ double Viewport::gizmoSize() const {
     // Sized to the object, but never too small to grab on screen.
     const double extent = b.empty() ? 0.1 : b.size().maxCoeff();
     return std::max({0.7 * extent + 0.08, 0.04 * camera_.distance, 0.12});
+}
+
+std::uint32_t Viewport::gizmoHandleNear(const QPoint& pos) const {
+    const auto c = gizmoCentre();
+    if (!c || mode_ != Mode::Edit) return 0;
+    const double s = gizmoSize();
+    const bool robot = doc_->selection().front() == kRobotId;
+    constexpr double kGrabPixels = 6.0;
+    std::uint32_t best = 0;
+    double bestDistance = kGrabPixels;
+    const QPointF p(pos);
+    for (const auto& [dir, id] : {std::pair{Eigen::Vector3d::UnitX().eval(), kGizmoX},
+                                  std::pair{Eigen::Vector3d::UnitY().eval(), kGizmoY},
+                                  std::pair{Eigen::Vector3d::UnitZ().eval(), kGizmoZ}}) {
+        if (robot && id == kGizmoZ) continue;
+        // From a little off the centre (the centre itself belongs to the object) to the tip.
+        const auto a = toWidget(*c + dir * (0.15 * s));
+        const auto b = toWidget(*c + dir * (s + 0.16 * s));
+        if (!a || !b) continue;
+        const QPointF ab = *b - *a;
+        const double len2 = QPointF::dotProduct(ab, ab);
+        if (len2 < 4.0) continue; // the arrow points at the camera: nothing to grab
+        const double t = std::clamp(QPointF::dotProduct(p - *a, ab) / len2, 0.0, 1.0);
+        const QPointF d = p - (*a + t * ab);
+        const double dist = std::hypot(d.x(), d.y());
+        if (dist < bestDistance) bestDistance = dist, best = id;
+    }
+    return best;
 }
 
 void Viewport::appendGizmo(render::DrawData& out) const {
@@ -471,6 +511,9 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     }
     pressHit_ = pickAt(pressPos_);
     pressHandle_ = pressHit_ ? pressHit_->entityId : 0;
+    // A press near an arrow grabs it even where the thin shaft covers no pixel.
+    if (mode_ == Mode::Edit && !(pressHandle_ >= kGizmoX && pressHandle_ <= kGizmoYaw))
+        if (const std::uint32_t h = gizmoHandleNear(pressPos_); h != 0) pressHandle_ = h;
     drag_ = Drag::Pending;
 }
 
@@ -645,11 +688,17 @@ void Viewport::beginDrag(const QPoint& pos, std::uint32_t handle) {
     macroOpen_ = false;
 }
 
+QString Viewport::nameOf(Id id) const {
+    if (id == kRobotId) return tr("robot start");
+    const auto* e = doc_->scene().find(toEntityId(id));
+    return e ? QString::fromStdString(e->name) : QString();
+}
+
 void Viewport::pushDragCommand(QUndoCommand* cmd) {
     // The macro opens with the first real change, so a click without motion leaves no step.
     if (!macroOpen_) {
         doc_->undoStack()->beginMacro(grabbed_.size() == 1
-                                          ? tr("Move")
+                                          ? tr("Move %1").arg(nameOf(grabbed_.front().id))
                                           : tr("Move %n entities", nullptr, int(grabbed_.size())));
         macroOpen_ = true;
     }
@@ -820,9 +869,12 @@ void Viewport::nudge(const Eigen::Vector3d& delta, double dYaw) {
         world_T.orientation = (rot.orientation * world_T.orientation).normalized();
         changes.push_back({id, e->local, parent.inverse() * world_T});
     }
-    if (!changes.empty())
+    if (!changes.empty()) {
+        const QString what = changes.size() == 1 ? nameOf(changes.front().id)
+                                                 : tr("%n entities", nullptr, int(changes.size()));
         doc_->undoStack()->push(
-            new MoveCommand(doc_, std::move(changes), nudgeSerial_, tr("Nudge")));
+            new MoveCommand(doc_, std::move(changes), nudgeSerial_, tr("Nudge %1").arg(what)));
+    }
 }
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
@@ -856,7 +908,11 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
     case Qt::Key_BracketLeft: nudge(Eigen::Vector3d::Zero(), kYawStep); break;
     case Qt::Key_BracketRight: nudge(Eigen::Vector3d::Zero(), -kYawStep); break;
     case Qt::Key_Escape:
-        if (mode_ == Mode::SetGoal) emit message(tr("Set-goal mode cancelled"));
+        if (mode_ == Mode::SetGoal) {
+            setMode(Mode::Edit);
+            emit setGoalModeLeft();
+            emit message(tr("Set-goal mode ended"));
+        }
         doc_->setSelection({});
         break;
     default: QWidget::keyPressEvent(event); return;

@@ -62,6 +62,11 @@ public:
 
     /// The entity (or gizmo handle, kRobotId, 0 for floor/background) under a widget pixel.
     [[nodiscard]] std::optional<render::PickHit> pickAt(const QPoint& pos);
+    /// The gizmo handle (kGizmoX …) whose arrow passes within a few pixels of `pos`, 0 for
+    /// none: the shafts are thin on screen, so they are grabbed by distance, not by pixel.
+    [[nodiscard]] std::uint32_t gizmoHandleNear(const QPoint& pos) const;
+    /// Length of the gizmo's arrows (m): sized to the selection and the camera distance.
+    [[nodiscard]] double gizmoSize() const;
     /// Renders the current view at `size` into an image (PNG export, golden tests).
     [[nodiscard]] QImage renderImage(const QSize& size);
 
@@ -90,6 +95,8 @@ signals:
     void message(const QString& text);
     /// Set-goal mode: the user clicked an entity at a world point (modifiers as in Qt).
     void goalClicked(quint32 id, const Eigen::Vector3d& point, Qt::KeyboardModifiers mods);
+    /// Esc in set-goal mode: the view is back in edit mode; the owner unchecks its controls.
+    void setGoalModeLeft();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -114,12 +121,13 @@ private:
     void dragTo(const QPoint& pos);
     void endDrag();
     void pushDragCommand(QUndoCommand* cmd);
+    [[nodiscard]] QString nameOf(Id id) const;
     void nudge(const Eigen::Vector3d& delta, double dYaw);
     void selectInBand(const QRect& band, bool additive);
     [[nodiscard]] std::optional<QPointF> toWidget(const Eigen::Vector3d& world) const;
     [[nodiscard]] render::Ray ray(const QPoint& pos) const;
     [[nodiscard]] std::optional<Eigen::Vector3d> gizmoCentre() const;
-    [[nodiscard]] double gizmoSize() const;
+
 
     Document* doc_;
     render::Camera camera_;

@@ -38,7 +38,9 @@ const char* kUsage =
     "  --at T              animation time in seconds for the screenshot (default: the end)\n"
     "  --version           print the version\n"
     "  --help              show this help\n\n"
-    "Exit codes: 0 success, 1 bad input, 70 internal error.\n";
+    "With --screenshot nothing waits for an answer: a world that does not open (bad XML,\n"
+    "missing file, a directory) prints the error and exits 1.\n\n"
+    "Exit codes: 0 success, 1 bad input, 2 --plan found no plan, 70 internal error.\n";
 
 } // namespace
 
@@ -111,6 +113,17 @@ int main(int argc, char** argv) {
     const bool shot = parser.isSet(screenshot);
     // Screenshots show the default layout, never the user's saved one.
     ts::widgets::MainWindow window(nullptr, /*restoreSettings=*/!shot);
+    if (shot) {
+        // Headless: nobody can close a message box. Errors go to stderr; a world that does
+        // not open ends the run with exit 1 (below).
+        window.setErrorHandler([](const QString& title, const QString& text) {
+            std::fprintf(stderr, "tamp-studio: %s: %s\n", qPrintable(title), qPrintable(text));
+        });
+        window.setQuestionHandler(
+            [](const QString&, const QString&, QMessageBox::StandardButtons buttons) {
+                return (buttons & QMessageBox::Discard) ? QMessageBox::Discard : QMessageBox::No;
+            });
+    }
     QString world = parser.positionalArguments().value(0);
     if (world.isEmpty()) {
         // The default world, from the installed data or the source tree (core/paths.h).

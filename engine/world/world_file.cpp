@@ -13,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "core/text_file.h"
+#include "core/xml_syntax.h"
 #include "world/furniture.h"
 #include "world/support.h"
 
@@ -603,9 +604,18 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
     }
     tinyxml2::XMLDocument xdoc(/*processEntities=*/false, tinyxml2::COLLAPSE_WHITESPACE);
     if (xdoc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-        report.errors.push_back(core::badInput(
-            std::string("malformed XML: ") + (xdoc.ErrorStr() ? xdoc.ErrorStr() : "parse error"),
-            core::SourceLocation{fileName, xdoc.ErrorLineNum(), 0}));
+        // tinyxml2's own text ("Error=XML_ERROR_PARSING_ATTRIBUTE ErrorID=7 …") means nothing
+        // to a user: say what is wrong, where (line and column).
+        if (const auto issue = core::findXmlSyntaxIssue(xml)) {
+            report.errors.push_back(
+                core::badInput("malformed XML: " + issue->message,
+                               core::SourceLocation{fileName, issue->line, issue->column}));
+        } else {
+            report.errors.push_back(core::badInput(
+                "malformed XML: the parser stopped here (" +
+                    std::string(tinyxml2::XMLDocument::ErrorIDToName(xdoc.ErrorID())) + ")",
+                core::SourceLocation{fileName, xdoc.ErrorLineNum(), 0}));
+        }
         return report;
     }
     const XMLElement* root = xdoc.RootElement();

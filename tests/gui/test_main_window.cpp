@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+#include <QFile>
 #include <QImage>
 #include <QMenuBar>
 #include <QProcess>
@@ -49,6 +50,41 @@ private slots:
         const QImage img(out);
         QVERIFY(!img.isNull());
         QCOMPARE(img.size(), QSize(640, 480));
+    }
+
+    void screenshotOfABadWorldExitsWithTheError() {
+        // Headless: no message box waits for a click; the error goes to stderr, exit 1.
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("bad.xml"));
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("<world version=\"1\">\n  <robot x=0/>\n</world>\n");
+        }
+        const QString out = dir.filePath(QStringLiteral("x.png"));
+        struct Case {
+            QString world;
+            QString says;
+        };
+        const Case cases[] = {
+            {bad, QStringLiteral("bad.xml:2:12")},
+            {dir.filePath(QStringLiteral("missing.xml")), QStringLiteral("no such file")},
+            {dir.path(), QStringLiteral("is a folder")}};
+        for (const Case& c : cases) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+            p.setProcessEnvironment(env);
+            p.start(QStringLiteral(TS_STUDIO_EXE), {c.world, QStringLiteral("--screenshot"), out});
+            const bool ended = p.waitForFinished(60000);
+            if (!ended) p.kill();
+            QVERIFY2(ended, qPrintable(c.world));
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(p.exitCode(), 1);
+            const QString err = QString::fromUtf8(p.readAllStandardError());
+            QVERIFY2(err.contains(c.says), qPrintable(err));
+            QVERIFY(!QFile::exists(out));
+        }
     }
 
     void badSizeIsRejected() {
