@@ -284,6 +284,11 @@ void MainWindow::buildActions() {
             b && b->isChecked() != on)
             b->setChecked(on);
     });
+    // Esc ends set-goal mode wherever the focus is (enabled only in that mode, so Esc keeps
+    // its usual meaning elsewhere); the 3-D view handles Esc itself as well.
+    actEndGoal_ = make(tr("&End Set-Goal Mode"), "actionEndSetGoal", QKeySequence(Qt::Key_Escape));
+    actEndGoal_->setEnabled(false);
+    connect(actEndGoal_, &QAction::triggered, this, [this] { actSetGoal_->setChecked(false); });
     actPlan_ = make(tr("&Plan"), "actionPlan", QKeySequence(tr("Ctrl+R")));
     connect(actPlan_, &QAction::triggered, this, [this] { planning_->plan(); });
     actCancel_ = make(tr("&Cancel Planning"), "actionCancelPlan", QKeySequence(tr("Ctrl+.")));
@@ -379,6 +384,7 @@ void MainWindow::buildDocks() {
     connect(goals_, &GoalsPanel::setGoalModeRequested, this, [this](bool on) {
         viewport_->setMode(on ? Viewport::Mode::SetGoal : Viewport::Mode::Edit);
         if (actSetGoal_->isChecked() != on) actSetGoal_->setChecked(on);
+        actEndGoal_->setEnabled(on);
         statusBar()->showMessage(
             on ? tr("Set goal: click the item(s), then a table or shelf board. Esc ends.")
                : tr("Edit mode"),
@@ -529,6 +535,7 @@ void MainWindow::buildMenus() {
     QMenu* plan = menuBar()->addMenu(tr("&Plan"));
     plan->setObjectName(QStringLiteral("menuPlan"));
     plan->addAction(actSetGoal_);
+    plan->addAction(actEndGoal_);
     plan->addSeparator();
     plan->addAction(actPlan_);
     plan->addAction(actCancel_);

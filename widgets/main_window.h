@@ -183,6 +183,7 @@ private:
     QAction* actFit_ = nullptr;
     QAction* actGridSnap_ = nullptr;
     QAction* actSetGoal_ = nullptr;
+    QAction* actEndGoal_ = nullptr;
     QAction* actPlan_ = nullptr;
     QAction* actCancel_ = nullptr;
     QAction* actSettings_ = nullptr;

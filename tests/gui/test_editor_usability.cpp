@@ -237,6 +237,13 @@ private slots:
                           project(view->camera(), centre, view->width(), view->height()));
         QCOMPARE(window.document()->selection(), QVector<Id>{cube});
         QVERIFY(window.goalsPanel()->pendingItems().isEmpty());
+        // Esc with the focus on the Set goal button itself ends the mode too.
+        QTest::mouseClick(setGoal, Qt::LeftButton);
+        QCOMPARE(view->mode(), Viewport::Mode::SetGoal);
+        setGoal->setFocus(Qt::OtherFocusReason);
+        QTest::keyClick(setGoal, Qt::Key_Escape);
+        QCOMPARE(view->mode(), Viewport::Mode::Edit);
+        QVERIFY(!setGoal->isChecked() && !action->isChecked());
     }
 
     // 3. A result belongs to the world and the edit state it was computed for.
