@@ -37,6 +37,7 @@
 #include <QTextBrowser>
 #include <QTextEdit>
 #include <QTime>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoView>
@@ -445,12 +446,22 @@ void MainWindow::buildDocks() {
     // Collapsing the planning dock gives its height to the view; expanding restores it.
     connect(planning_, &PlanningPanel::collapsedChanged, this, [this, planDock](bool collapsed) {
         if (collapsed) {
-            if (planDock->height() > planDock->minimumSizeHint().height() + 40)
-                expandedPlanningHeight_ = planDock->height();
-            planDock->setMaximumHeight(planDock->minimumSizeHint().height() + 4);
+            // The dock's frame and title plus what the panel needs without its tabs.
+            const int frame = planDock->height() - planDock->widget()->height();
+            const int low = frame + planning_->minimumSizeHint().height() + 2;
+            if (planDock->height() > low + 40) expandedPlanningHeight_ = planDock->height();
+            planDock->setMaximumHeight(low);
+            resizeDocks({planDock}, {low}, Qt::Vertical);
         } else {
             planDock->setMaximumHeight(QWIDGETSIZE_MAX);
-            resizeDocks({planDock}, {std::max(expandedPlanningHeight_, 200)}, Qt::Vertical);
+            const int target = std::max(expandedPlanningHeight_, 200);
+            resizeDocks({planDock}, {target}, Qt::Vertical);
+            // resizeDocks() sizes the dock area, which also holds the tab bar of the docks
+            // tabbed with it: correct by what the dock itself got, once laid out.
+            QTimer::singleShot(0, this, [this, planDock, target] {
+                if (const int got = planDock->height(); got != target && got > 0)
+                    resizeDocks({planDock}, {2 * target - got}, Qt::Vertical);
+            });
         }
     });
 }

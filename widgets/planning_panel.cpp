@@ -79,7 +79,9 @@ IterationOutcome iterationOutcome(const tamp::IterationRecord& it) {
     default: text = QObject::tr("no plan yet"); break;
     }
     if (!it.sampled.empty())
-        text += QObject::tr(" — sampled %n position(s)", nullptr, int(it.sampled.size()));
+        text += it.sampled.size() == 1
+                    ? QObject::tr(" — sampled 1 position")
+                    : QObject::tr(" — sampled %1 positions").arg(it.sampled.size());
     return {Kind::NoPlan, text};
 }
 

@@ -15,6 +15,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
@@ -380,7 +381,10 @@ private slots:
             QTRY_VERIFY(window.viewport()->height() > view.height() + 60);
             QVERIFY(!timeline->isVisible());
             QTest::mouseClick(collapse, Qt::LeftButton);
-            QTRY_VERIFY(std::abs(window.viewport()->height() - view.height()) < 12);
+            QTRY_VERIFY2(std::abs(window.viewport()->height() - view.height()) < 12,
+                         qPrintable(QStringLiteral("view height %1 after, %2 before")
+                                        .arg(window.viewport()->height())
+                                        .arg(view.height())));
             QVERIFY(timeline->isVisible());
         }
         // A restart: the same window size and dock sizes as at the close.
