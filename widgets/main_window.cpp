@@ -437,9 +437,10 @@ void MainWindow::buildDocks() {
         const int w = width(), h = height();
         resizeDocks({treeDock, propDock},
                     {std::min(270, w * 21 / 100), std::min(300, w * 24 / 100)}, Qt::Horizontal);
-        const int chrome =
-            h - centralWidget()->height() - (planDock->isVisible() ? planDock->height() : 0);
-        const int room = h - chrome - h / 2 - 12; // what the view can give up and keep half
+        int chrome = menuBar()->sizeHint().height() + statusBar()->sizeHint().height();
+        if (auto* bar = findChild<QToolBar*>(QStringLiteral("toolbarMain")))
+            chrome += bar->sizeHint().height();
+        const int room = h - chrome - h / 2 - 16; // what the view can give up and keep half
         resizeDocks({planDock}, {std::clamp(h * 36 / 100, 120, std::max(120, room))}, Qt::Vertical);
         resizeDocks({treeDock, paletteDock}, {h / 2, 110}, Qt::Vertical);
     };

@@ -171,6 +171,9 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     : QWidget(parent), doc_(doc), viewport_(viewport) {
     setObjectName(QStringLiteral("planningPanel"));
     auto* v = new QVBoxLayout(this);
+    // Tight margins: at 1024×700 the dock has about 200 pixels for all of this.
+    v->setContentsMargins(6, 4, 6, 4);
+    v->setSpacing(4);
     auto* buttons = new QHBoxLayout;
     planButton_ = new QPushButton(tr("Plan"));
     planButton_->setObjectName(QStringLiteral("planButton"));
@@ -204,6 +207,15 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     status_->setObjectName(QStringLiteral("planStatus"));
     status_->setWordWrap(true);
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Word wrap makes the label height-for-width, and the dock's scroll area then sizes the
+    // panel to its preferred height (a scroll bar in a 200-pixel dock) instead of letting the
+    // timeline shrink. Two lines are always there; the full text is also in the log.
+    {
+        QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+        policy.setHeightForWidth(false);
+        status_->setSizePolicy(policy);
+        status_->setMinimumHeight(2 * status_->fontMetrics().lineSpacing() + 2);
+    }
     v->addWidget(status_);
 
     // The animation controls sit under the status, so they stay visible however small the

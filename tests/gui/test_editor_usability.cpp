@@ -20,6 +20,7 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -374,6 +375,16 @@ private slots:
                      qPrintable(QStringLiteral("timeline %1, chart %2")
                                     .arg(timeline->height())
                                     .arg(chart->height())));
+            // The whole planning panel fits its dock: nothing hides behind a scroll bar.
+            auto* planScroll = qobject_cast<QScrollArea*>(
+                window.planningPanel()->parentWidget()->parentWidget());
+            QVERIFY(planScroll);
+            QVERIFY2(!planScroll->verticalScrollBar()->isVisible(),
+                     qPrintable(QStringLiteral("panel needs %1 of %2 pixels; widget %3, max %4")
+                                    .arg(window.planningPanel()->minimumSizeHint().height())
+                                    .arg(planScroll->viewport()->height())
+                                    .arg(planScroll->widget()->height())
+                                    .arg(planScroll->verticalScrollBar()->maximum())));
             // Collapsed: the dock gives its height to the view; expanded again: back.
             auto* collapse = window.findChild<QToolButton*>(QStringLiteral("collapseButton"));
             QVERIFY(collapse);
