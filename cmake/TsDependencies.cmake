@@ -1,13 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
 # Every third-party dependency is found here, once. Modules link the imported targets:
 #   Eigen3::Eigen, ts::bullet, ompl::ompl, ts::nlopt, assimp::assimp, tinyxml2::tinyxml2,
-#   ts::osmesa, PNG::PNG, GTest::gtest, benchmark::benchmark, Qt6::*.
+#   ts::osmesa, PNG::PNG, CLI11::CLI11, nlohmann_json::nlohmann_json, GTest::gtest,
+#   benchmark::benchmark, Qt6::*.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
+# Header-only (Debian libcli11-dev, nlohmann-json3-dev): build dependencies only.
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 
 # Bullet: Debian ships a float and a float64 build. We use float64 everywhere (signed
 # distances feed the IK's gradients); bullet-float64.pc adds -DBT_USE_DOUBLE_PRECISION.

@@ -18,7 +18,8 @@ set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
-# Runtime dependencies are computed from the binaries by dpkg-shlibdeps.
+# Runtime dependencies are computed from the binaries by dpkg-shlibdeps. CLI11 and
+# nlohmann-json are header-only build dependencies (scripts/setup-deps): nothing at runtime.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "An editor and planner for the PAL Robotics TIAGo mobile manipulator.\n Build tabletop and shelf worlds, set goals by clicking, and solve them with\n a task-and-motion loop: a PDDL planner, collision-aware IK, RRT arm paths and\n base navigation, with inference that learns from geometric failures.")

@@ -6,6 +6,7 @@ add_library(ts_cli STATIC
   bench_render.cpp)
 target_include_directories(ts_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ts_cli PUBLIC ts::options ts::core)
+target_link_libraries(ts_cli PRIVATE CLI11::CLI11)
 target_compile_definitions(ts_cli PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           TS_SHARED_DIR="${TS_SHARED_DIR}")
 # Engine modules the subcommands use; linked when present.

@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "collision/scene_collision.h"
+#include "core/json.h"
 #include "core/paths.h"
 #include "core/rng.h"
 #include "world/grid_map.h"
@@ -74,7 +75,9 @@ int run(const ParsedArgs& args) {
     auto doc = world::loadWorld(path);
     if (!doc) return reportError("bench collision", doc.error());
     const auto iterations = args.integer("iterations", 20000);
-    if (!iterations || *iterations < 100) return kExitBadInput;
+    if (!iterations) return kExitBadInput;
+    if (*iterations < 100)
+        return reportError("bench collision", core::badInput("--iterations expects at least 100"));
 
     collision::CollisionWorld cw;
     collision::SceneCollision sc(doc->scene, cw);
@@ -152,14 +155,19 @@ int run(const ParsedArgs& args) {
     const double robotMed = median(tRobot), fullMed = median(tFull), distMed = median(tDist);
     const double poseMed = median(tPose), gridMed = median(tGrid);
     if (json) {
-        std::printf("{\"bench\":\"collision\",\"world\":\"%s\",\"scene_objects\":%zu,"
-                    "\"robot_objects\":%zu,\"queries\":%lld,"
-                    "\"in_collision_robot_median_us\":%.3f,\"in_collision_full_median_us\":%.3f,"
-                    "\"distance_link_median_us\":%.3f,\"pose_update_robot_median_us\":%.3f,"
-                    "\"grid_map_median_ms\":%.3f,\"grid_cells\":%d,\"colliding_fraction\":%.3f}\n",
-                    doc->name.c_str(), sceneObjects, robot.ids.size(), batches * batch, robotMed,
-                    fullMed, distMed, poseMed, gridMed, map.dilated.width * map.dilated.height,
-                    double(hits) / double(2 * batches * batch));
+        const core::Json out{{"bench", "collision"},
+                             {"world", doc->name},
+                             {"scene_objects", sceneObjects},
+                             {"robot_objects", robot.ids.size()},
+                             {"queries", batches * batch},
+                             {"in_collision_robot_median_us", robotMed},
+                             {"in_collision_full_median_us", fullMed},
+                             {"distance_link_median_us", distMed},
+                             {"pose_update_robot_median_us", poseMed},
+                             {"grid_map_median_ms", gridMed},
+                             {"grid_cells", map.dilated.width * map.dilated.height},
+                             {"colliding_fraction", double(hits) / double(2 * batches * batch)}};
+        std::printf("%s\n", core::dumpJson(out).c_str());
     } else {
         std::printf("collision benchmark on %s (%zu scene objects, %zu robot shapes, %lld "
                     "queries)\n",

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "collision/collision_world.h"
 #include "collision/scene_collision.h"
+#include "core/json.h"
 #include "core/paths.h"
 #include "core/rng.h"
 #include "ik/grasp.h"
@@ -281,18 +282,23 @@ CommandSpec benchIkCommand() {
         if (!wb) return reportError("bench ik", wb.error());
         const double wbRate = wb->feasible ? double(wb->solvedOfFeasible) / wb->feasible : 0.0;
         if (args.has("json")) {
-            std::printf("{\"fk_us\": %.4f, \"arm_torso\": {\"targets\": %d, \"success\": %.5f, "
-                        "\"mean_ms\": %.4f, \"median_ms\": %.4f, \"p95_ms\": %.4f, "
-                        "\"max_ms\": %.4f}, \"whole_body\": {\"targets\": %d, "
-                        "\"feasible\": %d, \"success_of_feasible\": %.5f, "
-                        "\"median_ms\": %.4f, \"p95_ms\": %.4f, \"mean_ms\": %.4f, "
-                        "\"median_ms_all_targets\": %.4f}}\n",
-                        fk * 1e6, arm.total, arm.rate(), arm.mean() * 1e3,
-                        arm.percentile(0.5) * 1e3, arm.percentile(0.95) * 1e3,
-                        arm.percentile(1.0) * 1e3, wb->targets, wb->feasible, wbRate,
-                        wb->feasibleTimed.percentile(0.5) * 1e3,
-                        wb->feasibleTimed.percentile(0.95) * 1e3, wb->feasibleTimed.mean() * 1e3,
-                        wb->timed.percentile(0.5) * 1e3);
+            const core::Json out{{"fk_us", fk * 1e6},
+                                 {"arm_torso",
+                                  {{"targets", arm.total},
+                                   {"success", arm.rate()},
+                                   {"mean_ms", arm.mean() * 1e3},
+                                   {"median_ms", arm.percentile(0.5) * 1e3},
+                                   {"p95_ms", arm.percentile(0.95) * 1e3},
+                                   {"max_ms", arm.percentile(1.0) * 1e3}}},
+                                 {"whole_body",
+                                  {{"targets", wb->targets},
+                                   {"feasible", wb->feasible},
+                                   {"success_of_feasible", wbRate},
+                                   {"median_ms", wb->feasibleTimed.percentile(0.5) * 1e3},
+                                   {"p95_ms", wb->feasibleTimed.percentile(0.95) * 1e3},
+                                   {"mean_ms", wb->feasibleTimed.mean() * 1e3},
+                                   {"median_ms_all_targets", wb->timed.percentile(0.5) * 1e3}}}};
+            std::printf("%s\n", core::dumpJson(out).c_str());
         } else {
             std::printf("forward kinematics, whole robot : %.3f us\n", fk * 1e6);
             std::printf("arm+torso IK, %d targets        : success %.3f %%, mean %.3f ms, "

@@ -15,6 +15,7 @@
 #include "cli.h"
 #include "collision/collision_world.h"
 #include "collision/scene_collision.h"
+#include "core/json.h"
 #include "core/paths.h"
 #include "core/rng.h"
 #include "core/stopwatch.h"
@@ -65,12 +66,8 @@ Stats summarise(std::vector<double> v) {
     return s;
 }
 
-std::string statsJson(const Stats& s) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "{\"median\": %.4f, \"p90\": %.4f, \"max\": %.4f, \"mean\": %.4f}", s.median,
-                  s.p90, s.max, s.mean);
-    return buf;
+core::Json statsJson(const Stats& s) {
+    return {{"median", s.median}, {"p90", s.p90}, {"max", s.max}, {"mean", s.mean}};
 }
 
 // A pre-grasp target in front of a shelf compartment: gripper position and approach axis.
@@ -127,7 +124,7 @@ int run(const ParsedArgs& args) {
     const auto seedArg = args.integer("seed", 1);
     const auto queriesArg = args.integer("queries", 100);
     const auto baseArg = args.integer("base-queries", 50);
-    const auto limitArg = args.number("time-limit", 1.0);
+    const auto limitArg = args.seconds("time-limit", 1.0);
     const auto resolutionArg = args.number("resolution", 0.02);
     if (!seedArg || !queriesArg || !baseArg || !limitArg || !resolutionArg) return kExitBadInput;
     const std::string smoothingMode = args.valueOr("smoothing", "full");
@@ -325,25 +322,37 @@ int run(const ParsedArgs& args) {
                 sLf = summarise(latticeFullMs);
     const double solvedPct = arm.empty() ? 0.0 : 100.0 * solved / static_cast<double>(arm.size());
     if (json) {
-        std::printf(
-            "{\"world\": \"%s\", \"seed\": %llu, \"arm\": {\"planner\": \"%s\", "
-            "\"queries\": %zu, \"solved\": %d, \"solved_pct\": %.1f, \"time_limit_s\": %.3f, "
-            "\"setup_s\": %.3f, \"ik_attempts\": %d, "
-            "\"total_ms\": %s, \"total_cpu_ms\": %s, \"validity_checks\": %s, \"planning_ms\": %s, "
-            "\"smoothing_ms\": %s, \"timing_ms\": %s, "
-            "\"raw_length_rad\": %s, \"smoothed_length_rad\": %s, \"duration_s\": %s}, "
-            "\"base\": {\"grid\": [%d, %d], \"resolution\": %.3f, \"queries\": %zu, "
-            "\"astar_solved\": %d, \"astar_ms\": %s, \"dijkstra_ms\": %s, "
-            "\"lattice_solved\": %d, \"lattice_first_ms\": %s, \"lattice_total_ms\": %s, "
-            "\"lattice_final_epsilon\": %s}}\n",
-            doc->name.c_str(), static_cast<unsigned long long>(seed), toString(*plannerType),
-            arm.size(), solved, solvedPct, *limitArg, setupTime, attempts,
-            statsJson(sTotal).c_str(), statsJson(sCpu).c_str(), statsJson(sChecks).c_str(),
-            statsJson(sPlan).c_str(), statsJson(sSmooth).c_str(), statsJson(sTiming).c_str(),
-            statsJson(sRaw).c_str(), statsJson(sLen).c_str(), statsJson(sDur).c_str(), grid.width,
-            grid.height, grid.resolution, pairs.size(), astarSolved, statsJson(sA).c_str(),
-            statsJson(sD).c_str(), latticeSolved, statsJson(sL1).c_str(), statsJson(sLf).c_str(),
-            statsJson(sLe).c_str());
+        const core::Json out{{"world", doc->name},
+                             {"seed", seed},
+                             {"arm",
+                              {{"planner", toString(*plannerType)},
+                               {"queries", arm.size()},
+                               {"solved", solved},
+                               {"solved_pct", solvedPct},
+                               {"time_limit_s", *limitArg},
+                               {"setup_s", setupTime},
+                               {"ik_attempts", attempts},
+                               {"total_ms", statsJson(sTotal)},
+                               {"total_cpu_ms", statsJson(sCpu)},
+                               {"validity_checks", statsJson(sChecks)},
+                               {"planning_ms", statsJson(sPlan)},
+                               {"smoothing_ms", statsJson(sSmooth)},
+                               {"timing_ms", statsJson(sTiming)},
+                               {"raw_length_rad", statsJson(sRaw)},
+                               {"smoothed_length_rad", statsJson(sLen)},
+                               {"duration_s", statsJson(sDur)}}},
+                             {"base",
+                              {{"grid", {grid.width, grid.height}},
+                               {"resolution", grid.resolution},
+                               {"queries", pairs.size()},
+                               {"astar_solved", astarSolved},
+                               {"astar_ms", statsJson(sA)},
+                               {"dijkstra_ms", statsJson(sD)},
+                               {"lattice_solved", latticeSolved},
+                               {"lattice_first_ms", statsJson(sL1)},
+                               {"lattice_total_ms", statsJson(sLf)},
+                               {"lattice_final_epsilon", statsJson(sLe)}}}};
+        std::printf("%s\n", core::dumpJson(out).c_str());
     } else {
         std::printf("tamp bench motion  world %s  seed %llu\n\n", worldPath.c_str(),
                     static_cast<unsigned long long>(seed));

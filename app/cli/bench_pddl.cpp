@@ -18,6 +18,7 @@
 
 #include "cli.h"
 #include "core/cancel.h"
+#include "core/json.h"
 #include "core/text_file.h"
 #include "pddl/grounder.h"
 #include "pddl/heuristics.h"
@@ -368,21 +369,6 @@ std::string fmt(double x, const char* f = "%.2f") {
     return buf;
 }
 
-std::string jsonEscape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            o += '\\';
-            o += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            o += ' ';
-        } else {
-            o += c;
-        }
-    }
-    return o;
-}
-
 // h_FF evaluations per second on the states along a plan of the task (each state
 // evaluated in turn, repeatedly, for about `seconds`).
 double ffEvalsPerSecond(const pddl::GroundTask& task, const std::vector<pddl::ActionId>& plan,
@@ -445,7 +431,7 @@ CommandSpec benchPddlCommand() {
     };
     spec.run = [](const ParsedArgs& args) {
         std::string suite = args.valueOr("suite", std::string(TS_SHARED_DIR) + "/benchmarks");
-        auto timeout = args.number("timeout", 10.0);
+        auto timeout = args.seconds("timeout", 10.0);
         auto memory = args.integer("memory", 4096);
         if (!timeout || !memory) return int(kExitBadInput);
         std::string plannerArg = args.valueOr("planner", "ff");
@@ -609,43 +595,45 @@ CommandSpec benchPddlCommand() {
         }
 
         if (json) {
-            std::printf("{\"suite\":\"%s\",\"timeout\":%g,\"results\":[", jsonEscape(suite).c_str(),
-                        *timeout);
-            for (std::size_t i = 0; i < results.size(); ++i) {
-                const auto& r = results[i];
-                std::printf("%s{\"domain\":\"%s\",\"problem\":\"%s\",\"planner\":\"%s\","
-                            "\"status\":\"%s\",\"solved\":%s,\"cost\":%lld,\"length\":%zu,"
-                            "\"expanded\":%llu,\"evaluated\":%llu,\"seconds\":%.4f,"
-                            "\"ground_seconds\":%.4f,\"cpu_seconds\":%.4f,\"engine\":\"%s\"}",
-                            i ? "," : "", jsonEscape(r.domain).c_str(),
-                            jsonEscape(r.problem).c_str(), r.planner.c_str(), r.status.c_str(),
-                            r.solved ? "true" : "false", static_cast<long long>(r.cost), r.length,
-                            static_cast<unsigned long long>(r.expanded),
-                            static_cast<unsigned long long>(r.evaluated), r.seconds,
-                            r.groundSeconds, r.cpuSeconds, r.engine.c_str());
-            }
-            std::printf("],\"summary\":[");
-            bool first = true;
+            core::Json out{{"suite", suite}, {"timeout", *timeout}};
+            core::Json& list = out["results"] = core::Json::array();
+            for (const auto& r : results)
+                list.push_back({{"domain", r.domain},
+                                {"problem", r.problem},
+                                {"planner", r.planner},
+                                {"status", r.status},
+                                {"solved", r.solved},
+                                {"cost", r.cost},
+                                {"length", r.length},
+                                {"expanded", r.expanded},
+                                {"evaluated", r.evaluated},
+                                {"seconds", r.seconds},
+                                {"ground_seconds", r.groundSeconds},
+                                {"cpu_seconds", r.cpuSeconds},
+                                {"engine", r.engine}});
+            core::Json& summary = out["summary"] = core::Json::array();
             for (const auto& planner : planners)
                 for (const auto& d : domainOrder) {
                     const Row& row = rows[{planner, d}];
-                    std::printf(
-                        "%s{\"planner\":\"%s\",\"domain\":\"%s\",\"solved\":%d,\"total\":%d,"
-                        "\"median_seconds\":%.4f,\"ref_ff_solved\":%d,\"solved_of_ff\":%d,"
-                        "\"ref_ff_median\":%.4f,\"ref_lama_solved\":%d,"
-                        "\"ref_lama_median\":%.4f,\"ref_astar_solved\":%d}",
-                        first ? "" : ",", planner.c_str(), jsonEscape(d).c_str(), row.solved,
-                        row.total, median(row.times), row.refFF, row.solvedOfFF,
-                        median(row.refFFTimes), row.refLama, median(row.refLamaTimes),
-                        row.refAstar);
-                    first = false;
+                    summary.push_back({{"planner", planner},
+                                       {"domain", d},
+                                       {"solved", row.solved},
+                                       {"total", row.total},
+                                       {"median_seconds", median(row.times)},
+                                       {"ref_ff_solved", row.refFF},
+                                       {"solved_of_ff", row.solvedOfFF},
+                                       {"ref_ff_median", median(row.refFFTimes)},
+                                       {"ref_lama_solved", row.refLama},
+                                       {"ref_lama_median", median(row.refLamaTimes)},
+                                       {"ref_astar_solved", row.refAstar}});
                 }
-            std::printf("],\"hff_evals_per_second\":%.0f,\"blind_expansions_per_second\":%.0f,"
-                        "\"blind_problem\":\"%s\",\"blind_expanded\":%llu,"
-                        "\"lmcut_evals_per_second\":%.0f,\"lmcut_evaluated\":%llu}\n",
-                        evalsPerSecond, blindRate, blindProblem.c_str(),
-                        static_cast<unsigned long long>(blindExpanded), lmcutRate,
-                        static_cast<unsigned long long>(lmcutEvaluated));
+            out["hff_evals_per_second"] = evalsPerSecond;
+            out["blind_expansions_per_second"] = blindRate;
+            out["blind_problem"] = blindProblem;
+            out["blind_expanded"] = blindExpanded;
+            out["lmcut_evals_per_second"] = lmcutRate;
+            out["lmcut_evaluated"] = lmcutEvaluated;
+            std::printf("%s\n", core::dumpJson(out).c_str());
             return int(kExitOk);
         }
         if (!results.empty()) {

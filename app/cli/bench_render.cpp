@@ -11,6 +11,7 @@
 #include "render_common.h"
 
 #if defined(TS_RENDER_HAS_SCENE)
+#include "core/json.h"
 #include "core/paths.h"
 #include "core/stopwatch.h"
 #include "render/offscreen_context.h"
@@ -36,21 +37,6 @@ double percentile(const std::vector<double>& sorted, double p) {
 double median(const std::vector<double>& sorted) {
     const std::size_t n = sorted.size();
     return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-}
-
-std::string jsonEscaped(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            out += ' ';
-        } else {
-            out += c;
-        }
-    }
-    return out;
 }
 
 int run(const ParsedArgs& args) {
@@ -126,14 +112,24 @@ int run(const ParsedArgs& args) {
     const std::string gl = target->context->description();
 
     if (json) {
-        std::printf("{\"bench\":\"render\",\"world\":\"%s\",\"width\":%d,\"height\":%d,"
-                    "\"frames\":%lld,\"samples\":%lld,\"first_frame_ms\":%.3f,"
-                    "\"frame_median_ms\":%.3f,\"frame_p90_ms\":%.3f,\"frame_min_ms\":%.3f,"
-                    "\"frame_max_ms\":%.3f,\"pick_median_ms\":%.3f,\"picks\":%d,\"pick_hits\":%d,"
-                    "\"draw_calls\":%d,\"triangles\":%zu,\"gl\":\"%s\"}\n",
-                    jsonEscaped(doc->name.empty() ? path : doc->name).c_str(), width, height,
-                    *frames, *samples, firstMs, med, p90, minMs, maxMs, pickMed, picks, hits,
-                    stats.drawCalls, stats.triangles, jsonEscaped(gl).c_str());
+        const core::Json out{{"bench", "render"},
+                             {"world", doc->name.empty() ? path : doc->name},
+                             {"width", width},
+                             {"height", height},
+                             {"frames", *frames},
+                             {"samples", *samples},
+                             {"first_frame_ms", firstMs},
+                             {"frame_median_ms", med},
+                             {"frame_p90_ms", p90},
+                             {"frame_min_ms", minMs},
+                             {"frame_max_ms", maxMs},
+                             {"pick_median_ms", pickMed},
+                             {"picks", picks},
+                             {"pick_hits", hits},
+                             {"draw_calls", stats.drawCalls},
+                             {"triangles", stats.triangles},
+                             {"gl", gl}};
+        std::printf("%s\n", core::dumpJson(out).c_str());
     } else {
         std::printf("render benchmark on %s, %dx%d, %lld samples, %lld frames with the robot\n",
                     doc->name.empty() ? path.c_str() : doc->name.c_str(), width, height, *samples,

@@ -8,10 +8,10 @@
 #include "cli.h"
 
 #if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
+#include "core/json.h"
 #include "core/paths.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
-#include "tamp/json.h"
 #include "tamp/loop.h"
 #include "world/world_file.h"
 #define TS_CLI_HAVE_TAMP 1
@@ -42,7 +42,7 @@ struct WorldFigures {
 
 int runBench(const ParsedArgs& args) {
     auto seeds = args.integer("seeds", 20);
-    auto timeout = args.number("timeout", 120.0);
+    auto timeout = args.seconds("timeout", 120.0);
     if (!seeds || !timeout || *seeds < 1) return kExitBadInput;
     std::vector<std::string> worlds = args.values("world");
     if (worlds.empty()) worlds = {"library", "hampered", "close_quarters"};
@@ -94,30 +94,21 @@ int runBench(const ParsedArgs& args) {
         all.push_back(std::move(f));
     }
     if (json) {
-        tamp::Json out;
-        out.set("benchmark", "tamp");
-        out.set("seeds", static_cast<std::int64_t>(*seeds));
-        tamp::Json ws = tamp::Json::array();
-        for (const auto& f : all) {
-            tamp::Json w;
-            w.set("world", f.world);
-            w.set("runs", f.runs);
-            w.set("solved", f.solved);
-            w.set("successRate", f.runs ? double(f.solved) / f.runs : 0.0);
-            w.set("computeMedian", percentile(f.compute, 0.5));
-            w.set("computeP10", percentile(f.compute, 0.1));
-            w.set("computeP90", percentile(f.compute, 0.9));
-            w.set("computeMax", percentile(f.compute, 1.0));
-            w.set("solverMedian", percentile(f.solver, 0.5));
-            w.set("iterationsMedian", percentile(f.iterations, 0.5));
-            tamp::Json fl = tamp::Json::array();
-            for (const auto& s : f.failures)
-                fl.push(s);
-            w.set("failures", std::move(fl));
-            ws.push(std::move(w));
-        }
-        out.set("worlds", std::move(ws));
-        std::printf("%s\n", out.dump(2).c_str());
+        core::Json out{{"benchmark", "tamp"}, {"seeds", *seeds}};
+        core::Json& ws = out["worlds"] = core::Json::array();
+        for (const auto& f : all)
+            ws.push_back({{"world", f.world},
+                          {"runs", f.runs},
+                          {"solved", f.solved},
+                          {"successRate", f.runs ? double(f.solved) / f.runs : 0.0},
+                          {"computeMedian", percentile(f.compute, 0.5)},
+                          {"computeP10", percentile(f.compute, 0.1)},
+                          {"computeP90", percentile(f.compute, 0.9)},
+                          {"computeMax", percentile(f.compute, 1.0)},
+                          {"solverMedian", percentile(f.solver, 0.5)},
+                          {"iterationsMedian", percentile(f.iterations, 0.5)},
+                          {"failures", f.failures}});
+        std::printf("%s\n", core::dumpJson(out, 2).c_str());
         return kExitOk;
     }
     std::printf("%-16s %6s %8s %10s %10s %10s %10s %8s\n", "world", "runs", "success", "median s",

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli.h"
 
+#include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <deque>
 #include <exception>
-#include <iostream>
-#include <sstream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "core/version.h"
 
@@ -31,19 +35,216 @@ const char* kExitCodeHelp =
     "  4   cancelled (SIGINT or SIGTERM)\n"
     "  70  internal error (a bug: please report it)\n";
 
-std::string topHelp() {
-    std::ostringstream out;
-    out << "Usage: tamp COMMAND [ARGS] [OPTIONS]\n\n"
-        << "Task-and-motion planning for the TIAGo mobile manipulator, headless.\n\n"
-        << "Commands:\n";
-    for (const auto& c : commands()) {
-        out << "  " << c.name << std::string(c.name.size() < 13 ? 13 - c.name.size() : 1, ' ')
-            << c.summary << '\n';
+constexpr const char* kTopUsage = "tamp COMMAND [ARGS] [OPTIONS]";
+constexpr const char* kTopSummary =
+    "Task-and-motion planning for the TIAGo mobile manipulator, headless.";
+
+/// CLI11's help in the project's layout: "Usage: ...", the summary and description, the
+/// options with their value names, the commands, then the exit codes.
+class HelpFormatter : public CLI::Formatter {
+public:
+    HelpFormatter(std::string usage, std::string intro)
+        : usage_(std::move(usage)), intro_(std::move(intro)) {
+        column_width(24);
     }
-    out << "\nOptions:\n  --help       show this help (or `tamp COMMAND --help`)\n"
-        << "  --version    print the version\n\n"
-        << kExitCodeHelp;
-    return out.str();
+    std::string make_help(const CLI::App* app, std::string name,
+                          CLI::AppFormatMode mode) const override {
+        std::string text = CLI::Formatter::make_help(app, std::move(name), mode);
+        // One blank line between sections, whatever CLI11 puts around its groups.
+        for (std::size_t at; (at = text.find("\n\n\n")) != std::string::npos;)
+            text.erase(at, 1);
+        return text;
+    }
+    std::string make_usage(const CLI::App*, std::string) const override {
+        return "Usage: " + usage_ + "\n\n" + intro_;
+    }
+    std::string make_description(const CLI::App*) const override { return {}; }
+    std::string make_footer(const CLI::App*) const override { return kExitCodeHelp; }
+    std::string make_option_opts(const CLI::Option* opt) const override {
+        return opt->get_option_text().empty() ? "" : " " + opt->get_option_text();
+    }
+
+private:
+    std::string usage_;
+    std::string intro_;
+};
+
+std::shared_ptr<HelpFormatter> formatterFor(const CommandSpec& spec) {
+    std::string intro = spec.summary + "\n";
+    if (!spec.description.empty()) intro += "\n" + spec.description + "\n";
+    return std::make_shared<HelpFormatter>(spec.usage, intro);
+}
+
+/// The command table as one CLI11 parser. Each command (and `bench NAME`) is a subcommand
+/// whose options come from its OptionSpecs; values stay strings and the commands convert
+/// them (ParsedArgs::number, integer, seconds), so messages name the option.
+class Parser {
+public:
+    Parser() : top_(kTopSummary, "tamp") {
+        top_.formatter(std::make_shared<HelpFormatter>(kTopUsage, std::string(kTopSummary) + "\n"));
+        top_.set_help_flag("-h,--help", "show this help (or `tamp COMMAND --help`)");
+        top_.set_version_flag("-V,--version", std::string("tamp ") + core::kVersion,
+                              "print the version");
+        top_.allow_extras();
+        for (const auto& spec : commands())
+            add(top_, spec, "Commands");
+    }
+
+    [[nodiscard]] std::string help() const { return top_.help(); }
+
+    int run(const std::vector<std::string>& args) {
+        std::vector<std::string> reversed(args.rbegin(), args.rend());
+        try {
+            top_.parse(reversed);
+        } catch (const CLI::CallForHelp&) {
+            std::fputs(top_.help().c_str(), stdout);
+            return kExitOk;
+        } catch (const CLI::CallForVersion& e) {
+            std::printf("%s\n", e.what());
+            return kExitOk;
+        } catch (const CLI::ParseError& e) {
+            return parseFailure(e);
+        }
+        Bound* b = selected();
+        if (!b) {
+            const auto extra = top_.remaining();
+            std::fprintf(stderr, "tamp: unknown command '%s' (see 'tamp --help')\n",
+                         extra.empty() ? "" : extra.front().c_str());
+            return kExitBadInput;
+        }
+        auto parsed = collect(*b);
+        if (!parsed) return kExitBadInput;
+        try {
+            return b->spec->run(*parsed);
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "tamp %s: out of memory\n", b->fullName.c_str());
+            return kExitLimit;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "tamp %s: internal error: %s\n", b->fullName.c_str(), e.what());
+            return kExitInternal;
+        }
+    }
+
+private:
+    struct Bound {
+        const CommandSpec* spec = nullptr;
+        CLI::App* app = nullptr;
+        std::string fullName; ///< "plan", "bench pddl"
+        std::vector<std::string> positional;
+    };
+    CLI::App top_;
+    std::deque<Bound> bound_; // stable addresses: CLI11 writes the positionals into them
+
+    void add(CLI::App& parent, const CommandSpec& spec, const std::string& group) {
+        CLI::App* app = parent.add_subcommand(spec.name, spec.summary);
+        app->group(group);
+        app->formatter(formatterFor(spec));
+        app->set_help_flag("-h,--help", "show this help");
+        app->allow_extras();
+        Bound& b = bound_.emplace_back();
+        b.spec = &spec;
+        b.app = app;
+        b.fullName = (&parent == &top_ ? "" : parent.get_name() + " ") + spec.name;
+        app->add_option("ARGS", b.positional)->group("");
+        for (const auto& o : spec.options) {
+            const std::string help = o.help + (o.repeatable ? " (repeatable)" : "");
+            if (o.valueName.empty()) {
+                app->add_flag("--" + o.name, help)->group("Options");
+            } else {
+                app->add_option("--" + o.name, help)
+                    ->option_text(o.valueName)
+                    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+                    ->group("Options");
+            }
+        }
+        for (const auto& sub : spec.subcommands)
+            add(*app, sub, "Benchmarks");
+    }
+
+    /// The innermost selected command.
+    Bound* selected() {
+        Bound* found = nullptr;
+        for (auto& b : bound_)
+            if (b.app->parsed() && (!found || b.app->get_parent() == found->app)) found = &b;
+        return found;
+    }
+
+    const OptionSpec* optionNamed(const Bound& b, const std::string& flag) const {
+        for (const auto& o : b.spec->options)
+            if ("--" + o.name == flag) return &o;
+        return nullptr;
+    }
+
+    std::optional<ParsedArgs> collect(const Bound& b) const {
+        const char* name = b.fullName.c_str();
+        for (const CLI::App* app = b.app; app; app = app->get_parent()) {
+            for (const auto& extra : app->remaining()) {
+                if (extra == "--") continue; // CLI11 keeps the end-of-options mark here
+                if (extra.starts_with("-")) {
+                    std::fprintf(stderr, "tamp %s: unknown option '%s' (see 'tamp %s --help')\n",
+                                 name, extra.c_str(), name);
+                } else {
+                    std::fprintf(stderr,
+                                 "tamp %s: unexpected argument '%s' (see 'tamp %s --help')\n", name,
+                                 extra.c_str(), name);
+                }
+                return std::nullopt;
+            }
+        }
+        ParsedArgs parsed;
+        parsed.positional = b.positional;
+        for (const auto& o : b.spec->options) {
+            const CLI::Option* opt = b.app->get_option("--" + o.name);
+            if (opt->count() == 0) continue;
+            if (!o.repeatable && opt->count() > 1) {
+                std::fprintf(stderr, "tamp %s: option '--%s' given twice\n", name, o.name.c_str());
+                return std::nullopt;
+            }
+            auto& slot = parsed.options[o.name];
+            for (const auto& v : opt->results()) {
+                if (o.valueName.empty() && !v.empty() && v != "true") {
+                    std::fprintf(stderr, "tamp %s: option '--%s' takes no value\n", name,
+                                 o.name.c_str());
+                    return std::nullopt;
+                }
+                slot.push_back(o.valueName.empty() ? "1" : v);
+            }
+        }
+        const int n = static_cast<int>(parsed.positional.size());
+        const CommandSpec& spec = *b.spec;
+        if (n < spec.minPositional || (spec.maxPositional >= 0 && n > spec.maxPositional)) {
+            std::fprintf(stderr, "tamp %s: %s arguments; usage: %s\n", name,
+                         n < spec.minPositional ? "missing" : "too many", spec.usage.c_str());
+            return std::nullopt;
+        }
+        return parsed;
+    }
+
+    int parseFailure(const CLI::ParseError& e) {
+        Bound* b = selected();
+        const std::string command = b ? " " + b->fullName : "";
+        if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && b) {
+            // CLI11 names the option first: "--timeout: 1 required S missing".
+            const std::string what = e.what();
+            const std::string flag = what.substr(0, what.find(':'));
+            if (const OptionSpec* o = optionNamed(*b, flag)) {
+                if (o->valueName.empty())
+                    std::fprintf(stderr, "tamp%s: option '%s' takes no value\n", command.c_str(),
+                                 flag.c_str());
+                else
+                    std::fprintf(stderr, "tamp%s: option '%s' expects %s\n", command.c_str(),
+                                 flag.c_str(), o->valueName.c_str());
+                return kExitBadInput;
+            }
+        }
+        std::fprintf(stderr, "tamp%s: %s\n", command.c_str(), e.what());
+        return kExitBadInput;
+    }
+};
+
+std::string topHelp() {
+    Parser parser;
+    return parser.help();
 }
 
 } // namespace
@@ -76,100 +277,47 @@ std::vector<std::string> ParsedArgs::values(const std::string& name) const {
     return it == options.end() ? std::vector<std::string>{} : it->second;
 }
 
+std::optional<double> parseFiniteNumber(const std::string& text) {
+    double d = 0;
+    const char* end = text.data() + text.size();
+    auto [ptr, ec] = std::from_chars(text.data(), end, d);
+    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(d)) return std::nullopt;
+    return d;
+}
+
+std::optional<double> parseSeconds(const std::string& text) {
+    auto d = parseFiniteNumber(text);
+    if (!d || *d < 0) return std::nullopt;
+    return d;
+}
+
 std::optional<double> ParsedArgs::number(const std::string& name, double fallback) const {
     auto v = value(name);
     if (!v) return fallback;
-    try {
-        std::size_t used = 0;
-        double d = std::stod(*v, &used);
-        if (used == v->size()) return d;
-    } catch (const std::exception&) {
-    }
-    std::fprintf(stderr, "tamp: --%s expects a number, got '%s'\n", name.c_str(), v->c_str());
+    if (auto d = parseFiniteNumber(*v)) return d;
+    std::fprintf(stderr, "tamp: --%s expects a finite number, got '%s'\n", name.c_str(),
+                 v->c_str());
+    return std::nullopt;
+}
+
+std::optional<double> ParsedArgs::seconds(const std::string& name, double fallback) const {
+    auto v = value(name);
+    if (!v) return fallback;
+    if (auto d = parseSeconds(*v)) return d;
+    std::fprintf(stderr, "tamp: --%s expects a number of seconds >= 0, got '%s'\n", name.c_str(),
+                 v->c_str());
     return std::nullopt;
 }
 
 std::optional<long long> ParsedArgs::integer(const std::string& name, long long fallback) const {
     auto v = value(name);
     if (!v) return fallback;
-    try {
-        std::size_t used = 0;
-        long long n = std::stoll(*v, &used);
-        if (used == v->size()) return n;
-    } catch (const std::exception&) {
-    }
+    long long n = 0;
+    const char* end = v->data() + v->size();
+    auto [ptr, ec] = std::from_chars(v->data(), end, n);
+    if (!v->empty() && ec == std::errc() && ptr == end) return n;
     std::fprintf(stderr, "tamp: --%s expects an integer, got '%s'\n", name.c_str(), v->c_str());
     return std::nullopt;
-}
-
-std::string commandHelp(const CommandSpec& spec) {
-    std::ostringstream out;
-    out << "Usage: " << spec.usage << "\n\n" << spec.summary << "\n";
-    if (!spec.description.empty()) out << '\n' << spec.description << '\n';
-    if (!spec.options.empty()) {
-        out << "\nOptions:\n";
-        for (const auto& o : spec.options) {
-            std::string left = "  --" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
-            out << left << std::string(left.size() < 24 ? 24 - left.size() : 1, ' ') << o.help
-                << (o.repeatable ? " (repeatable)" : "") << '\n';
-        }
-    }
-    out << "  --help" << std::string(18, ' ') << "show this help\n\n" << kExitCodeHelp;
-    return out.str();
-}
-
-std::optional<ParsedArgs> parseArgs(const CommandSpec& spec, const std::vector<std::string>& args) {
-    ParsedArgs parsed;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a.size() > 2 && a.starts_with("--")) {
-            std::string name = a.substr(2);
-            std::optional<std::string> inlineValue;
-            if (auto eq = name.find('='); eq != std::string::npos) {
-                inlineValue = name.substr(eq + 1);
-                name = name.substr(0, eq);
-            }
-            const OptionSpec* opt = nullptr;
-            for (const auto& o : spec.options)
-                if (o.name == name) opt = &o;
-            if (!opt) {
-                std::fprintf(stderr, "tamp %s: unknown option '--%s' (see 'tamp %s --help')\n",
-                             spec.name.c_str(), name.c_str(), spec.name.c_str());
-                return std::nullopt;
-            }
-            if (!opt->repeatable && parsed.options.contains(name)) {
-                std::fprintf(stderr, "tamp %s: option '--%s' given twice\n", spec.name.c_str(),
-                             name.c_str());
-                return std::nullopt;
-            }
-            auto& slot = parsed.options[name];
-            if (opt->valueName.empty()) {
-                if (inlineValue) {
-                    std::fprintf(stderr, "tamp %s: option '--%s' takes no value\n",
-                                 spec.name.c_str(), name.c_str());
-                    return std::nullopt;
-                }
-                slot.emplace_back("1");
-            } else if (inlineValue) {
-                slot.push_back(*inlineValue);
-            } else if (i + 1 < args.size()) {
-                slot.push_back(args[++i]);
-            } else {
-                std::fprintf(stderr, "tamp %s: option '--%s' expects %s\n", spec.name.c_str(),
-                             name.c_str(), opt->valueName.c_str());
-                return std::nullopt;
-            }
-        } else {
-            parsed.positional.push_back(a);
-        }
-    }
-    const int n = static_cast<int>(parsed.positional.size());
-    if (n < spec.minPositional || (spec.maxPositional >= 0 && n > spec.maxPositional)) {
-        std::fprintf(stderr, "tamp %s: %s arguments; usage: %s\n", spec.name.c_str(),
-                     n < spec.minPositional ? "missing" : "too many", spec.usage.c_str());
-        return std::nullopt;
-    }
-    return parsed;
 }
 
 int reportError(const std::string& command, const core::Error& error) {
@@ -189,50 +337,9 @@ int runCli(int argc, char** argv) {
         std::fputs(topHelp().c_str(), stderr);
         return kExitBadInput;
     }
-    const std::string& first = args[0];
-    if (first == "--help" || first == "-h" || first == "help") {
-        std::fputs(topHelp().c_str(), stdout);
-        return kExitOk;
-    }
-    if (first == "--version" || first == "-V") {
-        std::printf("tamp %s\n", core::kVersion);
-        return kExitOk;
-    }
-    for (const auto& spec : commands()) {
-        if (spec.name != first) continue;
-        std::vector<std::string> rest(args.begin() + 1, args.end());
-        for (const auto& a : rest)
-            if (a == "--help" || a == "-h") {
-                // `tamp bench NAME --help` is answered by the bench command itself.
-                if (spec.name == "bench" && !rest.empty() && rest[0] != a) break;
-                std::fputs(commandHelp(spec).c_str(), stdout);
-                return kExitOk;
-            }
-        if (spec.name == "bench") {
-            // bench parses its own subcommand's options.
-            ParsedArgs raw;
-            raw.positional = rest;
-            try {
-                return spec.run(raw);
-            } catch (const std::exception& e) {
-                std::fprintf(stderr, "tamp bench: internal error: %s\n", e.what());
-                return kExitInternal;
-            }
-        }
-        auto parsed = parseArgs(spec, rest);
-        if (!parsed) return kExitBadInput;
-        try {
-            return spec.run(*parsed);
-        } catch (const std::bad_alloc&) {
-            std::fprintf(stderr, "tamp %s: out of memory\n", spec.name.c_str());
-            return kExitLimit;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "tamp %s: internal error: %s\n", spec.name.c_str(), e.what());
-            return kExitInternal;
-        }
-    }
-    std::fprintf(stderr, "tamp: unknown command '%s' (see 'tamp --help')\n", first.c_str());
-    return kExitBadInput;
+    if (args[0] == "help") args[0] = "--help";
+    Parser parser;
+    return parser.run(args);
 }
 
 } // namespace ts::cli

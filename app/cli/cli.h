@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// The `tamp` command-line tool: argument parsing, the command table and exit codes.
-// Each subcommand lives in its own cmd_*.cpp and is registered in commands.cpp.
+// The `tamp` command-line tool: the command table, exit codes and typed access to parsed
+// arguments. Each subcommand lives in its own cmd_*.cpp and is registered in commands.cpp;
+// cli.cpp turns the table into a CLI11 parser (options, help, errors).
 
 #include <functional>
 #include <map>
@@ -43,11 +44,19 @@ public:
     [[nodiscard]] std::optional<std::string> value(const std::string& name) const;
     [[nodiscard]] std::string valueOr(const std::string& name, const std::string& fallback) const;
     [[nodiscard]] std::vector<std::string> values(const std::string& name) const;
-    /// Parses --name as a number; on a malformed value prints an error and returns nullopt.
+    /// Parses --name as a finite decimal number (no nan, inf, hex or spaces); on a
+    /// malformed value prints an error naming the option and returns nullopt.
     [[nodiscard]] std::optional<double> number(const std::string& name, double fallback) const;
+    /// A duration or limit in seconds: a finite number >= 0 (--timeout, --time-limit).
+    [[nodiscard]] std::optional<double> seconds(const std::string& name, double fallback) const;
     [[nodiscard]] std::optional<long long> integer(const std::string& name,
                                                    long long fallback) const;
 };
+
+/// The one strict number syntax of the CLI: a complete decimal number that is finite.
+[[nodiscard]] std::optional<double> parseFiniteNumber(const std::string& text);
+/// parseFiniteNumber() and >= 0: what every time limit accepts.
+[[nodiscard]] std::optional<double> parseSeconds(const std::string& text);
 
 struct CommandSpec {
     std::string name;
@@ -57,6 +66,8 @@ struct CommandSpec {
     int minPositional = 0;
     int maxPositional = 0; ///< -1: unbounded
     std::vector<OptionSpec> options;
+    std::vector<CommandSpec> subcommands; ///< `tamp bench NAME`: run gets a non-empty
+                                          ///< positional when NAME is none of them
     std::function<int(const ParsedArgs&)> run;
 };
 
@@ -66,18 +77,11 @@ struct CommandSpec {
 /// Runs the CLI; returns the process exit code. Never throws.
 int runCli(int argc, char** argv);
 
-/// Parses argv against a spec. On error prints "tamp NAME: ..." and returns nullopt.
-[[nodiscard]] std::optional<ParsedArgs> parseArgs(const CommandSpec& spec,
-                                                  const std::vector<std::string>& args);
-
 /// Prints an engine error as one line on stderr and returns its exit code.
 int reportError(const std::string& command, const core::Error& error);
 
 /// Cancelled by SIGINT/SIGTERM while a command runs.
 [[nodiscard]] core::CancelToken interruptToken();
-
-/// Help text for one command (also used for `tamp bench` subcommands).
-[[nodiscard]] std::string commandHelp(const CommandSpec& spec);
 
 // Subcommands: each cmd_*.cpp defines its spec (options, help) and its run function.
 [[nodiscard]] CommandSpec planCommand();       // cmd_plan.cpp

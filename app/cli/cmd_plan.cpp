@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "core/cancel.h"
+#include "core/json.h"
 #include "core/text_file.h"
 #include "pddl/diagnostics.h"
 #include "pddl/grounder.h"
@@ -23,34 +24,6 @@ namespace {
 
 /// The parser's documented file size limit.
 constexpr std::size_t kMaxPddlBytes = 64u << 20;
-
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        switch (c) {
-        case '"': o += "\\\""; break;
-        case '\\': o += "\\\\"; break;
-        case '\n': o += "\\n"; break;
-        case '\r': o += "\\r"; break;
-        case '\t': o += "\\t"; break;
-        case '\b': o += "\\b"; break;
-        case '\f': o += "\\f"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-                o += buf;
-            } else {
-                o += c;
-            }
-        }
-    }
-    return o + "\"";
-}
-
-const char* jsonBool(bool b) {
-    return b ? "true" : "false";
-}
 
 struct Inputs {
     pddl::Domain domain;
@@ -169,7 +142,7 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
         return std::nullopt;
     }
     s.search.heuristic = *heuristic;
-    auto timeout = args.number("timeout", 0.0);
+    auto timeout = args.seconds("timeout", 0.0);
     if (!timeout) return std::nullopt;
     if (!(*timeout >= 0.0)) {
         reportError("plan", core::badInput("--timeout must be a non-negative number of seconds "
@@ -226,37 +199,34 @@ std::string statsComments(const PlanSettings& s, const pddl::GroundTask& task,
 std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
                      const pddl::SearchResult& r, const std::vector<pddl::PlanStep>& steps,
                      const std::optional<pddl::ValidationReport>& report) {
-    std::string o = "{\"status\": " + jsonString(pddl::toString(r.status));
-    o += ", \"plan\": [";
-    for (std::size_t i = 0; i < steps.size(); ++i)
-        o += (i ? ", " : "") + jsonString(steps[i].toString());
-    o += "]";
     const bool solved = r.status == pddl::SearchStatus::Solved;
-    o += ", \"cost\": " + (solved ? std::to_string(r.cost) : std::string("null"));
-    o += std::string(", \"unit_cost\": ") + jsonBool(task.unitCost);
-    o += std::string(", \"proved_optimal\": ") + jsonBool(solved && r.provedOptimal);
-    o += ", \"plan_length\": " + std::to_string(steps.size());
+    core::Json o;
+    o["status"] = pddl::toString(r.status);
+    core::Json& plan = o["plan"] = core::Json::array();
+    for (const auto& step : steps)
+        plan.push_back(step.toString());
+    o["cost"] = solved ? core::Json(r.cost) : core::Json();
+    o["unit_cost"] = task.unitCost;
+    o["proved_optimal"] = solved && r.provedOptimal;
+    o["plan_length"] = steps.size();
     if (report) {
-        o += std::string(", \"validated\": ") + jsonBool(report->valid);
-        o += ", \"validation\": " + jsonString(report->summary());
+        o["validated"] = report->valid;
+        o["validation"] = report->summary();
     }
-    o += ", \"planner\": " + jsonString(pddl::toString(s.search.planner));
-    o += ", \"heuristic\": " + jsonString(pddl::toString(s.search.heuristic));
-    o += ", \"optimal_requested\": " + std::string(jsonBool(s.search.optimal));
-    o += ", \"engine\": " + jsonString(r.stats.engine);
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  ", \"grounding\": {\"actions\": %zu, \"facts\": %zu, \"seconds\": %.6f}"
-                  ", \"search\": {\"seconds\": %.6f, \"expanded\": %llu, \"evaluated\": %llu, "
-                  "\"generated\": %llu, \"memory_bytes\": %zu}",
-                  task.stats.actions, task.stats.facts, task.stats.seconds, r.stats.seconds,
-                  static_cast<unsigned long long>(r.stats.expanded),
-                  static_cast<unsigned long long>(r.stats.evaluated),
-                  static_cast<unsigned long long>(r.stats.generated), r.stats.memoryBytes);
-    o += buf;
-    if (s.out) o += ", \"out\": " + jsonString(*s.out);
-    o += "}\n";
-    return o;
+    o["planner"] = pddl::toString(s.search.planner);
+    o["heuristic"] = pddl::toString(s.search.heuristic);
+    o["optimal_requested"] = s.search.optimal;
+    o["engine"] = r.stats.engine;
+    o["grounding"] = {{"actions", task.stats.actions},
+                      {"facts", task.stats.facts},
+                      {"seconds", task.stats.seconds}};
+    o["search"] = {{"seconds", r.stats.seconds},
+                   {"expanded", r.stats.expanded},
+                   {"evaluated", r.stats.evaluated},
+                   {"generated", r.stats.generated},
+                   {"memory_bytes", r.stats.memoryBytes}};
+    if (s.out) o["out"] = *s.out;
+    return core::dumpJson(o) + "\n";
 }
 
 int runPlan(const ParsedArgs& args) {
@@ -280,9 +250,11 @@ int runPlan(const ParsedArgs& args) {
                          "effects (relaxed reachability): %s\n",
                          e.format().c_str());
             if (s.json)
-                std::printf("{\"status\": \"unsolvable\", \"plan\": [], \"cost\": null, "
-                            "\"reason\": %s}\n",
-                            jsonString(e.message).c_str());
+                std::printf("%s\n", core::dumpJson({{"status", "unsolvable"},
+                                                    {"plan", core::Json::array()},
+                                                    {"cost", nullptr},
+                                                    {"reason", e.message}})
+                                        .c_str());
             return kExitUnsolvable;
         }
         return reportError("plan", e);
@@ -369,22 +341,21 @@ int runValidate(const ParsedArgs& args) {
         line = (*plan)[static_cast<std::size_t>(report.failedStep)].line;
 
     if (json) {
-        std::string o = std::string("{\"valid\": ") + jsonBool(report.valid);
-        o += ", \"steps\": " + std::to_string(plan->size());
-        o += ", \"steps_applied\": " + std::to_string(report.stepsApplied);
-        o += ", \"cost\": " + std::to_string(report.cost);
-        o += std::string(", \"unit_cost\": ") + jsonBool(report.unitCost);
-        o += std::string(", \"goal_satisfied\": ") + jsonBool(report.goalSatisfied);
+        core::Json o{{"valid", report.valid},
+                     {"steps", plan->size()},
+                     {"steps_applied", report.stepsApplied},
+                     {"cost", report.cost},
+                     {"unit_cost", report.unitCost},
+                     {"goal_satisfied", report.goalSatisfied}};
         if (!report.valid) {
-            o += ", \"failed_step\": " + (report.failedStep >= 0
-                                              ? std::to_string(report.failedStep + 1)
-                                              : std::string("null"));
-            o += ", \"failed_action\": " + jsonString(report.failedAction);
-            o += ", \"line\": " + (line > 0 ? std::to_string(line) : std::string("null"));
-            o += ", \"reason\": " + jsonString(report.reason);
+            o["failed_step"] =
+                report.failedStep >= 0 ? core::Json(report.failedStep + 1) : core::Json();
+            o["failed_action"] = report.failedAction;
+            o["line"] = line > 0 ? core::Json(line) : core::Json();
+            o["reason"] = report.reason;
         }
-        o += ", \"summary\": " + jsonString(report.summary()) + "}\n";
-        std::fputs(o.c_str(), stdout);
+        o["summary"] = report.summary();
+        std::printf("%s\n", core::dumpJson(o).c_str());
     }
     if (report.valid) {
         if (!json)

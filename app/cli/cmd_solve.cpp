@@ -41,7 +41,7 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     auto seed = args.integer("seed", static_cast<long long>(p.doc.planner.seed));
     if (!seed) return core::fail(core::badInput("--seed expects an integer"));
     if (*seed < 0) return core::fail(core::badInput("--seed must not be negative"));
-    auto timeout = args.number("timeout", p.doc.planner.timeBudget);
+    auto timeout = args.seconds("timeout", p.doc.planner.timeBudget);
     if (!timeout) return core::fail(core::badInput("--timeout expects a number of seconds"));
     std::vector<std::string> goals = args.values("goal");
     if (goals.empty()) goals = p.doc.goals;

@@ -2,7 +2,6 @@
 # The task-and-motion loop: symbolic state, inference, the loop, execution records, and the
 # geometric backend (when the world/robot/ik/motion modules exist).
 set(TS_TAMP_SOURCES
-  json.cpp
   symbolic_state.cpp
   inference.cpp
   events.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "tamp/execution_record.h"
 
+#include <cmath>
+
 #include "core/text_file.h"
 
 namespace ts::tamp {
@@ -32,45 +34,61 @@ namespace {
 
 constexpr const char* kFormat = "tamp-studio.execution-record";
 
-Json strings(const std::vector<std::string>& v) {
-    Json a = Json::array();
-    for (const auto& s : v)
-        a.push(s);
-    return a;
+// Reading is lenient about types the way the format always was: a member that is absent or
+// of another type reads as empty / zero; only the checks in fromJson() reject a record.
+const Json& member(const Json& j, const char* key) {
+    static const Json null;
+    if (!j.is_object()) return null;
+    auto it = j.find(key);
+    return it == j.end() ? null : *it;
 }
+std::string str(const Json& j) {
+    return j.is_string() ? j.get<std::string>() : std::string();
+}
+double number(const Json& j) {
+    return j.is_number() ? j.get<double>() : 0.0;
+}
+bool flag(const Json& j) {
+    return j.is_boolean() && j.get<bool>();
+}
+std::int64_t integer(const Json& j) {
+    if (j.is_number_integer()) return j.get<std::int64_t>();
+    if (j.is_number_float()) {
+        const double d = j.get<double>();
+        if (std::isfinite(d) && std::fabs(d) < 9.2e18) return static_cast<std::int64_t>(d);
+    }
+    return 0;
+}
+const Json& items(const Json& j) {
+    static const Json empty = Json::array();
+    return j.is_array() ? j : empty;
+}
+
 std::vector<std::string> strings(const Json& j) {
     std::vector<std::string> out;
-    for (const auto& s : j.items())
-        out.push_back(s.asString());
+    for (const auto& s : items(j))
+        out.push_back(str(s));
     return out;
-}
-Json numbers(const std::vector<double>& v) {
-    Json a = Json::array();
-    for (double d : v)
-        a.push(d);
-    return a;
 }
 std::vector<double> numbers(const Json& j) {
     std::vector<double> out;
-    for (const auto& d : j.items())
-        out.push_back(d.asNumber());
+    for (const auto& d : items(j))
+        out.push_back(number(d));
     return out;
 }
 Json vec3(const Vec3& v) {
-    return Json(Json::Array{v.x, v.y, v.z});
+    return Json::array({v.x, v.y, v.z});
 }
 Vec3 vec3(const Json& j) {
-    const auto& a = j.items();
-    if (a.size() != 3) return {};
-    return {a[0].asNumber(), a[1].asNumber(), a[2].asNumber()};
+    if (!j.is_array() || j.size() != 3) return {};
+    return {number(j[0]), number(j[1]), number(j[2])};
 }
 Json base(const BasePose& b) {
-    return Json(Json::Array{b.x, b.y, b.theta});
+    return Json::array({b.x, b.y, b.theta});
 }
 BasePose base(const Json& j) {
-    const auto& a = j.items();
-    if (a.size() != 3) return {};
-    return {a[0].asNumber(), a[1].asNumber(), a[2].asNumber()};
+    if (!j.is_array() || j.size() != 3) return {};
+    return {number(j[0]), number(j[1]), number(j[2])};
 }
 
 PlanStatus planStatusFrom(const std::string& s) {
@@ -81,20 +99,13 @@ PlanStatus planStatusFrom(const std::string& s) {
 }
 
 Json joints(const JointTrajectory& t) {
-    Json j;
-    j.set("joints", strings(t.jointNames));
-    j.set("times", numbers(t.times));
-    Json pts = Json::array();
-    for (const auto& p : t.points)
-        pts.push(numbers(p));
-    j.set("points", std::move(pts));
-    return j;
+    return Json{{"joints", t.jointNames}, {"times", t.times}, {"points", t.points}};
 }
 JointTrajectory joints(const Json& j) {
     JointTrajectory t;
-    t.jointNames = strings(j["joints"]);
-    t.times = numbers(j["times"]);
-    for (const auto& p : j["points"].items())
+    t.jointNames = strings(member(j, "joints"));
+    t.times = numbers(member(j, "times"));
+    for (const auto& p : items(member(j, "points")))
         t.points.push_back(numbers(p));
     return t;
 }
@@ -103,166 +114,151 @@ JointTrajectory joints(const Json& j) {
 
 Json ExecutionRecord::toJson() const {
     Json j;
-    j.set("format", kFormat);
-    j.set("version", 1);
-    j.set("world", world);
-    j.set("seed", static_cast<std::uint64_t>(seed));
-    j.set("seedText", std::to_string(seed)); // exact even beyond 2^53
-    j.set("optimal", optimal);
-    j.set("goal", strings(goal));
-    j.set("status", toString(status));
-    j.set("message", message);
-    Json t;
-    t.set("solver", totals.solver);
-    t.set("ik", totals.ik);
-    t.set("armPlanning", totals.armPlanning);
-    t.set("basePlanning", totals.basePlanning);
-    t.set("sampling", totals.sampling);
-    t.set("trajectoryDuration", totals.trajectoryDuration);
-    t.set("wall", totals.wall);
-    t.set("iterations", totals.iterations);
-    t.set("actions", totals.actions);
-    t.set("learnedFacts", totals.learnedFacts);
-    j.set("totals", std::move(t));
-    j.set("executedPlan", strings(executedPlan));
-    j.set("initialBase", base(initialBase));
-    Json items = Json::array();
-    for (const auto& i : initialItems) {
-        Json o;
-        o.set("item", i.item);
-        o.set("parent", i.parent);
-        o.set("position", vec3(i.position));
-        o.set("yaw", i.yaw);
-        items.push(std::move(o));
-    }
-    j.set("initialItems", std::move(items));
-    Json its = Json::array();
-    for (const auto& it : iterations) {
-        Json o;
-        o.set("index", it.index);
-        o.set("planStatus", toString(it.planStatus));
-        o.set("solver", it.solver);
-        o.set("seconds", it.seconds);
-        o.set("evaluated", it.evaluated);
-        o.set("generated", it.generated);
-        o.set("groundActions", static_cast<std::uint64_t>(it.groundActions));
-        o.set("plan", strings(it.plan));
-        o.set("executedActions", it.executedActions);
-        o.set("failedAction", it.failedAction);
-        o.set("failure", it.failure);
-        o.set("learned", strings(it.learned));
-        o.set("sampled", strings(it.sampled));
-        o.set("problem", it.problemText);
-        its.push(std::move(o));
-    }
-    j.set("iterations", std::move(its));
-    Json trs = Json::array();
+    j["format"] = kFormat;
+    j["version"] = 1;
+    j["world"] = world;
+    j["seed"] = seed;
+    j["seedText"] = std::to_string(seed); // for readers that keep numbers as doubles
+    j["optimal"] = optimal;
+    j["goal"] = goal;
+    j["status"] = toString(status);
+    j["message"] = message;
+    j["totals"] = Json{{"solver", totals.solver},
+                       {"ik", totals.ik},
+                       {"armPlanning", totals.armPlanning},
+                       {"basePlanning", totals.basePlanning},
+                       {"sampling", totals.sampling},
+                       {"trajectoryDuration", totals.trajectoryDuration},
+                       {"wall", totals.wall},
+                       {"iterations", totals.iterations},
+                       {"actions", totals.actions},
+                       {"learnedFacts", totals.learnedFacts}};
+    j["executedPlan"] = executedPlan;
+    j["initialBase"] = base(initialBase);
+    Json& itemsOut = j["initialItems"] = Json::array();
+    for (const auto& i : initialItems)
+        itemsOut.push_back(Json{{"item", i.item},
+                                {"parent", i.parent},
+                                {"position", vec3(i.position)},
+                                {"yaw", i.yaw}});
+    Json& its = j["iterations"] = Json::array();
+    for (const auto& it : iterations)
+        its.push_back(Json{{"index", it.index},
+                           {"planStatus", toString(it.planStatus)},
+                           {"solver", it.solver},
+                           {"seconds", it.seconds},
+                           {"evaluated", it.evaluated},
+                           {"generated", it.generated},
+                           {"groundActions", it.groundActions},
+                           {"plan", it.plan},
+                           {"executedActions", it.executedActions},
+                           {"failedAction", it.failedAction},
+                           {"failure", it.failure},
+                           {"learned", it.learned},
+                           {"sampled", it.sampled},
+                           {"problem", it.problemText}});
+    Json& trs = j["trajectories"] = Json::array();
     for (const auto& tr : trajectories) {
-        Json o;
-        o.set("action", tr.action);
-        o.set("iteration", tr.iteration);
-        o.set("start", tr.startTime);
-        o.set("end", tr.endTime);
-        Json b;
-        b.set("times", numbers(tr.base.times));
         Json poses = Json::array();
         for (const auto& p : tr.base.poses)
-            poses.push(base(p));
-        b.set("poses", std::move(poses));
-        o.set("base", std::move(b));
-        o.set("arm", joints(tr.arm));
-        o.set("gripper", joints(tr.gripper));
+            poses.push_back(base(p));
         Json att = Json::array();
-        for (const auto& a : tr.attachments) {
-            Json e;
-            e.set("time", a.time);
-            e.set("item", a.item);
-            e.set("parent", a.parent);
-            e.set("position", vec3(a.position));
-            e.set("yaw", a.yaw);
-            att.push(std::move(e));
-        }
-        o.set("attachments", std::move(att));
-        trs.push(std::move(o));
+        for (const auto& a : tr.attachments)
+            att.push_back(Json{{"time", a.time},
+                               {"item", a.item},
+                               {"parent", a.parent},
+                               {"position", vec3(a.position)},
+                               {"yaw", a.yaw}});
+        trs.push_back(Json{{"action", tr.action},
+                           {"iteration", tr.iteration},
+                           {"start", tr.startTime},
+                           {"end", tr.endTime},
+                           {"base", Json{{"times", tr.base.times}, {"poses", std::move(poses)}}},
+                           {"arm", joints(tr.arm)},
+                           {"gripper", joints(tr.gripper)},
+                           {"attachments", std::move(att)}});
     }
-    j.set("trajectories", std::move(trs));
-    j.set("domain", domainText);
+    j["domain"] = domainText;
     return j;
 }
 
 core::Result<ExecutionRecord> ExecutionRecord::fromJson(const Json& j) {
-    if (j["format"].asString() != kFormat)
+    if (str(member(j, "format")) != kFormat)
         return core::fail(core::badInput("not an execution record (format is not '" +
                                          std::string(kFormat) + "')"));
-    if (j["version"].asInt() != 1)
+    if (integer(member(j, "version")) != 1)
         return core::fail(core::badInput("unsupported execution record version " +
-                                         std::to_string(j["version"].asInt())));
+                                         std::to_string(integer(member(j, "version")))));
     ExecutionRecord r;
-    r.world = j["world"].asString();
-    r.seed = static_cast<std::uint64_t>(j["seed"].asNumber());
-    if (auto s = j["seedText"].asString(); !s.empty()) {
+    r.world = str(member(j, "world"));
+    const Json& seed = member(j, "seed");
+    r.seed = seed.is_number_unsigned() ? seed.get<std::uint64_t>()
+                                       : static_cast<std::uint64_t>(integer(seed));
+    if (auto s = str(member(j, "seedText")); !s.empty()) {
         try {
             r.seed = std::stoull(s);
         } catch (...) {
             return core::fail(core::badInput("execution record: malformed seedText '" + s + "'"));
         }
     }
-    r.optimal = j["optimal"].asBool();
-    r.goal = strings(j["goal"]);
-    std::string st = j["status"].asString();
+    r.optimal = flag(member(j, "optimal"));
+    r.goal = strings(member(j, "goal"));
+    std::string st = str(member(j, "status"));
     r.status = SolveStatus::Failed;
     for (auto s : {SolveStatus::Solved, SolveStatus::Unsolvable, SolveStatus::Timeout,
                    SolveStatus::Cancelled, SolveStatus::Failed, SolveStatus::Stopped})
         if (st == toString(s)) r.status = s;
-    r.message = j["message"].asString();
-    const Json& t = j["totals"];
-    r.totals.solver = t["solver"].asNumber();
-    r.totals.ik = t["ik"].asNumber();
-    r.totals.armPlanning = t["armPlanning"].asNumber();
-    r.totals.basePlanning = t["basePlanning"].asNumber();
-    r.totals.sampling = t["sampling"].asNumber();
-    r.totals.trajectoryDuration = t["trajectoryDuration"].asNumber();
-    r.totals.wall = t["wall"].asNumber();
-    r.totals.iterations = static_cast<int>(t["iterations"].asInt());
-    r.totals.actions = static_cast<int>(t["actions"].asInt());
-    r.totals.learnedFacts = static_cast<int>(t["learnedFacts"].asInt());
-    r.executedPlan = strings(j["executedPlan"]);
-    r.initialBase = base(j["initialBase"]);
-    for (const auto& o : j["initialItems"].items())
-        r.initialItems.push_back(InitialItem{o["item"].asString(), o["parent"].asString(),
-                                             vec3(o["position"]), o["yaw"].asNumber()});
-    for (const auto& o : j["iterations"].items()) {
+    r.message = str(member(j, "message"));
+    const Json& t = member(j, "totals");
+    r.totals.solver = number(member(t, "solver"));
+    r.totals.ik = number(member(t, "ik"));
+    r.totals.armPlanning = number(member(t, "armPlanning"));
+    r.totals.basePlanning = number(member(t, "basePlanning"));
+    r.totals.sampling = number(member(t, "sampling"));
+    r.totals.trajectoryDuration = number(member(t, "trajectoryDuration"));
+    r.totals.wall = number(member(t, "wall"));
+    r.totals.iterations = static_cast<int>(integer(member(t, "iterations")));
+    r.totals.actions = static_cast<int>(integer(member(t, "actions")));
+    r.totals.learnedFacts = static_cast<int>(integer(member(t, "learnedFacts")));
+    r.executedPlan = strings(member(j, "executedPlan"));
+    r.initialBase = base(member(j, "initialBase"));
+    for (const auto& o : items(member(j, "initialItems")))
+        r.initialItems.push_back(InitialItem{str(member(o, "item")), str(member(o, "parent")),
+                                             vec3(member(o, "position")),
+                                             number(member(o, "yaw"))});
+    for (const auto& o : items(member(j, "iterations"))) {
         IterationRecord it;
-        it.index = static_cast<int>(o["index"].asInt());
-        it.planStatus = planStatusFrom(o["planStatus"].asString());
-        it.solver = o["solver"].asString();
-        it.seconds = o["seconds"].asNumber();
-        it.evaluated = static_cast<std::uint64_t>(o["evaluated"].asInt());
-        it.generated = static_cast<std::uint64_t>(o["generated"].asInt());
-        it.groundActions = static_cast<std::size_t>(o["groundActions"].asInt());
-        it.plan = strings(o["plan"]);
-        it.executedActions = static_cast<int>(o["executedActions"].asInt());
-        it.failedAction = o["failedAction"].asString();
-        it.failure = o["failure"].asString();
-        it.learned = strings(o["learned"]);
-        it.sampled = strings(o["sampled"]);
-        it.problemText = o["problem"].asString();
+        it.index = static_cast<int>(integer(member(o, "index")));
+        it.planStatus = planStatusFrom(str(member(o, "planStatus")));
+        it.solver = str(member(o, "solver"));
+        it.seconds = number(member(o, "seconds"));
+        it.evaluated = static_cast<std::uint64_t>(integer(member(o, "evaluated")));
+        it.generated = static_cast<std::uint64_t>(integer(member(o, "generated")));
+        it.groundActions = static_cast<std::size_t>(integer(member(o, "groundActions")));
+        it.plan = strings(member(o, "plan"));
+        it.executedActions = static_cast<int>(integer(member(o, "executedActions")));
+        it.failedAction = str(member(o, "failedAction"));
+        it.failure = str(member(o, "failure"));
+        it.learned = strings(member(o, "learned"));
+        it.sampled = strings(member(o, "sampled"));
+        it.problemText = str(member(o, "problem"));
         r.iterations.push_back(std::move(it));
     }
-    for (const auto& o : j["trajectories"].items()) {
+    for (const auto& o : items(member(j, "trajectories"))) {
         ActionTrajectory tr;
-        tr.action = o["action"].asString();
-        tr.iteration = static_cast<int>(o["iteration"].asInt());
-        tr.startTime = o["start"].asNumber();
-        tr.endTime = o["end"].asNumber();
-        tr.base.times = numbers(o["base"]["times"]);
-        for (const auto& p : o["base"]["poses"].items())
+        tr.action = str(member(o, "action"));
+        tr.iteration = static_cast<int>(integer(member(o, "iteration")));
+        tr.startTime = number(member(o, "start"));
+        tr.endTime = number(member(o, "end"));
+        const Json& b = member(o, "base");
+        tr.base.times = numbers(member(b, "times"));
+        for (const auto& p : items(member(b, "poses")))
             tr.base.poses.push_back(base(p));
         if (tr.base.poses.size() != tr.base.times.size())
             return core::fail(core::badInput("execution record: base trajectory of " + tr.action +
                                              " has mismatched sizes"));
-        tr.arm = joints(o["arm"]);
-        tr.gripper = joints(o["gripper"]);
+        tr.arm = joints(member(o, "arm"));
+        tr.gripper = joints(member(o, "gripper"));
         for (const auto* jt : {&tr.arm, &tr.gripper}) {
             if (jt->points.size() != jt->times.size())
                 return core::fail(core::badInput("execution record: joint trajectory of " +
@@ -272,24 +268,24 @@ core::Result<ExecutionRecord> ExecutionRecord::fromJson(const Json& j) {
                     return core::fail(core::badInput("execution record: joint trajectory of " +
                                                      tr.action + " has a point of wrong size"));
         }
-        for (const auto& e : o["attachments"].items())
-            tr.attachments.push_back(AttachmentEvent{e["time"].asNumber(), e["item"].asString(),
-                                                     e["parent"].asString(), vec3(e["position"]),
-                                                     e["yaw"].asNumber()});
+        for (const auto& e : items(member(o, "attachments")))
+            tr.attachments.push_back(AttachmentEvent{
+                number(member(e, "time")), str(member(e, "item")), str(member(e, "parent")),
+                vec3(member(e, "position")), number(member(e, "yaw"))});
         r.trajectories.push_back(std::move(tr));
     }
-    r.domainText = j["domain"].asString();
+    r.domainText = str(member(j, "domain"));
     return r;
 }
 
 core::Status ExecutionRecord::write(const std::string& path) const {
-    return core::writeFileAtomic(path, toJson().dump(1) + "\n");
+    return core::writeFileAtomic(path, core::dumpJson(toJson(), 1) + "\n");
 }
 
 core::Result<ExecutionRecord> ExecutionRecord::read(const std::string& path) {
     auto text = core::readTextFile(path);
     if (!text) return std::unexpected(text.error());
-    auto json = Json::parse(*text, path);
+    auto json = core::parseJson(*text, path);
     if (!json) return std::unexpected(json.error());
     auto r = fromJson(*json);
     if (!r) {

@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "core/json.h"
 #include "core/result.h"
-#include "tamp/json.h"
 #include "tamp/task_planner.h"
 #include "tamp/trajectory.h"
 
 namespace ts::tamp {
+
+using core::Json;
 
 /// Stopped: ended on request after planning (SolveOptions::stopAfterIteration).
 enum class SolveStatus { Solved, Unsolvable, Timeout, Cancelled, Failed, Stopped };

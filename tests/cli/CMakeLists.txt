@@ -2,3 +2,8 @@
 ts_add_gtest(test_cli SOURCES test_cli.cpp DEPS ts::core)
 target_compile_definitions(test_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
 add_dependencies(test_cli tamp)
+
+# The option table of every subcommand, bad options and values, and the --json outputs.
+ts_add_gtest(test_cli_options SOURCES test_cli_options.cpp DEPS ts::core)
+target_compile_definitions(test_cli_options PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_cli_options tamp)

@@ -113,35 +113,10 @@ TEST(Cli, MissingFilesAreOneLineBadInputNamingTheFile) {
 
 TEST(Cli, SolveOfAnUnreachableGoalExitsTwoWithAReason) {
     // A 0.3 m box cannot rest on a 0.2 m stool-sized table: the loop says so at once.
-    const auto dir = std::filesystem::temp_directory_path() / "ts_cli_unreachable";
-    std::filesystem::create_directories(dir);
-    const auto world = dir / "too_small.xml";
-    std::ofstream(world) << R"(<?xml version="1.0"?>
-<world version="1" name="too_small">
-  <robot x="0" y="0" yaw="0"/>
-  <table name="table-1">
-    <size width="0.8" depth="0.6" height="0.72"/>
-    <position x="1" y="0" z="0"/>
-  </table>
-  <table name="stool">
-    <size width="0.2" depth="0.2" height="0.5"/>
-    <position x="0" y="1.5" z="0"/>
-  </table>
-  <object>
-    <name name="crate"/>
-    <size x="0.3" y="0.3" z="0.1"/>
-    <position x="0" y="0" z="0.05"/>
-    <reference ref="table-1"/>
-    <shape shape="box"/>
-    <graspable graspable="true"/>
-  </object>
-  <goal>(attached_to crate stool)</goal>
-</world>
-)";
-    const CliRun r = tamp("solve " + world.string() + " --quiet --timeout 30");
+    const std::string world = std::string(TS_SOURCE_DIR) + "/tests/cli/data/too_small.xml";
+    const CliRun r = tamp("solve " + world + " --quiet --timeout 30");
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("too small for crate"), std::string::npos) << r.out;
-    std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, ExportPddlOfAPinnedGoalHasThePinnedPositionAndParses) {

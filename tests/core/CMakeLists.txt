@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: Apache-2.0
-ts_add_gtest(test_core SOURCES test_rng.cpp test_error.cpp test_text_file.cpp DEPS ts::core)
+ts_add_gtest(test_core SOURCES test_rng.cpp test_error.cpp test_text_file.cpp test_json.cpp DEPS ts::core)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/json.h"
 #include "core/text_file.h"
 
 namespace {
@@ -32,6 +34,16 @@ Run tamp(const std::string& args) {
     const int status = pclose(pipe);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// The one line of stdout that is the JSON object (stderr is mixed into `out`).
+std::string jsonLine(const std::string& out) {
+    for (std::size_t at = 0; at < out.size();) {
+        const std::size_t end = std::min(out.find('\n', at), out.size());
+        if (out[at] == '{') return out.substr(at, end - at);
+        at = end + 1;
+    }
+    return {};
 }
 
 TEST(TampPlanCli, SolvesHanoiOptimallyInIpcFormat) {
@@ -61,9 +73,17 @@ TEST(TampPlanCli, JsonOutputHasCostAndGroundingCounts) {
     auto r = tamp("plan " + data("costs-domain.pddl") + " " + data("costs-problem.pddl") +
                   " --planner auto --optimal --json");
     EXPECT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("\"cost\": 7"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"unit_cost\": false"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"grounding\": {\"actions\": "), std::string::npos) << r.out;
+    auto j = ts::core::parseJson(jsonLine(r.out));
+    ASSERT_TRUE(j) << j.error().format() << "\n" << r.out;
+    EXPECT_EQ(j->value("status", ""), "solved") << r.out;
+    EXPECT_EQ(j->value("cost", -1), 7) << r.out;
+    EXPECT_EQ(j->value("unit_cost", true), false) << r.out;
+    EXPECT_EQ(j->value("proved_optimal", false), true) << r.out;
+    ASSERT_TRUE(j->contains("plan") && (*j)["plan"].is_array()) << r.out;
+    EXPECT_EQ((*j)["plan"].size(), j->value("plan_length", 0u)) << r.out;
+    ASSERT_TRUE(j->contains("grounding")) << r.out;
+    EXPECT_TRUE((*j)["grounding"]["actions"].is_number_unsigned()) << r.out;
+    EXPECT_TRUE((*j)["search"]["expanded"].is_number_unsigned()) << r.out;
 }
 
 TEST(TampPlanCli, ParseErrorsAreBadInputWithPosition) {
@@ -105,6 +125,17 @@ TEST(TampPlanCli, InvalidPlanNamesTheStep) {
                                 "(clear peg3) is false"),
               std::string::npos)
         << r.out;
+    // --json: one object that parses and names the failed step and its line.
+    r = tamp("validate " + data("hanoi-domain.pddl") + " " + data("hanoi-3.pddl") + " " + plan +
+             " --json");
+    EXPECT_EQ(r.code, 1) << r.out;
+    auto j = ts::core::parseJson(jsonLine(r.out));
+    ASSERT_TRUE(j) << j.error().format() << "\n" << r.out;
+    EXPECT_EQ(j->value("valid", true), false);
+    EXPECT_EQ(j->value("steps", 0), 2);
+    EXPECT_EQ(j->value("failed_step", 0), 2);
+    EXPECT_EQ(j->value("line", 0), 3);
+    EXPECT_EQ(j->value("failed_action", ""), "(move d2 d3 peg3)");
     auto usage =
         tamp("plan " + data("hanoi-domain.pddl") + " " + data("hanoi-3.pddl") + " --planner magic");
     EXPECT_EQ(usage.code, 1) << usage.out;

@@ -44,8 +44,8 @@ TEST(ExecutionRecord, JsonRoundTripOfARealRun) {
 }
 
 TEST(ExecutionRecord, RejectsForeignAndInconsistentFiles) {
-    EXPECT_FALSE(ExecutionRecord::fromJson(Json::parse(R"({"format": "other"})").value()));
-    auto bad = Json::parse(R"J({"format": "tamp-studio.execution-record", "version": 1,
+    EXPECT_FALSE(ExecutionRecord::fromJson(core::parseJson(R"({"format": "other"})").value()));
+    auto bad = core::parseJson(R"J({"format": "tamp-studio.execution-record", "version": 1,
         "trajectories": [{"action": "(pick)", "base": {"times": [0, 1], "poses": [[0,0,0]]}}]})J");
     ASSERT_TRUE(bad);
     auto r = ExecutionRecord::fromJson(*bad);
@@ -58,6 +58,42 @@ TEST(ExecutionRecord, RejectsForeignAndInconsistentFiles) {
     ASSERT_TRUE(e.error().location);
     EXPECT_EQ(e.error().location->line, 3);
     std::filesystem::remove(path);
+}
+
+TEST(ExecutionRecord, InvalidUtf8InNamesStillGivesAValidRecord) {
+    ExecutionRecord rec;
+    rec.world = "w\xFFrfel.xml";
+    rec.goal = {"(attached_to cyl\xC3 table-2)"};
+    rec.seed = 18446744073709551615ull;
+    rec.status = SolveStatus::Unsolvable;
+    rec.message = "unknown object 'cyl\xC3'";
+    auto path = (std::filesystem::temp_directory_path() / "tamp_record_utf8.json").string();
+    ASSERT_TRUE(rec.write(path)); // nlohmann's plain dump() would throw type_error 316
+    auto text = core::readTextFile(path);
+    ASSERT_TRUE(text);
+    ASSERT_TRUE(core::parseJson(*text)) << *text;
+    auto back = ExecutionRecord::read(path);
+    ASSERT_TRUE(back) << back.error().format();
+    EXPECT_EQ(back->world, "w\xEF\xBF\xBDrfel.xml"); // each bad byte became U+FFFD
+    EXPECT_EQ(back->goal.at(0), "(attached_to cyl\xEF\xBF\xBD table-2)");
+    EXPECT_EQ(back->seed, rec.seed);
+    EXPECT_EQ(back->status, SolveStatus::Unsolvable);
+    std::filesystem::remove(path);
+}
+
+TEST(ExecutionRecord, MembersOfAnotherTypeReadAsEmpty) {
+    auto j = core::parseJson(R"J({"format": "tamp-studio.execution-record", "version": 1.0,
+        "world": 7, "seed": "x", "goal": ["(a)", 3], "totals": {"iterations": 2.0, "ik": "y"},
+        "initialBase": [1, 2], "iterations": {"index": 1}})J");
+    ASSERT_TRUE(j) << j.error().format();
+    auto r = ExecutionRecord::fromJson(*j);
+    ASSERT_TRUE(r) << r.error().format();
+    EXPECT_EQ(r->world, "");
+    EXPECT_EQ(r->seed, 0u);
+    EXPECT_EQ(r->goal, (std::vector<std::string>{"(a)", ""}));
+    EXPECT_EQ(r->totals.iterations, 2);
+    EXPECT_EQ(r->totals.ik, 0.0);
+    EXPECT_TRUE(r->iterations.empty());
 }
 
 } // namespace
