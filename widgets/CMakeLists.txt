@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 set(CMAKE_AUTOMOC ON)
 add_library(ts_widgets STATIC
-  animation.cpp animation.h
   autosave.cpp autosave.h
   commands.cpp commands.h
   document.cpp document.h

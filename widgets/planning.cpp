@@ -5,11 +5,8 @@
 #include <chrono>
 #include <exception>
 
-#if __has_include("tamp/geometric_backend.h")
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
-#define TS_HAVE_GEOMETRIC_BACKEND 1
-#endif
 
 namespace ts::widgets {
 
@@ -21,19 +18,14 @@ std::int64_t steadyNs() {
 }
 } // namespace
 
-bool geometricBackendAvailable() {
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
-    return true;
-#else
-    return false;
-#endif
+const core::Result<robot::RobotModelPtr>& tiagoModel() {
+    static const auto model = robot::tiago::loadTiago();
+    return model;
 }
 
 BackendFactory defaultBackendFactory() {
     return [](const world::WorldDocument& world) -> core::Result<std::unique_ptr<tamp::Backend>> {
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
-        // The model is immutable and shared between runs.
-        static const auto model = robot::tiago::loadTiago();
+        const auto& model = tiagoModel();
         if (!model) return core::fail(model.error());
         tamp::GeometricOptions options;
         options.topGrasp = world.planner.topGraspAllowed;
@@ -41,11 +33,6 @@ BackendFactory defaultBackendFactory() {
         auto backend = tamp::GeometricBackend::create(world, *model, world.planner.seed, options);
         if (!backend) return core::fail(backend.error());
         return std::unique_ptr<tamp::Backend>(std::move(*backend));
-#else
-        (void)world;
-        return core::fail(core::internalError(
-            "this build has no geometric backend (engine/tamp/geometric_backend.h)"));
-#endif
     };
 }
 
@@ -102,9 +89,7 @@ bool PlanningController::start(const world::WorldDocument& world, const QString&
     const int serial = ++runSerial_;
     tamp::SolveOptions options;
     options.goal = std::move(*goal);
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
     options.pins = tamp::pinnedGoals(world, options.goal); // world.pins: Document::snapshot()
-#endif
     options.seed = world.planner.seed;
     options.optimal = world.planner.optimal;
     options.timeoutSeconds = world.planner.timeBudget;

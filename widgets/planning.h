@@ -17,6 +17,7 @@
 
 #include "core/cancel.h"
 #include "core/result.h"
+#include "robot/robot_model.h"
 #include "tamp/backend.h"
 #include "tamp/events.h"
 #include "tamp/loop.h"
@@ -30,9 +31,12 @@ using BackendFactory =
     std::function<core::Result<std::unique_ptr<tamp::Backend>>(const world::WorldDocument&)>;
 using PlannerFactory = std::function<std::unique_ptr<tamp::TaskPlanner>()>;
 
-/// The engine's geometric backend when this build has one, else a factory that fails.
+/// The bundled TIAGo, loaded once (thread-safe) and shared by the planner, the view and the
+/// replay; immutable.
+[[nodiscard]] const core::Result<robot::RobotModelPtr>& tiagoModel();
+
+/// The engine's geometric backend with the bundled TIAGo.
 [[nodiscard]] BackendFactory defaultBackendFactory();
-[[nodiscard]] bool geometricBackendAvailable();
 
 class PlanningController : public QObject {
     Q_OBJECT

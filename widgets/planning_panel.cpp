@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include "commands.h"
+#include "render/scene_draw.h"
 #include "tamp/symbolic_state.h"
 #include "viewport.h"
 #include "world_draw.h"
@@ -232,7 +233,7 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     connect(stepButton_, &QPushButton::clicked, this, &PlanningPanel::stepToNextAction);
     connect(slider_, &QSlider::sliderMoved, this, [this](int pos) {
         pause();
-        setTime(animation_.duration() * pos / kSliderSteps);
+        setTime(duration() * pos / kSliderSteps);
     });
     connect(&controller_, &PlanningController::progress, this, &PlanningPanel::onProgress);
     connect(&controller_, &PlanningController::finished, this, &PlanningPanel::onFinished);
@@ -251,7 +252,7 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
         if (result_ && !doc_->undoStack()->count()) {
             result_.reset();
             record_.reset();
-            animation_.clear();
+            clearReplay();
             timeline_->clear();
             chart_->setData({}, {});
             applyButton_->setEnabled(false);
@@ -353,8 +354,9 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     }
     result_ = result;
     record_ = std::shared_ptr<const tamp::ExecutionRecord>(result_, &result_->record);
-    animation_.setRecord(record_, before_.scene, before_.robot,
-                         viewport_ ? viewport_->robotDrawer() : nullptr);
+    replay_.emplace(record_, before_.scene, before_.robot,
+                    viewport_ ? viewport_->robotModel() : robot::RobotModelPtr{});
+    frame_.reset();
     const bool solved = result_->status == tamp::SolveStatus::Solved;
     QString text;
     switch (result_->status) {
@@ -375,14 +377,15 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
     }
     // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
-    if (solved && animation_.valid()) {
-        const auto end = animation_.at(animation_.duration());
+    if (solved && replay_) {
+        const tamp::ReplayState end = replay_->at(replay_->duration());
         for (const auto& [id, pin] : doc_->pins()) {
             const auto target = doc_->pinnedWorldPose(id);
             const auto* e = doc_->scene().find(toEntityId(id));
-            const auto it = end.items.find(id);
-            if (!target || !e || it == end.items.end()) continue;
-            const double d = (it->second.position - target->position).head<2>().norm();
+            if (!target || !e || std::ranges::find(end.moved, toEntityId(id)) == end.moved.end())
+                continue;
+            const double d =
+                (end.scene.globalPose(toEntityId(id)).position - target->position).head<2>().norm();
             text +=
                 QLatin1Char('\n') +
                 tr("%1 ended %2 m from its pinned placement.").arg(qs(e->name)).arg(d, 0, 'f', 3);
@@ -391,13 +394,13 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     status_->setText(text);
     emit message(text, !solved);
     fillTimeline();
-    const bool animatable = animation_.duration() > 0;
+    const bool animatable = duration() > 0;
     for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
                        static_cast<QWidget*>(slider_)})
         w->setEnabled(animatable);
     applyButton_->setEnabled(solved);
     emit resultAvailable(true);
-    setTime(animation_.duration());
+    setTime(duration());
 }
 
 void PlanningPanel::fillTimeline() {
@@ -449,8 +452,8 @@ void PlanningPanel::showTimelineRow(int row) {
 }
 
 void PlanningPanel::play() {
-    if (!animation_.valid() || animation_.duration() <= 0) return;
-    if (time_ >= animation_.duration() - 1e-6) setTime(0.0);
+    if (duration() <= 0) return;
+    if (time_ >= duration() - 1e-6) setTime(0.0);
     playStart_ = time_;
     playClock_.start();
     playTimer_.start();
@@ -465,8 +468,8 @@ void PlanningPanel::pause() {
 void PlanningPanel::tick() {
     const double speed = speed_->currentData().toDouble();
     const double t = playStart_ + speed * playClock_.elapsed() / 1000.0;
-    if (t >= animation_.duration()) {
-        setTime(animation_.duration());
+    if (t >= duration()) {
+        setTime(duration());
         pause();
         return;
     }
@@ -475,61 +478,67 @@ void PlanningPanel::tick() {
 
 void PlanningPanel::stepToNextAction() {
     pause();
-    for (double s : animation_.actionStarts()) {
-        if (s > time_ + 1e-6) {
-            setTime(s);
-            return;
+    if (replay_)
+        for (double s : replay_->actionStarts()) {
+            if (s > time_ + 1e-6) {
+                setTime(s);
+                return;
+            }
         }
-    }
-    setTime(animation_.duration());
+    setTime(duration());
 }
 
 void PlanningPanel::setTime(double t) {
-    time_ = std::clamp(t, 0.0, std::max(0.0, animation_.duration()));
+    time_ = std::clamp(t, 0.0, std::max(0.0, duration()));
     const QSignalBlocker block(slider_);
-    slider_->setValue(animation_.duration() > 0 ? int(kSliderSteps * time_ / animation_.duration())
-                                                : 0);
+    slider_->setValue(duration() > 0 ? int(kSliderSteps * time_ / duration()) : 0);
     updateTimeLabel();
     if (viewport_) viewport_->refresh();
 }
 
+const tamp::ReplayState& PlanningPanel::frame() const {
+    if (!frame_ || frame_->first != time_) frame_.emplace(time_, replay_->at(time_));
+    return frame_->second;
+}
+
+void PlanningPanel::clearReplay() {
+    replay_.reset();
+    frame_.reset();
+}
+
 void PlanningPanel::updateTimeLabel() {
-    const auto f = animation_.at(time_);
     QString action;
-    if (const auto* r = animation_.record();
-        r && f.action >= 0 && f.action < int(r->trajectories.size()))
-        action = QStringLiteral("  ") + qs(r->trajectories[std::size_t(f.action)].action);
+    if (replay_) {
+        const int a = frame().action;
+        if (a >= 0 && a < int(replay_->record().trajectories.size()))
+            action = QStringLiteral("  ") + qs(replay_->record().trajectories[std::size_t(a)].action);
+    }
     timeLabel_->setText(
-        QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 1).arg(animation_.duration(), 0, 'f', 1));
+        QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 1).arg(duration(), 0, 'f', 1));
     timeLabel_->setToolTip(action);
 }
 
 void PlanningPanel::options(WorldDrawOptions& o) const {
-    if (!animation_.valid()) {
+    if (!replay_) {
+        const auto names = tamp::recordNames(doc_->scene());
         for (const auto& c : culprits_)
-            if (const auto id = animation_.entityOf(c)) o.selected.insert(id);
+            if (const auto it = names.find(c); it != names.end()) o.selected.insert(toId(it->second));
         return;
     }
-    const auto f = animation_.at(time_);
-    for (const auto& [id, pose] : f.items)
-        o.hidden.insert(id);
+    for (const world::EntityId id : frame().moved)
+        o.hidden.insert(toId(id));
     o.hidden.insert(kRobotId);
 }
 
 void PlanningPanel::overlay(render::DrawData& out) {
-    if (!animation_.valid()) return;
-    const auto f = animation_.at(time_);
-    for (const auto& [id, pose] : f.items)
-        if (const auto* e = doc_->scene().find(toEntityId(id)))
-            viewport_->builder().appendEntity(doc_->scene(), *e, 0, out, &pose);
-    if (RobotDrawer* r = viewport_->robotDrawer()) r->append(f.q, 0, render::kNoPick, out);
+    if (!replay_) return;
+    const tamp::ReplayState& f = frame();
+    for (const world::EntityId id : f.moved)
+        if (const auto* e = f.scene.find(id))
+            render::addEntityAt(out, *e, f.scene.globalPose(id), 0, render::pickId(id));
+    appendRobot(viewport_ ? viewport_->robotModel().get() : nullptr, f.q, 0, render::kNoPick, out);
     // Base path of the whole execution.
-    render::Polyline path;
-    path.color = {0.1f, 0.45f, 0.9f, 0.9f};
-    for (const auto& a : animation_.record()->trajectories)
-        for (const auto& b : a.base.poses)
-            path.points.emplace_back(b.x, b.y, 0.01);
-    if (path.points.size() > 1) out.polylines.push_back(std::move(path));
+    render::addBasePath(out, tamp::recordBasePath(replay_->record()), {0.1f, 0.45f, 0.9f, 0.9f});
     // The selected iteration's learned facts as arrows between the items they name.
     if (result_ && selectedIteration_ >= 0 &&
         selectedIteration_ < int(result_->record.iterations.size())) {
@@ -537,11 +546,11 @@ void PlanningPanel::overlay(render::DrawData& out) {
              result_->record.iterations[std::size_t(selectedIteration_)].learned) {
             auto atom = tamp::parseAtom(fact);
             if (!atom || atom->args.size() < 2) continue;
-            const Id a = animation_.entityOf(atom->args[0]), b = animation_.entityOf(atom->args[1]);
-            if (a == 0 || b == 0) continue;
+            const auto a = replay_->entityOf(atom->args[0]), b = replay_->entityOf(atom->args[1]);
+            if (!a || !b) continue;
             render::Arrow arrow;
-            arrow.from = before_.scene.worldAabb(toEntityId(b)).centre();
-            arrow.to = before_.scene.worldAabb(toEntityId(a)).centre();
+            arrow.from = before_.scene.worldAabb(*b).centre();
+            arrow.to = before_.scene.worldAabb(*a).centre();
             arrow.label = atom->predicate;
             out.arrows.push_back(arrow);
         }
@@ -549,42 +558,28 @@ void PlanningPanel::overlay(render::DrawData& out) {
 }
 
 bool PlanningPanel::applyResult() {
-    if (!result_ || result_->status != tamp::SolveStatus::Solved || !animation_.valid())
-        return false;
-    const auto f = animation_.at(animation_.duration());
+    if (!result_ || result_->status != tamp::SolveStatus::Solved || !replay_) return false;
+    // The recorded end state: every item the run moved gets its final pose and support.
+    const tamp::ReplayState end = replay_->at(replay_->duration());
     world::WorldDocument after = doc_->snapshot();
-    const auto supports = animation_.finalSupports();
-    for (const auto& [id, pose] : f.items) {
-        const auto eid = toEntityId(id);
-        if (!after.scene.contains(eid)) continue;
-        if (auto it = supports.find(id);
-            it != supports.end() && after.scene.contains(toEntityId(it->second))) {
-            const auto* owner = after.scene.find(toEntityId(it->second));
-            std::string surface =
-                owner->surfaces.empty() ? std::string() : owner->surfaces.front().name;
-            double best = 1e9;
-            for (const auto& s : owner->surfaces) {
-                const auto sp = after.scene.surfacePose(owner->id, s.name);
-                if (!sp) continue;
-                const Eigen::Vector3d l = sp->inverse() * pose.position;
-                const bool inside =
-                    std::abs(l.x()) <= s.sizeX / 2 && std::abs(l.y()) <= s.sizeY / 2;
-                const double d = inside ? std::abs(l.z()) : 1e3;
-                if (d < best) best = d, surface = s.name;
-            }
-            (void)after.scene.reparent(eid, owner->id, surface);
-        }
-        (void)after.scene.setGlobalPose(eid, pose);
+    for (const world::EntityId id : end.moved) {
+        const world::Entity* e = end.scene.find(id);
+        if (!e || !after.scene.contains(id) ||
+            (e->parent != world::kWorld && !after.scene.contains(e->parent)))
+            continue;
+        (void)after.scene.reparent(id, world::kWorld);
+        (void)after.scene.setGlobalPose(id, end.scene.globalPose(id));
+        (void)after.scene.reparent(id, e->parent, e->parentSurface);
     }
-    if (f.q.size() >= 3) {
-        after.robot.x = f.q[0];
-        after.robot.y = f.q[1];
-        after.robot.yaw = f.q[2];
+    if (end.q.size() >= 3) {
+        after.robot.x = end.q[0];
+        after.robot.y = end.q[1];
+        after.robot.yaw = end.q[2];
     }
     doc_->undoStack()->push(new SnapshotCommand(doc_, tr("Apply plan result"), doc_->snapshot(),
                                                 std::move(after), doc_->selection()));
     // The animation now starts from the applied state; keep showing the world itself.
-    animation_.clear();
+    clearReplay();
     if (viewport_) viewport_->refresh();
     emit message(tr("Applied the plan's final poses (Undo restores the world before planning)."),
                  false);

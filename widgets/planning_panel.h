@@ -7,16 +7,17 @@
 // and the animation controls (play, pause, step to the next action, scrub, speed).
 
 #include <memory>
+#include <optional>
 
 #include <QElapsedTimer>
 #include <QPointer>
 #include <QTimer>
 #include <QWidget>
 
-#include "animation.h"
 #include "document.h"
 #include "planning.h"
 #include "render/draw_data.h"
+#include "tamp/replay.h"
 #include "world_draw.h"
 
 class QComboBox;
@@ -56,7 +57,8 @@ public:
     ~PlanningPanel() override;
 
     [[nodiscard]] PlanningController* controller() { return &controller_; }
-    [[nodiscard]] Animation& animation() { return animation_; }
+    /// The replay of the result shown (null without one): what the animation draws.
+    [[nodiscard]] const tamp::Replay* replay() const { return replay_ ? &*replay_ : nullptr; }
     [[nodiscard]] std::shared_ptr<const tamp::SolveResult> result() const { return result_; }
     [[nodiscard]] double time() const { return time_; }
     [[nodiscard]] int selectedIteration() const { return selectedIteration_; }
@@ -83,13 +85,18 @@ private:
     void fillTimeline();
     void tick();
     void updateTimeLabel();
+    [[nodiscard]] double duration() const { return replay_ ? replay_->duration() : 0.0; }
+    /// The replay at time_ (computed once per time).
+    [[nodiscard]] const tamp::ReplayState& frame() const;
+    void clearReplay();
     void options(WorldDrawOptions& o) const;
     void overlay(render::DrawData& out);
 
     Document* doc_;
     QPointer<Viewport> viewport_; ///< owned by the main window, which may delete it first
     PlanningController controller_;
-    Animation animation_;
+    std::optional<tamp::Replay> replay_;
+    mutable std::optional<std::pair<double, tamp::ReplayState>> frame_; ///< (time, state)
     std::shared_ptr<const tamp::SolveResult> result_;
     std::shared_ptr<const tamp::ExecutionRecord> record_;
     world::WorldDocument before_; ///< the world the run started from

@@ -17,6 +17,7 @@
 #include <QWheelEvent>
 
 #include "commands.h"
+#include "planning.h"
 #include "render/offscreen_context.h"
 #include "world/support.h"
 
@@ -119,8 +120,7 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    robotDrawer_ = std::make_unique<RobotDrawer>();
-    builder_.setRobotDrawer(robotDrawer_.get());
+    if (const auto& model = tiagoModel()) robot_ = *model;
     const QByteArray force = qgetenv("TS_VIEWPORT");
     const bool wantGl = force == "gl" || (force != "software" && platformHasGl33());
     if (wantGl) {
@@ -302,7 +302,7 @@ void Viewport::buildFrame(render::DrawData& out) {
             options.ghosts.emplace_back(id, *pose);
     }
     if (optionsHook_) optionsHook_(options);
-    builder_.build(doc_->world(), options, out);
+    buildWorldDraw(doc_->world(), robot_.get(), options, out);
     if (overlay_) overlay_(out);
     if (!showPaths_) out.polylines.clear();
     if (drag_ != Drag::Move) appendGizmo(out);

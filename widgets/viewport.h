@@ -58,7 +58,8 @@ public:
     /// "OpenGL (QOpenGLWidget): …" or "software (OSMesa): …" or why nothing draws.
     [[nodiscard]] QString backendDescription() const;
     [[nodiscard]] bool renderingAvailable() const;
-    [[nodiscard]] RobotDrawer* robotDrawer() const { return robotDrawer_.get(); }
+    /// The robot model the view draws (null when it did not load: the silhouette stands in).
+    [[nodiscard]] const robot::RobotModelPtr& robotModel() const { return robot_; }
 
     /// The entity (or gizmo handle, kRobotId, 0 for floor/background) under a widget pixel.
     [[nodiscard]] std::optional<render::PickHit> pickAt(const QPoint& pos);
@@ -71,7 +72,6 @@ public:
     using OptionsFn = std::function<void(WorldDrawOptions&)>;
     using OverlayFn = std::function<void(render::DrawData&)>;
     void setHooks(OptionsFn options, OverlayFn overlay);
-    [[nodiscard]] WorldDrawBuilder& builder() { return builder_; }
 
     void setMode(Mode mode);
     [[nodiscard]] Mode mode() const { return mode_; }
@@ -123,8 +123,7 @@ private:
 
     Document* doc_;
     render::Camera camera_;
-    WorldDrawBuilder builder_;
-    std::unique_ptr<RobotDrawer> robotDrawer_;
+    robot::RobotModelPtr robot_;
     OptionsFn optionsHook_;
     OverlayFn overlay_;
     Mode mode_ = Mode::Edit;

@@ -10,7 +10,6 @@
 #include "cli.h"
 #include "render_common.h"
 
-#if defined(TS_RENDER_HAS_SCENE)
 #include "core/paths.h"
 #include "core/stopwatch.h"
 #include "render/offscreen_context.h"
@@ -18,11 +17,9 @@
 #include "render/scene_draw.h"
 #include "robot/tiago.h"
 #include "world/world_file.h"
-#endif
 
 namespace ts::cli {
 
-#if defined(TS_RENDER_HAS_SCENE)
 namespace {
 
 constexpr const char* kCommand = "bench render";
@@ -153,7 +150,6 @@ int run(const ParsedArgs& args) {
 }
 
 } // namespace
-#endif
 
 CommandSpec benchRenderCommand() {
     CommandSpec spec;
@@ -172,15 +168,7 @@ CommandSpec benchRenderCommand() {
                     {"frames", "N", "timed frames (default 30)"},
                     {"samples", "N", "multisampling, 1..16 (default 4)"},
                     {"json", "", "print one JSON object with the figures"}};
-#if defined(TS_RENDER_HAS_SCENE)
     spec.run = run;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp bench render: this build has no renderer (world/robot modules "
-                             "missing)\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 

@@ -7,19 +7,15 @@
 
 #include "cli.h"
 
-#if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
 #include "core/paths.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/json.h"
 #include "tamp/loop.h"
 #include "world/world_file.h"
-#define TS_CLI_HAVE_TAMP 1
-#endif
 
 namespace ts::cli {
 
-#ifdef TS_CLI_HAVE_TAMP
 namespace {
 
 double percentile(std::vector<double> v, double p) {
@@ -134,7 +130,6 @@ int runBench(const ParsedArgs& args) {
 }
 
 } // namespace
-#endif
 
 CommandSpec benchTampCommand() {
     CommandSpec spec;
@@ -150,14 +145,7 @@ CommandSpec benchTampCommand() {
                     {"world", "NAME", "bundled world name or path", true},
                     {"seeds", "N", "seeds per world (default 20)"},
                     {"timeout", "S", "time budget per run (default 120)"}};
-#ifdef TS_CLI_HAVE_TAMP
     spec.run = runBench;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp bench tamp: this build lacks the planner or motion modules\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 

@@ -4,16 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <numbers>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "cli.h"
 #include "render_common.h"
 
-#if defined(TS_RENDER_HAS_SCENE)
 #include "core/stopwatch.h"
 #include "render/camera.h"
 #include "render/image.h"
@@ -22,9 +18,8 @@
 #include "render/scene_draw.h"
 #include "robot/tiago.h"
 #include "tamp/execution_record.h"
-#include "tamp/symbolic_state.h"
+#include "tamp/replay.h"
 #include "world/world_file.h"
-#endif
 
 namespace ts::cli {
 
@@ -48,166 +43,6 @@ std::optional<std::pair<int, int>> parseImageSize(const std::string& command,
     return std::pair{w, h};
 }
 
-#if defined(TS_RENDER_HAS_SCENE)
-namespace {
-
-constexpr const char* kCommand = "render";
-
-/// Linear interpolation of samples at t, clamped to the first and last sample.
-template <typename Get> auto sampleAt(const std::vector<double>& times, double t, Get get) {
-    if (t <= times.front()) return get(0, 0, 0.0);
-    if (t >= times.back()) return get(times.size() - 1, times.size() - 1, 0.0);
-    const std::size_t j =
-        std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
-    const double span = times[j] - times[j - 1];
-    return get(j - 1, j, span > 0.0 ? (t - times[j - 1]) / span : 1.0);
-}
-
-/// The robot's configuration at time t of a record: every action that started by t applies
-/// its base, arm and gripper samples (clamped at its end), on top of the start configuration.
-Eigen::VectorXd configurationAt(const tamp::ExecutionRecord& record, const robot::RobotModel& model,
-                                const Eigen::VectorXd& q0, double t) {
-    Eigen::VectorXd q = q0;
-    for (const auto& a : record.trajectories) {
-        if (a.startTime > t) break;
-        if (!a.base.empty() && a.base.poses.size() == a.base.times.size()) {
-            const tamp::BasePose b =
-                sampleAt(a.base.times, t, [&](std::size_t i, std::size_t j, double u) {
-                    const auto& p = a.base.poses[i];
-                    const auto& r = a.base.poses[j];
-                    const double dth = std::remainder(r.theta - p.theta, 2.0 * std::numbers::pi);
-                    return tamp::BasePose{p.x + u * (r.x - p.x), p.y + u * (r.y - p.y),
-                                          p.theta + u * dth};
-                });
-            robot::tiago::setBase(q, b.x, b.y, b.theta);
-        }
-        for (const tamp::JointTrajectory* traj : {&a.arm, &a.gripper}) {
-            if (traj->empty() || traj->points.size() != traj->times.size()) continue;
-            for (std::size_t c = 0; c < traj->jointNames.size(); ++c) {
-                const auto qi = model.qIndex(traj->jointNames[c]);
-                if (!qi) continue;
-                q[*qi] = sampleAt(traj->times, t, [&](std::size_t i, std::size_t j, double u) {
-                    const auto& p = traj->points[i];
-                    const auto& r = traj->points[j];
-                    if (c >= p.size() || c >= r.size()) return q[*qi];
-                    return p[c] + u * (r[c] - p[c]);
-                });
-            }
-        }
-    }
-    return q;
-}
-
-/// Places the robot and the items of `scene` as they were at time t of the record, and adds
-/// the run's base path and the block facts learned by t. Returns the configuration.
-Eigen::VectorXd applyRecord(const tamp::ExecutionRecord& record, const robot::RobotModel& model,
-                            world::Scene& scene, const world::RobotStart& start, double t,
-                            render::DrawData& overlay, int* unknownItems) {
-    std::map<std::string, world::EntityId> byName;
-    scene.forEach([&](const world::Entity& e) {
-        byName[e.name] = e.id;
-        byName[tamp::pddlName(e.name)] = e.id;
-    });
-    auto entity = [&](const std::string& name) {
-        const auto it = byName.find(name);
-        return it == byName.end() ? world::kWorld : it->second;
-    };
-    world::RobotStart s = start;
-    s.x = record.initialBase.x;
-    s.y = record.initialBase.y;
-    s.yaw = record.initialBase.theta;
-    const Eigen::VectorXd q0 = render::startConfiguration(model, s);
-    const Eigen::VectorXd q = configurationAt(record, model, q0, t);
-    auto graspPose = [&](const Eigen::VectorXd& qq) {
-        return render::robotFramePoses(model, qq).at(std::size_t(model.graspFrame()));
-    };
-
-    std::vector<const tamp::AttachmentEvent*> events;
-    for (const auto& a : record.trajectories)
-        for (const auto& ev : a.attachments)
-            events.push_back(&ev);
-    std::ranges::stable_sort(events, {}, [](const auto* e) { return e->time; });
-    std::map<world::EntityId, geometry::Pose> placed;  // world poses after release
-    std::map<world::EntityId, Eigen::Isometry3d> held; // grasp_T_item
-    *unknownItems = 0;
-    for (const auto* ev : events) {
-        if (ev->time > t) break;
-        const world::EntityId id = entity(ev->item);
-        if (id == world::kWorld) {
-            ++*unknownItems;
-            continue;
-        }
-        const geometry::Pose before = placed.contains(id) ? placed[id] : scene.globalPose(id);
-        if (entity(ev->parent) == world::kWorld && model.graspFrame() >= 0) {
-            held[id] = graspPose(configurationAt(record, model, q0, ev->time)).inverse() *
-                       before.isometry();
-            placed.erase(id);
-        } else {
-            // The event gives the resting centre and yaw; keep the item's tilt and the offset
-            // of its origin from its centre, turned by the change of yaw.
-            held.erase(id);
-            const geometry::Pose initial = scene.globalPose(id);
-            const double dYaw = ev->yaw - initial.yaw();
-            const Eigen::AngleAxisd turn(dYaw, Eigen::Vector3d::UnitZ());
-            const geometry::Aabb box = scene.worldAabb(id);
-            const Eigen::Vector3d offset = box.empty()
-                                               ? Eigen::Vector3d::Zero()
-                                               : Eigen::Vector3d(initial.position - box.centre());
-            placed[id] = geometry::Pose(
-                Eigen::Vector3d(ev->position.x, ev->position.y, ev->position.z) + turn * offset,
-                (Eigen::Quaterniond(turn) * initial.orientation).normalized());
-        }
-    }
-    if (!held.empty()) {
-        const Eigen::Isometry3d grasp = graspPose(q);
-        for (const auto& [id, g_T_i] : held)
-            placed[id] = geometry::Pose(grasp * g_T_i);
-    }
-    // Detach every moved item first so that setting one pose never drags another along.
-    for (const auto& [id, pose] : placed)
-        (void)scene.reparent(id, world::kWorld);
-    for (const auto& [id, pose] : placed)
-        (void)scene.setGlobalPose(id, pose);
-
-    std::vector<Eigen::Vector3d> path;
-    for (const auto& a : record.trajectories)
-        for (const auto& p : a.base.poses)
-            if (path.empty() || (Eigen::Vector2d(p.x, p.y) - path.back().head<2>()).norm() > 1e-6)
-                path.emplace_back(p.x, p.y, p.theta);
-    if (path.size() >= 2) render::addBasePath(overlay, path);
-
-    // Facts learned in an iteration are known once its last motion has ended.
-    std::map<int, double> iterationEnd;
-    for (const auto& a : record.trajectories)
-        iterationEnd[a.iteration] = std::max(iterationEnd[a.iteration], a.endTime);
-    double known = 0.0;
-    std::set<std::pair<world::EntityId, world::EntityId>> blocks;
-    for (const auto& it : record.iterations) {
-        if (auto e = iterationEnd.find(it.index); e != iterationEnd.end())
-            known = std::max(known, e->second);
-        if (known > t) break;
-        for (const auto& fact : it.learned) {
-            if (fact == "(cleared all block facts)") {
-                blocks.clear();
-                continue;
-            }
-            const auto atom = tamp::parseAtom(fact);
-            if (!atom || atom->predicate != "block" || atom->args.size() < 2) continue;
-            const world::EntityId blocker = entity(atom->args[0]), blocked = entity(atom->args[1]);
-            if (blocker == world::kWorld || blocked == world::kWorld) continue;
-            if (atom->positive)
-                blocks.insert({blocker, blocked});
-            else
-                blocks.erase({blocker, blocked});
-        }
-    }
-    for (const auto& [blocker, blocked] : blocks)
-        render::addBlockArrow(overlay, scene, blocker, blocked);
-    return q;
-}
-
-} // namespace
-
 std::optional<OffscreenRenderer> makeOffscreenRenderer(const std::string& command, int width,
                                                        int height, int samples) {
     auto context = render::OffscreenContext::create(width, height);
@@ -227,33 +62,26 @@ std::optional<OffscreenRenderer> makeOffscreenRenderer(const std::string& comman
     return OffscreenRenderer{std::move(*context), std::move(*renderer)};
 }
 
-double recordEnd(const tamp::ExecutionRecord& record) {
-    double end = 0.0;
-    for (const auto& a : record.trajectories)
-        end = std::max(end, a.endTime);
-    return end;
-}
-
 render::DrawData worldDrawData(const world::WorldDocument& doc, const robot::RobotModel* model,
                                const tamp::ExecutionRecord* record, double t, double aspect,
                                const WorldRenderOptions& options, int* unknownItems) {
-    world::Scene scene = doc.scene;
-    render::DrawData overlay;
-    Eigen::VectorXd q;
-    int unknown = 0;
-    if (record && model) {
-        q = applyRecord(*record, *model, scene, doc.robot, t, overlay, &unknown);
-    } else if (model) {
-        q = render::startConfiguration(*model, doc.robot);
-    }
-    if (unknownItems) *unknownItems = unknown;
+    std::optional<tamp::ReplayState> moment;
+    if (record && model) moment = tamp::replayAt(*record, doc.scene, doc.robot, model, t);
+    if (unknownItems) *unknownItems = moment ? moment->unknownItems : 0;
+    const world::Scene& scene = moment ? moment->scene : doc.scene;
     render::SceneDrawOptions sceneOptions;
     sceneOptions.labelItems = options.labels;
     render::DrawData data;
     render::addScene(data, scene, sceneOptions);
-    if (options.withRobot && model) render::addRobot(data, *model, q);
-    data.polylines = std::move(overlay.polylines);
-    data.arrows = std::move(overlay.arrows);
+    if (options.withRobot && model)
+        render::addRobot(data, *model,
+                         moment ? moment->q : render::startConfiguration(*model, doc.robot));
+    if (moment) {
+        // The run's base path and the block facts learned by t.
+        render::addBasePath(data, tamp::recordBasePath(*record));
+        for (const auto& [blocker, blocked] : moment->blocks)
+            render::addBlockArrow(data, scene, blocker, blocked);
+    }
     data.lighting.shadows = options.shadows;
     data.grid.visible = options.grid;
     render::setView(data.camera, options.view, render::framingPoints(data), aspect);
@@ -261,6 +89,8 @@ render::DrawData worldDrawData(const world::WorldDocument& doc, const robot::Rob
 }
 
 namespace {
+
+constexpr const char* kCommand = "render";
 
 int run(const ParsedArgs& args) {
     const std::string worldPath = args.positional.at(0);
@@ -303,7 +133,7 @@ int run(const ParsedArgs& args) {
     if (auto recordPath = args.value("record")) {
         auto r = tamp::ExecutionRecord::read(*recordPath);
         if (!r) return reportError(kCommand, r.error());
-        const double end = recordEnd(*r);
+        const double end = tamp::recordEnd(*r);
         if (*time > end + 1e-9) {
             std::fprintf(stderr,
                          "tamp render: --time %g s is past the end of the run in %s (%g s)\n",
@@ -348,7 +178,6 @@ int run(const ParsedArgs& args) {
 }
 
 } // namespace
-#endif
 
 CommandSpec renderCommand() {
     CommandSpec spec;
@@ -375,15 +204,7 @@ CommandSpec renderCommand() {
         {"record", "FILE.json", "an execution record (with --time)"},
         {"time", "T", "seconds into the recorded run (with --record)"},
     };
-#if defined(TS_RENDER_HAS_SCENE)
     spec.run = run;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp render: this build has no renderer (world/robot modules "
-                             "missing)\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 

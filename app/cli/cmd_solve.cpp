@@ -8,18 +8,14 @@
 
 #include "cli.h"
 
-#if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
 #include "core/text_file.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
 #include "world/world_file.h"
-#define TS_CLI_HAVE_TAMP 1
-#endif
 
 namespace ts::cli {
 
-#ifdef TS_CLI_HAVE_TAMP
 namespace {
 
 struct Prepared {
@@ -185,7 +181,6 @@ int runExport(const ParsedArgs& args) {
 }
 
 } // namespace
-#endif
 
 CommandSpec solveCommand() {
     CommandSpec spec;
@@ -209,14 +204,7 @@ CommandSpec solveCommand() {
         {"record", "FILE", "write the execution record (JSON) to FILE"},
         {"quiet", "", "no progress line and no tables, only the final sentence"},
     };
-#ifdef TS_CLI_HAVE_TAMP
     spec.run = runSolve;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp solve: this build lacks the planner or motion modules\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 
@@ -239,14 +227,7 @@ CommandSpec exportPddlCommand() {
         {"optimal", "", "use the optimal planner setting"},
         {"timeout", "S", "time budget for the iterations before K"},
     };
-#ifdef TS_CLI_HAVE_TAMP
     spec.run = runExport;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp export-pddl: this build lacks the planner or motion modules\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 

@@ -7,7 +7,6 @@
 #include <string>
 #include <utility>
 
-#if defined(TS_RENDER_HAS_SCENE)
 #include <memory>
 
 #include "render/camera.h"
@@ -17,7 +16,6 @@
 #include "robot/robot_model.h"
 #include "tamp/execution_record.h"
 #include "world/world_file.h"
-#endif
 
 namespace ts::cli {
 
@@ -25,7 +23,6 @@ namespace ts::cli {
 [[nodiscard]] std::optional<std::pair<int, int>> parseImageSize(const std::string& command,
                                                                 const std::string& text);
 
-#if defined(TS_RENDER_HAS_SCENE)
 /// What `tamp render` draws besides the scene.
 struct WorldRenderOptions {
     bool withRobot = true;
@@ -45,9 +42,6 @@ struct OffscreenRenderer {
 [[nodiscard]] std::optional<OffscreenRenderer>
 makeOffscreenRenderer(const std::string& command, int width, int height, int samples);
 
-/// End time of a record's last trajectory (s).
-[[nodiscard]] double recordEnd(const tamp::ExecutionRecord& record);
-
 /// The world as `tamp render` shows it: at the start, or (with a record and the robot model)
 /// at time t of the recorded run: robot configuration, items where they were (resting or in
 /// the gripper), the run's base path and the block facts learned by t. The camera is fitted
@@ -58,6 +52,5 @@ makeOffscreenRenderer(const std::string& command, int width, int height, int sam
                                              const tamp::ExecutionRecord* record, double t,
                                              double aspect, const WorldRenderOptions& options = {},
                                              int* unknownItems = nullptr);
-#endif
 
 } // namespace ts::cli

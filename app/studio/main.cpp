@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
                     rc = 2;
                 }
                 auto* panel = window.planningPanel();
-                panel->setTime(at >= 0 ? at : panel->animation().duration());
+                panel->setTime(at >= 0 ? at : panel->replay() ? panel->replay()->duration() : 0.0);
                 QTimer::singleShot(100, &window, grab);
             });
     } else {

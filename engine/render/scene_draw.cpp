@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <variant>
 
 #include "geometry/mesh_import.h"
@@ -113,8 +114,10 @@ void addScene(DrawData& data, const world::Scene& scene, const SceneDrawOptions&
     scene.forEach([&](const world::Entity& e) {
         if (contains(options.hidden, e.id)) return;
         std::uint32_t flags = 0;
+        const bool hovered = contains(options.hovered, e.id);
         if (contains(options.selected, e.id)) flags |= kSelected;
-        if (contains(options.hovered, e.id)) flags |= kHovered;
+        if (hovered) flags |= kHovered;
+        if (contains(options.unpickable, e.id)) flags |= kNoPick;
         addEntityAt(data, e, scene.globalPose(e.id), flags, pickId(e.id));
         if (options.labelItems && e.kind == world::EntityKind::Item) {
             Label label;
@@ -122,7 +125,43 @@ void addScene(DrawData& data, const world::Scene& scene, const SceneDrawOptions&
             label.text = e.name;
             data.labels.push_back(std::move(label));
         }
+        if (options.highlightSurfaces)
+            for (const auto& s : e.surfaces)
+                addSurfaceHighlight(data, scene, {e.id, s.name},
+                                    hovered ? kSurfaceHoverTint : kSurfaceTint);
     });
+    for (const auto& [id, pose] : options.ghosts)
+        if (const world::Entity* e = scene.find(id))
+            addEntityAt(data, *e, pose, kGhost | kNoPick, pickId(id));
+}
+
+void addRobotSilhouette(DrawData& data, double x, double y, double yaw, std::uint32_t flags,
+                        std::uint32_t pick) {
+    // TIAGo's published outline: base 0.54 m across, 0.3 m high, torso column to ~1.1 m,
+    // head on top.
+    const Eigen::Isometry3d base = geometry::Pose::fromXyzYaw(x, y, 0.0, yaw).isometry();
+    auto add = [&](Shape shape, const Eigen::Isometry3d& base_T_shape, Rgba colour) {
+        DrawItem item;
+        item.shape = std::move(shape);
+        item.world_T_shape = base * base_T_shape;
+        item.color = colour;
+        item.entityId = pick;
+        item.flags = flags;
+        data.items.push_back(std::move(item));
+    };
+    auto at = [](double px, double py, double pz) {
+        return Eigen::Isometry3d(Eigen::Translation3d(px, py, pz));
+    };
+    const Rgba white{0.92f, 0.92f, 0.9f, 1.0f};
+    const Rgba dark{0.18f, 0.19f, 0.21f, 1.0f};
+    add(Shape::cylinder(0.27, 0.28), at(0, 0, 0.16), white);
+    add(Shape::box(0.26, 0.28, 0.62), at(-0.06, 0, 0.61), dark);
+    add(Shape::box(0.30, 0.32, 0.12), at(-0.04, 0, 0.98), white);
+    add(Shape::sphere(0.11), at(-0.02, 0, 1.16), dark);
+    add(Shape::box(0.32, 0.08, 0.08), at(0.14, -0.14, 0.92), white);
+    add(Shape::cone(0.05, 0.10),
+        at(0.24, 0, 0.18) * Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()),
+        Rgba{1.0f, 0.55f, 0.1f, 1.0f});
 }
 
 DrawData fromScene(const world::Scene& scene, const SceneDrawOptions& options, NamedView view,
@@ -244,17 +283,7 @@ void addFramePath(DrawData& data, const robot::RobotModel& model,
 }
 
 Eigen::VectorXd startConfiguration(const robot::RobotModel& model, const world::RobotStart& start) {
-    Eigen::VectorXd q = model.neutral();
-    const std::string pose = start.armPose.empty() ? "home" : start.armPose;
-    if (auto named = model.namedConfiguration(pose); named && named->size() == q.size())
-        q = *named;
-    else if (auto home = model.namedConfiguration("home"); home && home->size() == q.size())
-        q = *home;
-    // The planar base's virtual joints come first when the model has them.
-    if (auto ix = model.qIndex("base_x_joint")) q[*ix] = start.x;
-    if (auto iy = model.qIndex("base_y_joint")) q[*iy] = start.y;
-    if (auto iyaw = model.qIndex("base_yaw_joint")) q[*iyaw] = start.yaw;
-    return q;
+    return robot::startConfiguration(model, start.x, start.y, start.yaw, start.armPose);
 }
 
 DrawData fromWorld(const world::WorldDocument& doc, const robot::RobotModel* robot, NamedView view,

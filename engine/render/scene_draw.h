@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,11 +40,19 @@ struct SceneDrawOptions {
     std::vector<world::EntityId> hovered;
     /// Entities not drawn at their scene pose (e.g. an item drawn attached to the gripper).
     std::vector<world::EntityId> hidden;
-    bool labelItems = false; ///< a name label above every item
+    /// Drawn but invisible to picking (kNoPick; the entity being dragged).
+    std::vector<world::EntityId> unpickable;
+    bool labelItems = false;        ///< a name label above every item
+    bool highlightSurfaces = false; ///< tint every support surface, the hovered ones brighter
+    /// Previews of entities at other poses (pinned goal placements): kGhost, not pickable.
+    std::vector<std::pair<world::EntityId, geometry::Pose>> ghosts;
 };
 
-/// Appends every entity's shapes at its global pose. Furniture and items keep their colours;
-/// frames have no shapes and draw nothing.
+inline constexpr Rgba kSurfaceTint{0.2f, 0.75f, 0.35f, 0.22f};
+inline constexpr Rgba kSurfaceHoverTint{0.2f, 0.85f, 0.35f, 0.55f};
+
+/// Appends every entity's shapes at its global pose (pick id = entity id). Furniture and
+/// items keep their colours; frames have no shapes and draw nothing.
 void addScene(DrawData& data, const world::Scene& scene, const SceneDrawOptions& options = {});
 
 /// A DrawData with the scene and a camera fitted to it from `view`.
@@ -73,6 +82,11 @@ struct RobotDrawOptions {
 /// are imported once per file and cached; ones that fail to load are skipped.
 void addRobot(DrawData& data, const robot::RobotModel& model, const Eigen::VectorXd& q,
               const RobotDrawOptions& options = {}, const world::Scene* scene = nullptr);
+
+/// The robot's simplified body (base, torso column, head, upper arm, a nose for the heading)
+/// at a base pose: what is drawn when no robot model loads.
+void addRobotSilhouette(DrawData& data, double x, double y, double yaw, std::uint32_t flags = 0,
+                        std::uint32_t pickId = kRobotPickId);
 
 /// The world pose of every robot frame at q (for attachments and end-effector paths).
 [[nodiscard]] std::vector<Eigen::Isometry3d> robotFramePoses(const robot::RobotModel& model,

@@ -403,4 +403,18 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
     }
 }
 
+Eigen::VectorXd startConfiguration(const RobotModel& model, double x, double y, double yaw,
+                                   std::string_view armPose) {
+    Eigen::VectorXd q = model.neutral();
+    const std::string_view pose = armPose.empty() ? std::string_view("home") : armPose;
+    if (auto named = model.namedConfiguration(pose); named && named->size() == q.size())
+        q = *named;
+    else if (auto home = model.namedConfiguration("home"); home && home->size() == q.size())
+        q = *home;
+    if (auto ix = model.qIndex("base_x_joint")) q[*ix] = x;
+    if (auto iy = model.qIndex("base_y_joint")) q[*iy] = y;
+    if (auto iyaw = model.qIndex("base_yaw_joint")) q[*iyaw] = yaw;
+    return q;
+}
+
 } // namespace ts::robot

@@ -161,6 +161,11 @@ private:
 
 using RobotModelPtr = std::shared_ptr<const RobotModel>;
 
+/// A start configuration: the named pose `armPose` (or "home" when empty or unknown, else
+/// neutral) with the planar base's virtual joints, when the model has them, at (x, y, yaw).
+[[nodiscard]] Eigen::VectorXd startConfiguration(const RobotModel& model, double x, double y,
+                                                 double yaw, std::string_view armPose = {});
+
 /// Per-thread results of the kinematics algorithms. Construct once per thread and reuse: the
 /// algorithms do not allocate.
 struct KinematicsData {

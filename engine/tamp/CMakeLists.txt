@@ -1,15 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
-# The task-and-motion loop: symbolic state, inference, the loop, execution records, and the
-# geometric backend (when the world/robot/ik/motion modules exist).
-set(TS_TAMP_SOURCES
-  json.cpp
-  symbolic_state.cpp
-  inference.cpp
-  events.cpp
-  execution_record.cpp
-  task_planner.cpp
-  loop.cpp)
-set(TS_TAMP_DEPS ts::core ts::pddl ts::world ts::collision ts::robot ts::ik ts::motion ts::nav)
-list(APPEND TS_TAMP_SOURCES pddl_planner.cpp geometric_backend.cpp)
-ts_add_module(tamp SOURCES ${TS_TAMP_SOURCES} DEPS ${TS_TAMP_DEPS})
-target_compile_definitions(ts_tamp PUBLIC TS_TAMP_HAVE_PDDL_PLANNER=1 TS_TAMP_HAVE_GEOMETRY=1)
+# The task-and-motion loop in two libraries:
+# - ts_tamp_core: symbolic state, inference, events, execution records, the task planners and
+#   the loop. Needs no geometry: the loop talks to a Backend (tests use a mock one).
+# - ts_tamp_geometry: the geometric backend (world, collision, IK, motion, navigation) and the
+#   replay of a record over a world and the robot model.
+# ts::tamp is both.
+ts_add_module(tamp_core
+  SOURCES json.cpp symbolic_state.cpp inference.cpp events.cpp execution_record.cpp
+          task_planner.cpp pddl_planner.cpp loop.cpp
+  DEPS ts::core ts::pddl)
+ts_add_module(tamp_geometry
+  SOURCES geometric_backend.cpp replay.cpp
+  DEPS ts::tamp_core ts::world ts::collision ts::robot ts::ik ts::motion ts::nav)
+add_library(ts_tamp INTERFACE)
+add_library(ts::tamp ALIAS ts_tamp)
+target_link_libraries(ts_tamp INTERFACE ts::tamp_core ts::tamp_geometry)

@@ -14,10 +14,4 @@ core::Result<std::string> loadTiagoDomain() {
     return core::readTextFile(path, 1u << 20);
 }
 
-#ifndef TS_TAMP_HAVE_PDDL_PLANNER
-std::unique_ptr<TaskPlanner> makePddlPlanner() {
-    return nullptr;
-}
-#endif
-
 } // namespace ts::tamp

@@ -44,7 +44,7 @@ public:
                              const PlanOptions& options) = 0;
 };
 
-/// The engine/pddl planner; nullptr when this build has no PDDL planner.
+/// The engine/pddl planner (never null).
 [[nodiscard]] std::unique_ptr<TaskPlanner> makePddlPlanner();
 
 /// The bundled domain (assets/pddl/tiago.pddl).

@@ -32,6 +32,7 @@
 #include "planning_panel.h"
 #include "render/image.h"
 #include "scene_tree.h"
+#include "tamp/replay.h"
 #include "tamp/task_planner.h"
 #include "viewport.h"
 #include "world/furniture.h"
@@ -675,7 +676,6 @@ private slots:
         QCOMPARE(doc->pins().at(cube), pin);
 
         // The worker plans the reloaded world; the cube ends at its pin.
-        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
         QVERIFY(window.loadWorld(path));
         doc = window.document();
         QCOMPARE(doc->pins().size(), std::size_t(1));
@@ -691,10 +691,11 @@ private slots:
         const Id cubeNow = idOf(*doc, "cube1");
         const auto target = doc->pinnedWorldPose(cubeNow);
         QVERIFY(target.has_value());
-        Animation& anim = panel->animation();
-        const auto end = anim.at(anim.duration());
-        QVERIFY(end.items.contains(cubeNow));
-        const double d = (end.items.at(cubeNow).position - target->position).norm();
+        const tamp::Replay* replay = panel->replay();
+        QVERIFY(replay != nullptr);
+        const tamp::ReplayState end = replay->at(replay->duration());
+        QVERIFY(std::ranges::find(end.moved, toEntityId(cubeNow)) != end.moved.end());
+        const double d = (end.scene.globalPose(toEntityId(cubeNow)).position - target->position).norm();
         QVERIFY2(d < tamp::kPinPositionTolerance, qPrintable(QString::number(d)));
     }
 
@@ -704,7 +705,7 @@ private slots:
         auto pddl = currentStatePddl(*w, "tabletop");
         QVERIFY2(pddl.has_value(), pddl ? "" : pddl.error().format().c_str());
         auto planner = tamp::makePddlPlanner();
-        if (!planner) QSKIP("no PDDL planner in this build");
+        QVERIFY(planner != nullptr);
         const auto outcome = planner->plan(pddl->domain, pddl->problem, {});
         // It must parse and ground; whether the start state alone has a plan depends on the
         // positions the loop samples later.
@@ -718,7 +719,6 @@ private slots:
 
         // A pinned goal: its position object and obj_at goal are in the export, and our
         // planner reads it and places the cube there.
-        if (!geometricBackendAvailable()) QSKIP("no geometric backend: pins need it");
         auto pinned = world::loadWorld(source("worlds/tabletop-pinned.xml").toStdString());
         QVERIFY(pinned.has_value());
         auto withPin = currentStatePddl(*pinned, "tabletop-pinned");
@@ -734,7 +734,6 @@ private slots:
     }
 
     void planInWorkerAnimateApplyUndo() {
-        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
         MainWindow window;
         QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
         Document* doc = window.document();
@@ -744,6 +743,7 @@ private slots:
         window.goalsPanel()->handleClick(idOf(*doc, "table-2"), Qt::NoModifier);
         QCOMPARE(doc->world().goals, std::vector<std::string>{"(attached_to cylinder1 table-2)"});
         const std::string before = xmlOf(*doc);
+        const world::WorldDocument start = doc->snapshot();
         PlanningPanel* panel = window.planningPanel();
         QSignalSpy done(panel->controller(), &PlanningController::finished);
         QVERIFY(panel->plan());
@@ -753,13 +753,14 @@ private slots:
         QVERIFY(result != nullptr);
         QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
         // The animation reaches the final state: the goal item rests on table-2's top.
-        Animation& anim = panel->animation();
-        QVERIFY(anim.duration() > 0);
-        const auto end = anim.at(anim.duration());
-        const Id cyl = idOf(*doc, "cylinder1");
-        QVERIFY(end.items.contains(cyl));
+        const tamp::Replay* replay = panel->replay();
+        QVERIFY(replay != nullptr);
+        QVERIFY(replay->duration() > 0);
+        const tamp::ReplayState end = replay->at(replay->duration());
+        const world::EntityId cyl = toEntityId(idOf(*doc, "cylinder1"));
+        QVERIFY(std::ranges::find(end.moved, cyl) != end.moved.end());
         const auto top = doc->scene().surfacePose(*doc->scene().idOf("table-2"), "top");
-        const Eigen::Vector3d local = top->inverse() * end.items.at(cyl).position;
+        const Eigen::Vector3d local = top->inverse() * end.scene.globalPose(cyl).position;
         QVERIFY2(
             std::abs(local.x()) < 0.4 && std::abs(local.y()) < 0.4 && local.z() > 0 &&
                 local.z() < 0.2,
@@ -776,6 +777,25 @@ private slots:
         QCOMPARE(iter->problem, result->record.iterations.front().problemText);
         QVERIFY(panel->applyResult());
         QCOMPARE(doc->scene().find("cylinder1")->parent, *doc->scene().idOf("table-2"));
+        // The applied world is the engine's replay of the record at its end: every entity's
+        // pose, parent and surface, and the robot's base.
+        const auto& model = tiagoModel();
+        QVERIFY(model.has_value());
+        const tamp::ReplayState expected =
+            tamp::replayAt(result->record, start.scene, start.robot, model->get(),
+                           tamp::recordEnd(result->record));
+        QCOMPARE(doc->scene().size(), expected.scene.size());
+        expected.scene.forEach([&](const world::Entity& e) {
+            const world::Entity* applied = doc->scene().find(e.id);
+            QVERIFY(applied != nullptr);
+            QCOMPARE(applied->parent, e.parent);
+            QCOMPARE(applied->parentSurface, e.parentSurface);
+            QVERIFY2(doc->scene().globalPose(e.id).isApprox(expected.scene.globalPose(e.id), 1e-9),
+                     e.name.c_str());
+        });
+        QCOMPARE(doc->world().robot.x, expected.q[0]);
+        QCOMPARE(doc->world().robot.y, expected.q[1]);
+        QCOMPARE(doc->world().robot.yaw, expected.q[2]);
         doc->undoStack()->undo();
         QCOMPARE(xmlOf(*doc), before);
     }
@@ -871,7 +891,6 @@ private slots:
         // a few moments of the run; the loop must return within 100 ms of the request (the
         // issue's bound), measured from the steady-clock stamps the controller takes when
         // cancel() is called and when solve() returns on the worker.
-        if (!geometricBackendAvailable()) QSKIP("no geometric backend in this build");
         auto w = world::loadWorld(source("worlds/library.xml").toStdString());
         QVERIFY(w.has_value());
         QVERIFY(!w->goals.empty());

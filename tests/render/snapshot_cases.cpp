@@ -7,11 +7,9 @@
 
 #include "render/demo_scene.h"
 
-#if defined(TS_RENDER_HAS_SCENE)
 #include "render/scene_draw.h"
 #include "robot/tiago.h"
 #include "world/world_file.h"
-#endif
 
 namespace ts::render::testing {
 
@@ -24,7 +22,6 @@ std::vector<SnapshotCase> snapshotCases() {
                          setView(d.camera, NamedView::Top, framingPoints(d), 480.0 / 270.0);
                          return std::expected<DrawData, std::string>(d);
                      }});
-#if defined(TS_RENDER_HAS_SCENE)
     // Every bundled world with the robot at its start pose, iso view.
     const std::filesystem::path worlds = std::filesystem::path(TS_SOURCE_DIR) / "worlds";
     std::vector<std::string> names;
@@ -45,7 +42,6 @@ std::vector<SnapshotCase> snapshotCases() {
                              return fromWorld(*doc, robot->get(), NamedView::Iso, 480.0 / 270.0);
                          }});
     }
-#endif
     return cases;
 }
 

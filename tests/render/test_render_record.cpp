@@ -21,6 +21,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/replay.h"
 #include "tamp/task_planner.h"
 #include "world/world_file.h"
 
@@ -119,7 +120,7 @@ std::vector<Moment> moments(const world::Scene& scene, const tamp::ExecutionReco
             }
         }
     }
-    const double end = cli::recordEnd(record);
+    const double end = tamp::recordEnd(record);
     std::vector<Moment> out;
     if (attach > pickStart && pickStart >= 0) {
         out.push_back({"record_tabletop_mid_grasp", 0.5 * (pickStart + attach)});

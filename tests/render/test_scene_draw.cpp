@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
-#if defined(TS_RENDER_HAS_SCENE)
 
 #include "render/scene_draw.h"
 #include "render_fixture.h"
@@ -80,7 +79,7 @@ TEST(SceneDraw, EveryShapeBecomesAnItemWithItsEntityPickIdAndColour) {
 
 TEST(SceneDraw, RobotVisualsAtTheStartPoseAndAnAttachedItemFollowsTheGripper) {
     auto model = robot::tiago::loadTiago();
-    if (!model) GTEST_SKIP() << model.error().format();
+    ASSERT_TRUE(model) << model.error().format();
     const auto doc = mini();
     const auto& m = **model;
     std::size_t visuals = 0;
@@ -149,4 +148,3 @@ TEST(SceneDraw, PickingTheRenderedWorldFindsTheItemUnderItsCentre) {
 } // namespace
 } // namespace ts::render
 
-#endif

@@ -1,5 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
-ts_add_gtest(test_tamp
+# The loop, symbolic state, inference and records with the mock backend: the core library only
+# (no world, collision, IK or motion in the link).
+ts_add_gtest(test_tamp_core
   SOURCES test_json.cpp test_symbolic_state.cpp test_inference.cpp test_loop.cpp
-          test_execution_record.cpp test_pddl_loop.cpp test_geometric.cpp test_pins.cpp
-  DEPS ts::tamp)
+          test_execution_record.cpp test_pddl_loop.cpp test_pins.cpp
+  DEPS ts::tamp_core)
+# The geometric backend on bundled worlds, and the replay of records over a world.
+ts_add_gtest(test_tamp_geometry
+  SOURCES test_geometric.cpp test_replay.cpp
+  DEPS ts::tamp_geometry)

@@ -2,7 +2,6 @@
 // End to end: the loop with the real planner and the geometric executors on bundled worlds.
 #include <gtest/gtest.h>
 
-#if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
 #include <cmath>
 #include <numbers>
 
@@ -37,7 +36,7 @@ std::optional<Fixture> load(const std::string& name) {
 
 TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     const std::uint64_t seed = 1;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
     auto backend = GeometricBackend::create(f->doc, f->model, seed);
@@ -63,7 +62,7 @@ TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
 
 TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     auto s = buildSymbolicState((*backend)->snapshot());
@@ -76,7 +75,7 @@ TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
 
 TEST(Geometric, SampledPosesAreFreeAndOnTheSurface) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     core::Rng rng(42);
@@ -95,7 +94,7 @@ TEST(Geometric, SampledPosesAreFreeAndOnTheSurface) {
 
 TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     const std::uint64_t seed = 5;
@@ -124,7 +123,7 @@ TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
 // (the yaw compared modulo a quarter turn: the cube looks the same).
 TEST(Geometric, PinnedTabletopEndsAtThePin) {
     auto f = load("tabletop-pinned.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    ASSERT_TRUE(f);
     ASSERT_EQ(f->doc.pins.size(), 1u);
     const std::uint64_t seed = 1;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
@@ -163,7 +162,7 @@ TEST(Geometric, PinnedTabletopEndsAtThePin) {
 // cylinder is moved away and the cube placed at the pin (about 2 s on an idle machine).
 TEST(Geometric, AnItemOnThePinIsMovedAway) {
     auto f = load("tabletop-pinned.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    ASSERT_TRUE(f);
     world::Scene& scene0 = f->doc.scene;
     const auto cyl = scene0.idOf("cylinder1");
     const auto t2 = scene0.idOf("table-2");
@@ -199,7 +198,7 @@ TEST(Geometric, AnItemOnThePinIsMovedAway) {
 // A pin off the surface or inside something the robot cannot move ends at once as bad input.
 TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     // A fixed (non-graspable) box on table-2.
     world::Entity lamp;
     lamp.name = "lamp";
@@ -240,4 +239,3 @@ TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
 
 } // namespace
 } // namespace ts::tamp
-#endif

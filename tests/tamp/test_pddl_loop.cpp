@@ -12,7 +12,7 @@ class PddlLoop : public ::testing::Test {
 protected:
     void SetUp() override {
         planner_ = makePddlPlanner();
-        if (!planner_) GTEST_SKIP() << "this build has no PDDL planner";
+        ASSERT_NE(planner_, nullptr);
         auto d = loadTiagoDomain();
         ASSERT_TRUE(d) << d.error().format();
         domain_ = *d;

@@ -7,10 +7,8 @@
 #include "tamp/loop.h"
 #include "tamp/symbolic_state.h"
 
-#ifdef TS_TAMP_HAVE_PDDL_PLANNER
 #include "pddl/grounder.h"
 #include "pddl/parser.h"
-#endif
 
 namespace ts::tamp {
 namespace {
@@ -129,7 +127,6 @@ TEST(SymbolicState, ProblemTextReadsBackToTheSameFacts) {
     EXPECT_EQ(goalBack, goal);
 }
 
-#ifdef TS_TAMP_HAVE_PDDL_PLANNER
 TEST(SymbolicState, ProblemTextParsesAndGroundsWithTheBundledDomain) {
     auto domainText = loadTiagoDomain();
     ASSERT_TRUE(domainText) << domainText.error().format();
@@ -158,7 +155,6 @@ TEST(SymbolicState, ProblemTextParsesAndGroundsWithTheBundledDomain) {
         placeAtPin |= a.name.find("place c2 table-2 robot pinned_c2_pos") != std::string::npos;
     EXPECT_TRUE(placeAtPin);
 }
-#endif
 
 } // namespace
 } // namespace ts::tamp
