@@ -9,6 +9,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/replay.h"
 #include "world/support.h"
 #include "world/world_file.h"
 
@@ -58,6 +59,22 @@ TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     EXPECT_TRUE((*backend)->checkGoal(o.goal).ok);
     EXPECT_FALSE(r.record.trajectories.empty());
     EXPECT_GT(r.record.totals.trajectoryDuration, 0.0);
+    // The replay of the record ends in the backend's world: every entity's parent, surface
+    // and pose.
+    const ReplayState end =
+        replayAt(r.record, f->doc.scene, f->doc.robot, f->model.get(), recordEnd(r.record));
+    EXPECT_EQ(end.unknownItems, 0);
+    EXPECT_FALSE(end.moved.empty());
+    EXPECT_TRUE(end.held.empty());
+    ASSERT_EQ(end.scene.size(), scene.size());
+    scene.forEach([&](const world::Entity& e) {
+        SCOPED_TRACE(e.name);
+        const world::Entity* replayed = end.scene.find(e.id);
+        ASSERT_NE(replayed, nullptr);
+        EXPECT_EQ(replayed->parent, e.parent);
+        EXPECT_EQ(replayed->parentSurface, e.parentSurface);
+        EXPECT_TRUE(end.scene.globalPose(e.id).isApprox(scene.globalPose(e.id), 1e-6));
+    });
 }
 
 TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
