@@ -6,8 +6,8 @@
 
 #include "core/text_file.h"
 #include "planning.h"
-#include "tamp/loop.h"
 #include "tamp/geometric_backend.h"
+#include "tamp/loop.h"
 #include "tamp/symbolic_state.h"
 #include "tamp/task_planner.h"
 
@@ -26,8 +26,8 @@ core::Result<PddlPair> currentStatePddl(const world::WorldDocument& world,
     if (!state) return core::fail(state.error());
     if (auto st = state->validateGoal(*goal); !st) return core::fail(st.error());
     // Pinned goals as the loop adds them: a position object and its (obj_at item P) goal.
-    auto pins = tamp::addPinnedPositions(*state, snap, tamp::pinnedGoals(world, *goal),
-                                         **backend, *goal);
+    auto pins =
+        tamp::addPinnedPositions(*state, snap, tamp::pinnedGoals(world, *goal), **backend, *goal);
     if (!pins) return core::fail(pins.error());
     for (const auto& p : *pins)
         goal->push_back({"obj_at", {p.item, p.position}});

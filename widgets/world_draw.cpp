@@ -51,9 +51,9 @@ void buildWorldDraw(const world::WorldDocument& world, const robot::RobotModel* 
     render::addScene(out, world.scene, scene);
     if (!options.drawRobot || options.hidden.contains(kRobotId)) return;
     const world::RobotStart& start = world.robot;
-    const Eigen::VectorXd q =
-        robot != nullptr ? render::startConfiguration(*robot, start)
-                         : Eigen::VectorXd(Eigen::Vector3d(start.x, start.y, start.yaw));
+    const Eigen::VectorXd q = robot != nullptr
+                                  ? render::startConfiguration(*robot, start)
+                                  : Eigen::VectorXd(Eigen::Vector3d(start.x, start.y, start.yaw));
     appendRobot(robot, q, kRobotId, robotFlags(options), out);
 }
 

@@ -107,7 +107,7 @@ private:
 /// Replay{record, scene, robot, model}.at(t) without keeping the record: the one call for a
 /// single moment (`tamp render --record --time`, Apply result at the end).
 [[nodiscard]] ReplayState replayAt(const ExecutionRecord& record, const world::Scene& scene,
-                                   const world::RobotStart& robot,
-                                   const robot::RobotModel* model, double t);
+                                   const world::RobotStart& robot, const robot::RobotModel* model,
+                                   double t);
 
 } // namespace ts::tamp

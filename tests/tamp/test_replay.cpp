@@ -116,8 +116,8 @@ TEST(Replay, StartIsTheWorldAndTheRecordsInitialBase) {
 TEST(Replay, MidActionInterpolatesBaseAndArm) {
     const Fixture f = load();
     ASSERT_TRUE(f.model);
-    const Replay replay(std::make_shared<const ExecutionRecord>(record()), f.doc.scene,
-                        f.doc.robot, f.model);
+    const Replay replay(std::make_shared<const ExecutionRecord>(record()), f.doc.scene, f.doc.robot,
+                        f.model);
     EXPECT_DOUBLE_EQ(replay.duration(), 8.0);
     EXPECT_EQ(replay.actionStarts(), (std::vector<double>{0, 2, 4, 6}));
     const ReplayState drive = replay.at(1.0);
@@ -138,14 +138,14 @@ TEST(Replay, MidActionInterpolatesBaseAndArm) {
 TEST(Replay, AHeldItemFollowsTheGripper) {
     const Fixture f = load();
     ASSERT_TRUE(f.model);
-    const Replay replay(std::make_shared<const ExecutionRecord>(record()), f.doc.scene,
-                        f.doc.robot, f.model);
+    const Replay replay(std::make_shared<const ExecutionRecord>(record()), f.doc.scene, f.doc.robot,
+                        f.model);
     // At the grasp the item is where it stood; from then on it keeps its pose in the grasp
     // frame while base and arm move.
     const ReplayState grasped = replay.at(3.0);
     EXPECT_TRUE(grasped.scene.globalPose(f.cube).isApprox(f.doc.scene.globalPose(f.cube), 1e-9));
-    const Eigen::Isometry3d grasp_T_item = graspAt(*f.model, grasped.q).inverse() *
-                                           grasped.scene.globalPose(f.cube).isometry();
+    const Eigen::Isometry3d grasp_T_item =
+        graspAt(*f.model, grasped.q).inverse() * grasped.scene.globalPose(f.cube).isometry();
     for (double t : {3.5, 4.0, 5.0, 6.5}) {
         SCOPED_TRACE(t);
         const ReplayState s = replay.at(t);
@@ -178,8 +178,8 @@ TEST(Replay, EndRestsTheItemOnTheRecordedSupport) {
     // The other items did not move; the block fact is known once iteration 1's motions ended.
     const auto sphere = *f.doc.scene.idOf("sphere1");
     EXPECT_TRUE(end.scene.globalPose(sphere).isApprox(f.doc.scene.globalPose(sphere)));
-    EXPECT_EQ(end.blocks, (std::vector<std::pair<world::EntityId, world::EntityId>>{
-                              {sphere, f.cube}}));
+    EXPECT_EQ(end.blocks,
+              (std::vector<std::pair<world::EntityId, world::EntityId>>{{sphere, f.cube}}));
     // Past the end nothing changes.
     const ReplayState later = replayAt(r, f.doc.scene, f.doc.robot, f.model.get(), 100.0);
     EXPECT_TRUE(later.q.isApprox(end.q));
