@@ -38,6 +38,7 @@
 #include "main_window.h"
 #include "planning.h"
 #include "planning_panel.h"
+#include "render/scene_draw.h"
 #include "scene_tree.h"
 #include "viewport.h"
 
@@ -603,10 +604,11 @@ private slots:
             showActive(window, size);
             QTest::qWait(50);
             Viewport* view = window.viewport();
-            RobotDrawer* robot = view->robotDrawer();
-            QVERIFY(robot && robot->loaded());
+            const robot::RobotModelPtr& robot = view->robotModel();
+            QVERIFY(robot != nullptr);
             render::DrawData d;
-            robot->append(robot->startConfiguration(window.document()->world().robot), 0, 0, d);
+            render::addRobot(d, *robot,
+                             render::startConfiguration(*robot, window.document()->world().robot));
             std::vector<Eigen::Vector3d> points;
             for (const auto& item : d.items)
                 points.push_back(item.world_T_shape.translation());
