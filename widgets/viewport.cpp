@@ -17,7 +17,9 @@
 #include <QWheelEvent>
 
 #include "commands.h"
+#include "planning.h"
 #include "render/offscreen_context.h"
+#include "render/scene_draw.h"
 #include "world/support.h"
 
 namespace ts::widgets {
@@ -119,8 +121,7 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    robotDrawer_ = std::make_unique<RobotDrawer>();
-    builder_.setRobotDrawer(robotDrawer_.get());
+    if (const auto& model = tiagoModel()) robot_ = *model;
     const QByteArray force = qgetenv("TS_VIEWPORT");
     const bool wantGl = force == "gl" || (force != "software" && platformHasGl33());
     if (wantGl) {
@@ -198,9 +199,9 @@ Eigen::AlignedBox3d Viewport::sceneBox() const {
     box.extend(Eigen::Vector3d(r.x + 0.3, r.y + 0.3, 1.2));
     // The robot as drawn at its start (head, tucked arm): its link frames with a margin for
     // the link's own size, so the framed view never cuts it off.
-    if (robotDrawer_ && robotDrawer_->loaded()) {
+    if (robot_) {
         render::DrawData robot;
-        robotDrawer_->append(robotDrawer_->startConfiguration(r), 0, 0, robot);
+        render::addRobot(robot, *robot_, render::startConfiguration(*robot_, r));
         const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.12);
         for (const auto& item : robot.items) {
             const Eigen::Vector3d p = item.world_T_shape.translation();
@@ -342,7 +343,7 @@ void Viewport::buildFrame(render::DrawData& out) {
             options.ghosts.emplace_back(id, *pose);
     }
     if (optionsHook_) optionsHook_(options);
-    builder_.build(doc_->world(), options, out);
+    buildWorldDraw(doc_->world(), robot_.get(), options, out);
     if (overlay_) overlay_(out);
     if (!showPaths_) out.polylines.clear();
     if (drag_ != Drag::Move) appendGizmo(out);

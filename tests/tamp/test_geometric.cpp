@@ -2,7 +2,6 @@
 // End to end: the loop with the real planner and the geometric executors on bundled worlds.
 #include <gtest/gtest.h>
 
-#if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +9,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
+#include "tamp/replay.h"
 #include "world/support.h"
 #include "world/world_file.h"
 
@@ -37,7 +37,7 @@ std::optional<Fixture> load(const std::string& name) {
 
 TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     const std::uint64_t seed = 1;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
     auto backend = GeometricBackend::create(f->doc, f->model, seed);
@@ -59,11 +59,27 @@ TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     EXPECT_TRUE((*backend)->checkGoal(o.goal).ok);
     EXPECT_FALSE(r.record.trajectories.empty());
     EXPECT_GT(r.record.totals.trajectoryDuration, 0.0);
+    // The replay of the record ends in the backend's world: every entity's parent, surface
+    // and pose.
+    const ReplayState end =
+        replayAt(r.record, f->doc.scene, f->doc.robot, f->model.get(), recordEnd(r.record));
+    EXPECT_EQ(end.unknownItems, 0);
+    EXPECT_FALSE(end.moved.empty());
+    EXPECT_TRUE(end.held.empty());
+    ASSERT_EQ(end.scene.size(), scene.size());
+    scene.forEach([&](const world::Entity& e) {
+        SCOPED_TRACE(e.name);
+        const world::Entity* replayed = end.scene.find(e.id);
+        ASSERT_NE(replayed, nullptr);
+        EXPECT_EQ(replayed->parent, e.parent);
+        EXPECT_EQ(replayed->parentSurface, e.parentSurface);
+        EXPECT_TRUE(end.scene.globalPose(e.id).isApprox(scene.globalPose(e.id), 1e-6));
+    });
 }
 
 TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     auto s = buildSymbolicState((*backend)->snapshot());
@@ -76,7 +92,7 @@ TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
 
 TEST(Geometric, SampledPosesAreFreeAndOnTheSurface) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     core::Rng rng(42);
@@ -95,7 +111,7 @@ TEST(Geometric, SampledPosesAreFreeAndOnTheSurface) {
 
 TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     auto backend = GeometricBackend::create(f->doc, f->model, 1);
     ASSERT_TRUE(backend);
     const std::uint64_t seed = 5;
@@ -124,7 +140,7 @@ TEST(Geometric, PlacePositionsKeepRoomForTheFingersAndHugAnOpenEdge) {
 // (the yaw compared modulo a quarter turn: the cube looks the same).
 TEST(Geometric, PinnedTabletopEndsAtThePin) {
     auto f = load("tabletop-pinned.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    ASSERT_TRUE(f);
     ASSERT_EQ(f->doc.pins.size(), 1u);
     const std::uint64_t seed = 1;
     std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
@@ -163,7 +179,7 @@ TEST(Geometric, PinnedTabletopEndsAtThePin) {
 // cylinder is moved away and the cube placed at the pin (about 2 s on an idle machine).
 TEST(Geometric, AnItemOnThePinIsMovedAway) {
     auto f = load("tabletop-pinned.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop-pinned.xml not found";
+    ASSERT_TRUE(f);
     world::Scene& scene0 = f->doc.scene;
     const auto cyl = scene0.idOf("cylinder1");
     const auto t2 = scene0.idOf("table-2");
@@ -199,7 +215,7 @@ TEST(Geometric, AnItemOnThePinIsMovedAway) {
 // A pin off the surface or inside something the robot cannot move ends at once as bad input.
 TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
     auto f = load("tabletop.xml");
-    if (!f) GTEST_SKIP() << "worlds/tabletop.xml not found";
+    ASSERT_TRUE(f);
     // A fixed (non-graspable) box on table-2.
     world::Entity lamp;
     lamp.name = "lamp";
@@ -240,4 +256,3 @@ TEST(Geometric, PinsOffTheSurfaceOrInsideFurnitureAreRefused) {
 
 } // namespace
 } // namespace ts::tamp
-#endif
