@@ -1262,24 +1262,15 @@ void MainWindow::showUserGuide() {
     }
     // Shown in the application (Markdown with its screenshots), so it works offline and
     // without a desktop's file associations.
-    auto* dialog = new QDialog(this);
-    dialog->setObjectName(QStringLiteral("userGuideDialog"));
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setWindowTitle(tr("tamp-studio user guide"));
-    auto* v = new QVBoxLayout(dialog);
-    auto* browser = new QTextBrowser;
+    auto [dialog, browser, buttons] =
+        textDialog(QStringLiteral("userGuideDialog"), tr("tamp-studio user guide"), {860, 900});
     browser->setObjectName(QStringLiteral("userGuide"));
     browser->setOpenExternalLinks(true);
     browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
-    v->addWidget(browser);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     QPushButton* external =
         buttons->addButton(tr("Open in the desktop viewer"), QDialogButtonBox::ActionRole);
     connect(external, &QPushButton::clicked, dialog,
             [path] { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
-    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
-    v->addWidget(buttons);
-    dialog->resize(860, std::min(900, std::max(480, height() - 40)));
     dialog->show();
 }
 
@@ -1325,20 +1316,27 @@ QString MainWindow::shortcutSheet() const {
 }
 
 void MainWindow::showShortcuts() {
-    auto* dialog = new QDialog(this);
-    dialog->setObjectName(QStringLiteral("shortcutsDialog"));
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setWindowTitle(tr("Keyboard shortcuts"));
-    auto* v = new QVBoxLayout(dialog);
-    auto* text = new QTextBrowser;
+    auto [dialog, text, buttons] =
+        textDialog(QStringLiteral("shortcutsDialog"), tr("Keyboard shortcuts"), {560, 620});
     text->setObjectName(QStringLiteral("shortcutSheet"));
     text->setHtml(shortcutSheet());
+    dialog->show();
+}
+
+MainWindow::TextDialog MainWindow::textDialog(const QString& name, const QString& title,
+                                              QSize size) {
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(name);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(title);
+    auto* v = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser;
     v->addWidget(text);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
     v->addWidget(buttons);
-    dialog->resize(560, 620);
-    dialog->show();
+    dialog->resize(size.width(), std::min(size.height(), std::max(480, height() - 40)));
+    return {dialog, text, buttons};
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {

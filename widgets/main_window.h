@@ -16,10 +16,13 @@
 #include "document.h"
 
 class QAction;
+class QDialog;
+class QDialogButtonBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QTextBrowser;
 class QUndoView;
 
 namespace ts::widgets {
@@ -135,6 +138,13 @@ private:
     void plannerSettingsDialog();
     void rememberFolder(const QString& path);
     [[nodiscard]] QString selectionName() const;
+    /// A non-modal dialog with a text browser and a Close button (Help menu).
+    struct TextDialog {
+        QDialog* dialog;
+        QTextBrowser* text;
+        QDialogButtonBox* buttons;
+    };
+    TextDialog textDialog(const QString& name, const QString& title, QSize size);
     [[nodiscard]] QString lastFolder() const;
 
     Document* doc_ = nullptr;

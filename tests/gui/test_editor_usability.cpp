@@ -145,6 +145,15 @@ void showActive(MainWindow& window, QSize size = {1280, 800}) {
     QVERIFY(QTest::qWaitForWindowActive(&window));
 }
 
+/// Opens a bundled world in the window (closing it later discards the edits); shown and
+/// active at `size` unless the size is empty.
+bool openBundled(MainWindow& window, const char* world, QSize size = {1280, 800}) {
+    discardOnClose(window);
+    if (!window.loadWorld(source(world))) return false;
+    if (!size.isEmpty()) showActive(window, size);
+    return !QTest::currentTestFailed();
+}
+
 QString copyWorld(const QTemporaryDir& dir, const char* name) {
     const QString to = dir.filePath(QFileInfo(QString::fromLatin1(name)).fileName());
     QFile::copy(source(name), to);
@@ -169,9 +178,7 @@ private slots:
     //    inside a line edit being typed in it undoes the typing.
     void undoWorksWhereverTheFocusIs() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
-        showActive(window);
+        QVERIFY(openBundled(window, "worlds/tabletop.xml"));
         Document* doc = window.document();
         const Id cube = idOf(*doc, "cube1");
         doc->setSelection({cube});
@@ -217,9 +224,7 @@ private slots:
     //    surfaces, and the next click selects again.
     void escapeLeavesSetGoalMode() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
-        showActive(window);
+        QVERIFY(openBundled(window, "worlds/tabletop.xml"));
         auto* setGoal = button(window.goalsPanel(), "setGoalButton");
         auto* action = window.findChild<QAction*>(QStringLiteral("actionSetGoal"));
         QVERIFY(setGoal && action);
@@ -252,9 +257,7 @@ private slots:
     // 3. A result belongs to the world and the edit state it was computed for.
     void resultBelongsToItsWorldAndEditState() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
-        showActive(window);
+        QVERIFY(openBundled(window, "worlds/tabletop.xml"));
         PlanningPanel* panel = window.planningPanel();
         panel->controller()->setBackendFactory(instantBackend());
         auto* apply = button(panel, "applyButton");
@@ -377,8 +380,8 @@ private slots:
                                     .arg(timeline->height())
                                     .arg(chart->height())));
             // The whole planning panel fits its dock: nothing hides behind a scroll bar.
-            auto* planScroll = qobject_cast<QScrollArea*>(
-                window.planningPanel()->parentWidget()->parentWidget());
+            auto* planScroll =
+                qobject_cast<QScrollArea*>(window.planningPanel()->parentWidget()->parentWidget());
             QVERIFY(planScroll);
             QVERIFY2(!planScroll->verticalScrollBar()->isVisible(),
                      qPrintable(QStringLiteral("panel needs %1 of %2 pixels; widget %3, max %4")
@@ -465,9 +468,7 @@ private slots:
     // 7. The gizmo's arrow is grabbed along its shaft, a few pixels off its centre line too.
     void gizmoShaftCanBeGrabbed() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
-        showActive(window, QSize(1100, 760));
+        QVERIFY(openBundled(window, "worlds/tabletop.xml", QSize(1100, 760)));
         Document* doc = window.document();
         Viewport* view = window.viewport();
         const Id cube = idOf(*doc, "cube1");
@@ -528,8 +529,7 @@ private slots:
 
         // The dock's rows and bars after a run.
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        QVERIFY(openBundled(window, "worlds/tabletop.xml", {}));
         PlanningPanel* panel = window.planningPanel();
         panel->controller()->setBackendFactory(instantBackend());
         const auto result = planAndWait(panel);
@@ -643,8 +643,7 @@ private slots:
     // 12. A goal that already holds: said so, nothing to apply.
     void goalThatAlreadyHoldsSaysSo() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
+        QVERIFY(openBundled(window, "worlds/tabletop.xml", {}));
         Document* doc = window.document();
         // cube1 stands on table-1 already: set that goal with the goal tool's clicks.
         GoalsPanel* goals = window.goalsPanel();
@@ -708,9 +707,7 @@ private slots:
     // 14. Undo labels name the entity.
     void undoLabelsNameTheEntity() {
         MainWindow window(nullptr, false);
-        discardOnClose(window);
-        QVERIFY(window.loadWorld(source("worlds/tabletop.xml")));
-        showActive(window);
+        QVERIFY(openBundled(window, "worlds/tabletop.xml"));
         Document* doc = window.document();
         const Id cube = idOf(*doc, "cube1");
         doc->setSelection({cube});
