@@ -30,10 +30,17 @@ endfunction()
 
 # ts_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...])
 function(ts_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  # TIMEOUT: seconds after which ctest stops each test of the binary (a hang is a failure,
+  # not a wait); default: ctest's own.
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ts::options ${T_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TS_SHARED_DIR="${TS_SHARED_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  if(T_TIMEOUT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  endif()
 endfunction()

@@ -445,7 +445,7 @@ CommandSpec benchPddlCommand() {
     };
     spec.run = [](const ParsedArgs& args) {
         std::string suite = args.valueOr("suite", std::string(TS_SHARED_DIR) + "/benchmarks");
-        auto timeout = args.number("timeout", 10.0);
+        auto timeout = args.seconds("timeout", 10.0);
         auto memory = args.integer("memory", 4096);
         if (!timeout || !memory) return int(kExitBadInput);
         std::string plannerArg = args.valueOr("planner", "ff");

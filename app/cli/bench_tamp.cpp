@@ -42,7 +42,7 @@ struct WorldFigures {
 
 int runBench(const ParsedArgs& args) {
     auto seeds = args.integer("seeds", 20);
-    auto timeout = args.number("timeout", 120.0);
+    auto timeout = args.seconds("timeout", 120.0);
     if (!seeds || !timeout || *seeds < 1) return kExitBadInput;
     std::vector<std::string> worlds = args.values("world");
     if (worlds.empty()) worlds = {"library", "hampered", "close_quarters"};

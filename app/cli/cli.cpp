@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli.h"
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <sstream>
 
+#include "core/parse.h"
 #include "core/version.h"
 
 namespace ts::cli {
@@ -79,13 +82,18 @@ std::vector<std::string> ParsedArgs::values(const std::string& name) const {
 std::optional<double> ParsedArgs::number(const std::string& name, double fallback) const {
     auto v = value(name);
     if (!v) return fallback;
-    try {
-        std::size_t used = 0;
-        double d = std::stod(*v, &used);
-        if (used == v->size()) return d;
-    } catch (const std::exception&) {
-    }
-    std::fprintf(stderr, "tamp: --%s expects a number, got '%s'\n", name.c_str(), v->c_str());
+    auto d = core::parseFiniteNumber(*v, "--" + name);
+    if (d) return *d;
+    std::fprintf(stderr, "tamp: %s\n", d.error().message.c_str());
+    return std::nullopt;
+}
+
+std::optional<double> ParsedArgs::seconds(const std::string& name, double fallback) const {
+    auto v = value(name);
+    if (!v) return fallback;
+    auto d = core::parseSeconds(*v, "--" + name);
+    if (d) return *d;
+    std::fprintf(stderr, "tamp: %s\n", d.error().message.c_str());
     return std::nullopt;
 }
 
@@ -181,9 +189,20 @@ core::CancelToken interruptToken() {
     return interruptSource().token();
 }
 
-int runCli(int argc, char** argv) {
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+namespace {
+
+/// Buffered output fails late (a full disk, /dev/full, a closed pipe): flush, check the
+/// stream's error flag, and turn a success into exit 1 when the output was lost.
+int checkStandardOutput(int code) {
+    const bool flushed = std::fflush(stdout) == 0;
+    const int err = errno;
+    if (flushed && !std::ferror(stdout)) return code;
+    std::fprintf(stderr, "tamp: cannot write to standard output%s%s\n", flushed ? "" : ": ",
+                 flushed ? "" : std::strerror(err));
+    return code == kExitOk ? int(kExitBadInput) : code;
+}
+
+int runCommand(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         std::fputs(topHelp().c_str(), stderr);
@@ -233,6 +252,22 @@ int runCli(int argc, char** argv) {
     }
     std::fprintf(stderr, "tamp: unknown command '%s' (see 'tamp --help')\n", first.c_str());
     return kExitBadInput;
+}
+
+} // namespace
+
+void installInterruptHandlers() {
+    (void)interruptSource(); // constructed here, never first inside the handler
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+}
+
+int runCli(int argc, char** argv) {
+    installInterruptHandlers();
+    return checkStandardOutput(runCommand(argc, argv));
 }
 
 } // namespace ts::cli

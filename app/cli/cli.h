@@ -43,8 +43,12 @@ public:
     [[nodiscard]] std::optional<std::string> value(const std::string& name) const;
     [[nodiscard]] std::string valueOr(const std::string& name, const std::string& fallback) const;
     [[nodiscard]] std::vector<std::string> values(const std::string& name) const;
-    /// Parses --name as a number; on a malformed value prints an error and returns nullopt.
+    /// Parses --name as a finite number; on a malformed, infinite or NaN value prints an
+    /// error and returns nullopt.
     [[nodiscard]] std::optional<double> number(const std::string& name, double fallback) const;
+    /// Parses --name as a time limit (core::parseSeconds: finite, >= 0, 0 = no limit); on
+    /// anything else prints an error and returns nullopt.
+    [[nodiscard]] std::optional<double> seconds(const std::string& name, double fallback) const;
     [[nodiscard]] std::optional<long long> integer(const std::string& name,
                                                    long long fallback) const;
 };
@@ -63,7 +67,12 @@ struct CommandSpec {
 /// All subcommands, in the order `tamp --help` lists them.
 [[nodiscard]] const std::vector<CommandSpec>& commands();
 
-/// Runs the CLI; returns the process exit code. Never throws.
+/// SIGINT/SIGTERM cancel interruptToken() instead of killing the process. Idempotent; main()
+/// calls it before anything else, runCli() again.
+void installInterruptHandlers();
+
+/// Runs the CLI; returns the process exit code. Never throws. A command that succeeded but
+/// could not write its standard output exits 1 ("cannot write to standard output").
 int runCli(int argc, char** argv);
 
 /// Parses argv against a spec. On error prints "tamp NAME: ..." and returns nullopt.

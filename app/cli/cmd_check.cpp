@@ -124,10 +124,23 @@ int run(const ParsedArgs& args) {
     world::GridMapOptions opt;
     opt.include = {Eigen::Vector2d(doc.robot.x, doc.robot.y)};
     const world::GridMap map = world::buildGridMap(scene, opt);
-    const bool startFree = world::isFree(map.dilated, doc.robot.x, doc.robot.y);
+    const bool onMap = world::insideMap(map.dilated, doc.robot.x, doc.robot.y);
+    const bool startFree = onMap && world::isFree(map.dilated, doc.robot.x, doc.robot.y);
     std::printf("robot start on the grid map (%.2f m cells, %.2f m footprint): %s\n",
-                opt.resolution, opt.robotRadius, startFree ? "free" : "blocked");
-    if (!startFree) {
+                opt.resolution, opt.robotRadius,
+                startFree ? "free" : (onMap ? "blocked" : "outside the map"));
+    if (!onMap) {
+        const auto& g = map.dilated;
+        std::fprintf(stderr,
+                     "%s: error: the robot's start pose (%g, %g) is outside the map, which "
+                     "covers x %.2f to %.2f and y %.2f to %.2f m (at most %d cells of %.2f m "
+                     "per side around the furniture)\n",
+                     path.c_str(), doc.robot.x, doc.robot.y, g.originX,
+                     g.originX + g.width * g.resolution, g.originY,
+                     g.originY + g.height * g.resolution, world::kMaxGridCellsPerSide,
+                     g.resolution);
+        ++problems;
+    } else if (!startFree) {
         std::fprintf(stderr, "%s: error: the robot's start pose (%.2f, %.2f) is blocked\n",
                      path.c_str(), doc.robot.x, doc.robot.y);
         ++problems;

@@ -169,13 +169,8 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
         return std::nullopt;
     }
     s.search.heuristic = *heuristic;
-    auto timeout = args.number("timeout", 0.0);
+    auto timeout = args.seconds("timeout", 0.0);
     if (!timeout) return std::nullopt;
-    if (!(*timeout >= 0.0)) {
-        reportError("plan", core::badInput("--timeout must be a non-negative number of seconds "
-                                           "(0: no limit)"));
-        return std::nullopt;
-    }
     s.search.timeoutSeconds = *timeout;
     auto memory = args.integer("memory", 0);
     if (!memory) return std::nullopt;

@@ -9,6 +9,7 @@
 #include "cli.h"
 
 #if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
+#include "core/parse.h"
 #include "core/text_file.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
@@ -41,8 +42,12 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     auto seed = args.integer("seed", static_cast<long long>(p.doc.planner.seed));
     if (!seed) return core::fail(core::badInput("--seed expects an integer"));
     if (*seed < 0) return core::fail(core::badInput("--seed must not be negative"));
-    auto timeout = args.number("timeout", p.doc.planner.timeBudget);
-    if (!timeout) return core::fail(core::badInput("--timeout expects a number of seconds"));
+    std::optional<double> timeout = p.doc.planner.timeBudget;
+    if (auto text = args.value("timeout")) {
+        auto t = core::parseSeconds(*text, "--timeout");
+        if (!t) return core::fail(t.error());
+        timeout = *t;
+    }
     std::vector<std::string> goals = args.values("goal");
     if (goals.empty()) goals = p.doc.goals;
     if (goals.empty())

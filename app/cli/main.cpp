@@ -2,5 +2,6 @@
 #include "cli.h"
 
 int main(int argc, char** argv) {
+    ts::cli::installInterruptHandlers();
     return ts::cli::runCli(argc, argv);
 }

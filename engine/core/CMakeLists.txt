@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h" @ONLY)
 ts_add_module(core
-  SOURCES error.cpp log.cpp paths.cpp rng.cpp text_file.cpp
+  SOURCES error.cpp log.cpp parse.cpp paths.cpp rng.cpp text_file.cpp
   DEPS Threads::Threads)
 target_include_directories(ts_core PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # Developer builds find assets/ and worlds/ in the source tree (see paths.h).

@@ -39,15 +39,10 @@ class Deadline {
 public:
     using Clock = std::chrono::steady_clock;
 
-    /// seconds <= 0 means no time limit.
+    /// seconds <= 0 (or NaN) means no time limit. A limit beyond what the clock can
+    /// represent (inf, 9e18) saturates to "never" instead of overflowing into the past.
     explicit Deadline(double seconds = 0.0, CancelToken token = {})
-        : start_(Clock::now()), token_(std::move(token)) {
-        if (seconds > 0)
-            end_ = start_ + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(seconds));
-        else
-            end_ = Clock::time_point::max();
-    }
+        : start_(Clock::now()), end_(saturatedEnd(start_, seconds)), token_(std::move(token)) {}
     [[nodiscard]] bool cancelled() const { return token_.cancelled(); }
     [[nodiscard]] bool expired() const { return Clock::now() >= end_; }
     [[nodiscard]] bool stop() const { return cancelled() || expired(); }
@@ -55,6 +50,18 @@ public:
         return std::chrono::duration<double>(Clock::now() - start_).count();
     }
     [[nodiscard]] const CancelToken& token() const { return token_; }
+
+    /// start + seconds, or time_point::max() when seconds is not a positive number or the
+    /// sum does not fit the clock.
+    [[nodiscard]] static Clock::time_point saturatedEnd(Clock::time_point start, double seconds) {
+        if (!(seconds > 0.0)) return Clock::time_point::max();
+        const double room =
+            std::chrono::duration<double>(Clock::time_point::max() - start).count();
+        // Compare in double with a margin: the conversion back to ticks rounds.
+        if (!(seconds < 0.5 * room)) return Clock::time_point::max();
+        return start + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(seconds));
+    }
 
 private:
     Clock::time_point start_;

@@ -4,13 +4,22 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <optional>
 #include <exception>
 #include <filesystem>
 #include <string>
 
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include "core/text_file.h"
 
 namespace ts::geometry {
 
@@ -89,6 +98,150 @@ core::Result<std::shared_ptr<const TriangleMesh>> convert(const aiScene* scene, 
     return std::shared_ptr<const TriangleMesh>(std::move(mesh));
 }
 
+// Every file assimp opens on our behalf goes through here: the mesh itself and whatever it
+// references (glTF buffers and images, OBJ mtllib, DAE includes). Each must be a regular file
+// within the size limits and, except the mesh the caller named, resolve (symlinks and ".."
+// included) inside the allowed folder tree. glTF data: URIs are decoded by assimp from the
+// glTF text itself, which is within the limit already.
+class ImportGuard {
+public:
+    ImportGuard(std::string mainPath, std::string root, const MeshLimits& limits)
+        : mainPath_(std::move(mainPath)), limits_(limits) {
+        if (root.empty()) return; // deny every reference (imports from memory)
+        if (char* real = ::realpath(root.c_str(), nullptr)) {
+            root_ = real;
+            std::free(real);
+            if (root_.back() != '/') root_ += '/';
+        }
+    }
+
+    /// The bytes of `file`, or the reason it may not be opened (also kept in refusal()).
+    core::Result<std::shared_ptr<const std::string>> read(const std::string& file) {
+        auto r = check(file);
+        if (!r && !refusal_) refusal_ = r.error();
+        return r;
+    }
+    [[nodiscard]] bool allowed(const std::string& file) const {
+        std::string real;
+        return inside(file, real).has_value();
+    }
+    [[nodiscard]] const std::optional<core::Error>& refusal() const { return refusal_; }
+
+private:
+    std::string mainPath_;
+    std::string root_; ///< realpath with a trailing '/', empty: nothing but the main file
+    MeshLimits limits_;
+    std::size_t total_ = 0;
+    std::map<std::string, std::shared_ptr<const std::string>> cache_; ///< by real path
+    std::optional<core::Error> refusal_;
+
+    // The real path of `file` when it is the main file or lies inside the root.
+    std::optional<core::Error> inside(const std::string& file, std::string& real) const {
+        if (file == mainPath_) {
+            real = file;
+            return std::nullopt;
+        }
+        if (root_.empty())
+            return core::badInput("refers to another file, '" + file +
+                                  "', which is not read for a mesh given as bytes");
+        char* r = ::realpath(file.c_str(), nullptr);
+        if (r == nullptr)
+            return core::notFound("refers to '" + file + "', which does not exist");
+        real = r;
+        std::free(r);
+        if (!real.starts_with(root_))
+            return core::badInput("refers to '" + file + "' (" + real +
+                                  "), outside the folder tree it may read from (" +
+                                  root_.substr(0, root_.size() - 1) + ")");
+        return std::nullopt;
+    }
+
+    core::Result<std::shared_ptr<const std::string>> check(const std::string& file) {
+        std::string real;
+        if (auto e = inside(file, real)) return core::fail(*e);
+        if (auto it = cache_.find(real); it != cache_.end()) return it->second;
+        const std::size_t room = limits_.maxTotalBytes > total_ ? limits_.maxTotalBytes - total_ : 0;
+        auto bytes = core::readRegularFile(real, std::min(limits_.maxFileBytes, room));
+        if (!bytes) {
+            core::Error e = bytes.error();
+            if (file != mainPath_) e.message = "refers to '" + file + "', which " + e.message;
+            if (room < limits_.maxFileBytes && e.message.find("larger than") != std::string::npos)
+                e.message += " (the mesh and its references together may have " +
+                             std::to_string(limits_.maxTotalBytes) + " bytes)";
+            return core::fail(std::move(e));
+        }
+        total_ += bytes->size();
+        auto shared = std::make_shared<const std::string>(std::move(*bytes));
+        cache_.emplace(real, shared);
+        return shared;
+    }
+};
+
+class GuardedIoSystem : public Assimp::IOSystem {
+public:
+    explicit GuardedIoSystem(ImportGuard& guard) : guard_(guard) {}
+    bool Exists(const char* file) const override { return file && guard_.allowed(file); }
+    char getOsSeparator() const override { return '/'; }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (!file || !mode || std::strpbrk(mode, "wa+")) return nullptr; // read only
+        auto bytes = guard_.read(file);
+        if (!bytes) return nullptr;
+        const std::string& b = **bytes;
+        auto* copy = new std::uint8_t[b.size() + 1];
+        std::memcpy(copy, b.data(), b.size());
+        return new Assimp::MemoryIOStream(copy, b.size(), /*own=*/true);
+    }
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+private:
+    ImportGuard& guard_;
+};
+
+// A PLY header declares its element counts up front, and assimp allocates for them before
+// reading a vertex: 2e9 vertices in a 200-byte file end in std::bad_alloc. Every element
+// takes at least one byte, so a count above the file size (or the limits) is refused here.
+core::Status checkPlyHeader(std::string_view bytes, const MeshLimits& limits) {
+    if (!bytes.starts_with("ply")) return {};
+    std::size_t pos = 0;
+    for (int line = 0; line < 10'000 && pos < bytes.size(); ++line) {
+        std::size_t end = bytes.find('\n', pos);
+        if (end == std::string_view::npos) end = bytes.size();
+        std::string_view l = bytes.substr(pos, end - pos);
+        pos = end + 1;
+        if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+        if (l == "end_header") return {};
+        if (!l.starts_with("element ")) continue;
+        l.remove_prefix(8);
+        const auto space = l.find(' ');
+        if (space == std::string_view::npos) continue;
+        const std::string name(l.substr(0, space));
+        std::string_view count = l.substr(space + 1);
+        while (!count.empty() && count.front() == ' ')
+            count.remove_prefix(1);
+        while (!count.empty() && count.back() == ' ')
+            count.remove_suffix(1);
+        unsigned long long n = 0;
+        const auto [p, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
+        if (ec != std::errc() || p != count.data() + count.size())
+            return core::fail(core::badInput("PLY header: element '" + name +
+                                             "' has a malformed count '" + std::string(count) +
+                                             "'"));
+        if (name == "vertex" && n > limits.maxVertices)
+            return core::fail(core::badInput("PLY header declares " + std::to_string(n) +
+                                             " vertices, more than the limit of " +
+                                             std::to_string(limits.maxVertices)));
+        if (name == "face" && n > limits.maxTriangles)
+            return core::fail(core::badInput("PLY header declares " + std::to_string(n) +
+                                             " faces, more than the limit of " +
+                                             std::to_string(limits.maxTriangles)));
+        if (n > bytes.size())
+            return core::fail(core::badInput(
+                "PLY header declares " + std::to_string(n) + " " + name + " elements, but the "
+                "file has only " + std::to_string(bytes.size()) + " bytes"));
+    }
+    return {};
+}
+
 core::Status checkScale(double scale) {
     if (!std::isfinite(scale) || scale <= 0.0)
         return core::fail(
@@ -122,7 +275,8 @@ core::Status validateMesh(const TriangleMesh& mesh, const MeshLimits& limits) {
 }
 
 core::Result<std::shared_ptr<const TriangleMesh>> importMesh(const std::string& path, double scale,
-                                                             const MeshLimits& limits) {
+                                                             const MeshLimits& limits,
+                                                             const std::string& referenceRoot) {
     namespace fs = std::filesystem;
     auto withPath = [&](core::Error e) {
         e.message = "mesh '" + path + "': " + e.message;
@@ -133,18 +287,22 @@ core::Result<std::shared_ptr<const TriangleMesh>> importMesh(const std::string& 
     if (!isSupportedMeshExtension(ext))
         return withPath(core::badInput("unsupported mesh format '" + ext +
                                        "' (accepted: " + supportedList() + ")"));
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return withPath(core::notFound("no such file"));
-    const auto bytes = fs::file_size(path, ec);
-    if (ec) return withPath(core::ioError("cannot read its size: " + ec.message()));
-    if (bytes > limits.maxFileBytes)
-        return withPath(core::badInput("file is " + std::to_string(bytes) +
-                                       " bytes, larger than the mesh limit of " +
-                                       std::to_string(limits.maxFileBytes)));
-    if (bytes == 0) return withPath(core::badInput("file is empty"));
+    std::string root = referenceRoot;
+    if (root.empty()) {
+        const fs::path parent = fs::path(path).parent_path();
+        root = parent.empty() ? "." : parent.string();
+    }
+    ImportGuard guard(path, root, limits);
+    auto bytes = guard.read(path);
+    if (!bytes) return withPath(bytes.error());
+    if ((*bytes)->empty()) return withPath(core::badInput("file is empty"));
+    if (auto s = checkPlyHeader(**bytes, limits); !s) return withPath(s.error());
     try {
         Assimp::Importer importer;
+        importer.SetIOHandler(new GuardedIoSystem(guard)); // the importer owns it
         const aiScene* scene = importer.ReadFile(path, kImportFlags);
+        // A refused reference is the reason, whatever assimp made of the missing file.
+        if (guard.refusal()) return withPath(*guard.refusal());
         if (!scene)
             return withPath(
                 core::badInput(std::string("cannot import: ") + importer.GetErrorString()));
@@ -152,6 +310,7 @@ core::Result<std::shared_ptr<const TriangleMesh>> importMesh(const std::string& 
         if (!r) return withPath(r.error());
         return r;
     } catch (const std::exception& e) {
+        if (guard.refusal()) return withPath(*guard.refusal());
         return withPath(core::badInput(std::string("cannot import: ") + e.what()));
     } catch (...) {
         return withPath(core::badInput("cannot import: unknown importer failure"));
@@ -170,11 +329,18 @@ core::Result<std::shared_ptr<const TriangleMesh>> importMeshFromMemory(std::stri
         return core::fail(core::badInput("mesh data larger than the limit of " +
                                          std::to_string(limits.maxFileBytes) + " bytes"));
     if (bytes.empty()) return core::fail(core::badInput("mesh data is empty"));
+    if (auto s = checkPlyHeader(bytes, limits); !s) return core::fail(s.error());
     const std::string hint = lower(extension);
+    // No file may be opened: assimp serves the buffer under a magic name and hands every
+    // other name (an mtllib, a glTF buffer) to this IO system, which refuses it.
+    ImportGuard guard({}, {}, limits);
     try {
         Assimp::Importer importer;
+        importer.SetIOHandler(new GuardedIoSystem(guard));
         const aiScene* scene =
             importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
+        if (guard.refusal())
+            return core::fail(core::badInput("cannot import mesh: it " + guard.refusal()->message));
         if (!scene)
             return core::fail(
                 core::badInput(std::string("cannot import mesh: ") + importer.GetErrorString()));

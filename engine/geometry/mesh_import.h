@@ -17,7 +17,8 @@
 namespace ts::geometry {
 
 struct MeshLimits {
-    std::size_t maxFileBytes = 16u << 20; ///< 16 MiB
+    std::size_t maxFileBytes = 16u << 20;  ///< 16 MiB, for the mesh and each file it references
+    std::size_t maxTotalBytes = 64u << 20; ///< the mesh and all its references together
     std::size_t maxVertices = 500'000;
     std::size_t maxTriangles = 1'000'000;
     double maxExtent = 10.0; ///< largest bounding-box edge after scaling (m)
@@ -31,11 +32,19 @@ inline constexpr MeshLimits kDefaultMeshLimits{};
 
 /// Loads every mesh of the file, applies the node transforms, merges them into one triangle
 /// mesh and multiplies coordinates by `scale` (file units → metres, e.g. 0.001 for mm).
+/// The file must be a regular file within the limits (a directory, FIFO, device or symlink
+/// loop is refused by name, never opened for reading). Every other file the mesh makes
+/// assimp open (glTF buffers and images, OBJ mtllib, DAE references) must also be a regular
+/// file within the limits and resolve, symlinks and ".." included, inside `referenceRoot`
+/// (empty: the mesh file's own folder); glTF data: URIs need no file. A PLY header whose
+/// element counts exceed the limits or the file size is refused before assimp allocates.
 [[nodiscard]] core::Result<std::shared_ptr<const TriangleMesh>>
-importMesh(const std::string& path, double scale = 1.0, const MeshLimits& limits = {});
+importMesh(const std::string& path, double scale = 1.0, const MeshLimits& limits = {},
+           const std::string& referenceRoot = {});
 
 /// Same from a memory buffer; `extension` selects the importer (one of the accepted ones).
-/// External references (OBJ materials, glTF buffers) are not resolved. Used by the fuzzer.
+/// External references (OBJ materials, glTF buffers) are refused: no file is opened. Used by
+/// the fuzzer.
 [[nodiscard]] core::Result<std::shared_ptr<const TriangleMesh>>
 importMeshFromMemory(std::string_view bytes, std::string_view extension, double scale = 1.0,
                      const MeshLimits& limits = {});

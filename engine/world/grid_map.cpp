@@ -12,7 +12,7 @@ namespace {
 
 using Point = Eigen::Vector2d;
 
-constexpr int kMaxCellsPerSide = 8192;
+constexpr int kMaxCellsPerSide = kMaxGridCellsPerSide;
 constexpr int kCircleSegments = 16;
 
 double cross(const Point& o, const Point& a, const Point& b) {
@@ -224,10 +224,14 @@ geometry::Grid2D projectScene(const Scene& scene, const GridMapOptions& opt) {
     // Snap the origin to the resolution so maps of the same world line up.
     grid.originX = std::floor(x0 / grid.resolution) * grid.resolution;
     grid.originY = std::floor(y0 / grid.resolution) * grid.resolution;
-    grid.width = std::clamp(static_cast<int>(std::ceil((x1 - grid.originX) / grid.resolution)), 1,
-                            kMaxCellsPerSide);
-    grid.height = std::clamp(static_cast<int>(std::ceil((y1 - grid.originY) / grid.resolution)), 1,
-                             kMaxCellsPerSide);
+    // Clamped as doubles: a far-away include point must not overflow the int conversion.
+    auto cells = [&](double extent) {
+        const double n = std::ceil(extent / grid.resolution);
+        return static_cast<int>(std::clamp(std::isfinite(n) ? n : 1.0, 1.0,
+                                           static_cast<double>(kMaxCellsPerSide)));
+    };
+    grid.width = cells(x1 - grid.originX);
+    grid.height = cells(y1 - grid.originY);
     grid.occupied.assign(static_cast<std::size_t>(grid.width) * grid.height, 0);
     for (const auto& part : parts)
         rasterise(grid, convexHull(footprintPoints(*part.shape, part.pose)));

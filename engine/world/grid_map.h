@@ -14,6 +14,9 @@
 
 namespace ts::world {
 
+/// The map grows to include the scene and the `include` points, up to this many cells per side.
+inline constexpr int kMaxGridCellsPerSide = 8192;
+
 struct GridMapOptions {
     double resolution = 0.05;  ///< m per cell
     double robotRadius = 0.27; ///< dilation radius (TIAGo base footprint)
@@ -50,8 +53,16 @@ struct GridMap {
 [[nodiscard]] std::optional<geometry::Cell>
 nearestFreeCell(const geometry::Grid2D& grid, geometry::Cell from, double maxRadius = 5.0);
 
+/// True when (x, y) lies on the map's area (also false for NaN; no int overflow far away).
+[[nodiscard]] inline bool insideMap(const geometry::Grid2D& grid, double x, double y) {
+    return x >= grid.originX && y >= grid.originY &&
+           x < grid.originX + grid.width * grid.resolution &&
+           y < grid.originY + grid.height * grid.resolution;
+}
+
+/// Free for the base centre; a point outside the map is not free.
 [[nodiscard]] inline bool isFree(const geometry::Grid2D& grid, double x, double y) {
-    return !grid.blocked(grid.cellAt(x, y));
+    return insideMap(grid, x, y) && !grid.blocked(grid.cellAt(x, y));
 }
 
 } // namespace ts::world

@@ -15,6 +15,19 @@ const char* toString(EntityKind kind) {
     return "unknown";
 }
 
+namespace {
+
+// Normalises in place when needed (so a pose read from a file keeps its exact value), with a
+// norm that neither overflows (1e200) nor underflows; false for zero or out-of-range norms.
+bool normaliseOrientation(Eigen::Quaterniond& q) {
+    const double n = q.coeffs().stableNorm();
+    if (!std::isfinite(n) || n < 1e-9) return false;
+    if (std::abs(n - 1.0) > 1e-12) q.coeffs() /= n;
+    return true;
+}
+
+} // namespace
+
 const SupportSurface* Entity::surface(std::string_view surfaceName) const {
     for (const auto& s : surfaces)
         if (s.name == surfaceName) return &s;
@@ -45,10 +58,9 @@ core::Result<EntityId> Scene::add(Entity e) {
         }
     if (!e.local.position.allFinite() || !e.local.orientation.coeffs().allFinite())
         return core::fail(core::badInput("entity '" + e.name + "': non-finite pose"));
-    if (e.local.orientation.norm() < 1e-9)
-        return core::fail(core::badInput("entity '" + e.name + "': zero quaternion"));
-    // Only renormalise when needed, so a pose read from a file keeps its exact value.
-    if (std::abs(e.local.orientation.norm() - 1.0) > 1e-12) e.local.orientation.normalize();
+    if (!normaliseOrientation(e.local.orientation))
+        return core::fail(core::badInput("entity '" + e.name +
+                                         "': the orientation quaternion is zero or out of range"));
     e.id = EntityId{nextId_++};
     const EntityId id = e.id;
     byName_.emplace(e.name, id);
@@ -180,11 +192,11 @@ geometry::Aabb Scene::bounds() const {
 core::Status Scene::setLocalPose(EntityId id, const geometry::Pose& local) {
     Entity* e = findMutable(id);
     if (!e) return core::fail(core::notFound("no entity with id " + std::to_string(toIndex(id))));
+    geometry::Pose checked = local;
     if (!local.position.allFinite() || !local.orientation.coeffs().allFinite() ||
-        local.orientation.norm() < 1e-9)
+        !normaliseOrientation(checked.orientation))
         return core::fail(core::badInput("entity '" + e->name + "': invalid pose"));
-    e->local = local;
-    if (std::abs(e->local.orientation.norm() - 1.0) > 1e-12) e->local.orientation.normalize();
+    e->local = checked;
     ++revision_;
     return {};
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -101,6 +102,21 @@ struct NumberReader {
     }
 };
 
+// The folder tree the files a mesh references (glTF buffers, OBJ mtllib) may come from: the
+// world's folder when the mesh lies inside it, otherwise the mesh's own folder (a mesh the
+// editor imported from elsewhere keeps working).
+std::string referenceRootFor(const std::string& mesh, const std::string& baseDir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(baseDir.empty() ? "." : baseDir, ec);
+    if (ec) return {};
+    const fs::path real = fs::weakly_canonical(mesh, ec);
+    if (ec) return {};
+    const fs::path rel = real.lexically_relative(base);
+    if (rel.empty() || *rel.begin() == "..") return {};
+    return base.string();
+}
+
 struct Pending {
     const XMLElement* el = nullptr;
     Entity entity;
@@ -131,16 +147,26 @@ bool readPose(const Ctx& ctx, const XMLElement* parent, const std::string& name,
         } else {
             Eigen::Quaterniond q(nr.getOr(o, "w", 1.0), nr.getOr(o, "x", 0.0),
                                  nr.getOr(o, "y", 0.0), nr.getOr(o, "z", 0.0));
-            const double n = q.norm();
-            if (nr.ok && n < 1e-9) {
+            // stableNorm: (1e200, 0, 0, 0) has norm 1e200, not inf (and normalises to the
+            // identity instead of to zeros).
+            const double n = q.coeffs().stableNorm();
+            char shown[32];
+            std::snprintf(shown, sizeof shown, "%.6g", n);
+            if (nr.ok && n == 0.0) {
                 ctx.error(o, name, "orientation is a zero quaternion");
+                return false;
+            }
+            if (nr.ok && (n < 1e-9 || !std::isfinite(n))) {
+                ctx.error(o, name,
+                          std::string("orientation quaternion has norm ") + shown +
+                              ", out of range for a rotation (expected near 1)");
                 return false;
             }
             if (nr.ok && std::abs(n - 1.0) > kUnitQuaternionTolerance) {
                 ctx.warning(o, name,
-                            "orientation quaternion has norm " + std::to_string(n) +
+                            std::string("orientation quaternion has norm ") + shown +
                                 "; normalised");
-                q.normalize();
+                q.coeffs() /= n;
             }
             pose.orientation = q;
         }
@@ -309,7 +335,8 @@ std::optional<Pending> readObject(const Ctx& ctx, const XMLElement* el, const Lo
         if (auto it = cache.meshes.find(key); it != cache.meshes.end()) {
             data = it->second;
         } else {
-            auto r = geometry::importMesh(key.first, scale, opt.meshLimits);
+            auto r = geometry::importMesh(key.first, scale, opt.meshLimits,
+                                          referenceRootFor(key.first, baseDir));
             if (!r) {
                 ctx.error(m, label, "unreadable mesh: " + r.error().message);
                 return std::nullopt;
@@ -599,6 +626,21 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
         report.errors.push_back(core::badInput("world file is larger than the limit of " +
                                                    std::to_string(options.maxFileBytes) + " bytes",
                                                core::SourceLocation{fileName, 0, 0}));
+        return report;
+    }
+    // XML is UTF-8 here; a stray byte would end up in a name and from there in JSON records
+    // and PDDL, so the file is refused where the byte is.
+    if (auto bad = core::firstInvalidUtf8(xml)) {
+        const std::string_view before = xml.substr(0, *bad);
+        const auto line = 1 + std::ranges::count(before, '\n');
+        const auto lastNewline = before.rfind('\n');
+        const auto column = lastNewline == std::string_view::npos ? *bad + 1 : *bad - lastNewline;
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(xml[*bad]));
+        report.errors.push_back(core::badInput(
+            std::string("the file is not valid UTF-8: byte ") + hex +
+                " does not start a well-formed character",
+            core::SourceLocation{fileName, static_cast<int>(line), static_cast<int>(column)}));
         return report;
     }
     tinyxml2::XMLDocument xdoc(/*processEntities=*/false, tinyxml2::COLLAPSE_WHITESPACE);

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "render/offscreen_context.h"
 #include "render/renderer.h"
@@ -46,4 +48,25 @@ struct OffscreenRenderer {
     }
 };
 
+/// True when the developer asked to run without GL on purpose (TS_ALLOW_NO_GL=1). Otherwise a
+/// missing off-screen context fails the render tests: a broken OSMesa set-up must not pass.
+[[nodiscard]] inline bool noGlAllowed() {
+    const char* env = std::getenv("TS_ALLOW_NO_GL");
+    return env != nullptr && std::string(env) == "1";
+}
+
 } // namespace ts::render::testing
+
+/// Declares `var`, the shared OffscreenRenderer*; without GL the test fails (or skips, when
+/// TS_ALLOW_NO_GL=1 asks for it).
+#define TS_REQUIRE_GL(var)                                                                         \
+    std::string var##_why;                                                                         \
+    ::ts::render::testing::OffscreenRenderer* var =                                                \
+        ::ts::render::testing::OffscreenRenderer::instance(&var##_why);                            \
+    if (var == nullptr) {                                                                          \
+        if (::ts::render::testing::noGlAllowed())                                                  \
+            GTEST_SKIP() << "no off-screen OpenGL (skipped: TS_ALLOW_NO_GL=1): " << var##_why;     \
+        FAIL() << "no off-screen OpenGL: " << var##_why                                            \
+               << " (set TS_ALLOW_NO_GL=1 to skip the render tests on purpose)";                   \
+    }                                                                                              \
+    static_assert(true)

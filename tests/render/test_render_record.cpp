@@ -131,9 +131,7 @@ std::vector<Moment> moments(const world::Scene& scene, const tamp::ExecutionReco
 }
 
 TEST(RecordSnapshots, TabletopSolveMomentsMatchGoldens) {
-    std::string why;
-    OffscreenRenderer* gl = OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved) << s.result.message;
@@ -180,9 +178,7 @@ TEST(RecordSnapshots, TabletopSolveMomentsMatchGoldens) {
 }
 
 TEST(RecordSnapshots, MomentsDiffer) {
-    std::string why;
-    OffscreenRenderer* gl = OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved);
@@ -206,9 +202,7 @@ int run(const std::string& command) {
 }
 
 TEST(RenderCommand, RecordAndTimeRenderTheRecordedMoment) {
-    std::string why;
-    if (OffscreenRenderer::instance(&why) == nullptr)
-        GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved);
@@ -234,7 +228,6 @@ TEST(RenderCommand, RecordAndTimeRenderTheRecordedMoment) {
     EXPECT_EQ(image->width, kWidth);
     EXPECT_EQ(image->height, kHeight);
     // The command draws exactly what the library call draws (its camera fitted to the moment).
-    OffscreenRenderer* gl = OffscreenRenderer::instance();
     gl->renderer->setOptions(RenderOptions{});
     const DrawData data = cli::worldDrawData(s.doc, s.model.get(), &s.result.record, m.time,
                                              double(kWidth) / kHeight);

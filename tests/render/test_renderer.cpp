@@ -2,19 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "render/demo_scene.h"
+#include "render/gl_functions.h"
 #include "render_fixture.h"
 
 namespace ts::render {
 namespace {
 
 using testing::OffscreenRenderer;
-
-#define TS_NEED_GL(var)                                                                            \
-    std::string why_;                                                                              \
-    OffscreenRenderer* var = OffscreenRenderer::instance(&why_);                                   \
-    if (var == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why_
 
 /// A red cube on the floor seen from above-front, no overlays.
 DrawData cubeScene() {
@@ -41,14 +38,31 @@ int countPixels(const Image& img, auto predicate) {
 }
 
 TEST(Renderer, ContextIsCoreProfile33OrNewer) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     const std::string desc = gl->context->description();
     std::printf("off-screen context: %s\n", desc.c_str());
-    EXPECT_FALSE(desc.empty());
+    // The version string, "renderer / 4.5 (Core Profile) Mesa 22.3.6": major.minor first.
+    const auto slash = desc.find(" / ");
+    ASSERT_NE(slash, std::string::npos) << desc;
+    int major = 0, minor = 0;
+    ASSERT_EQ(std::sscanf(desc.c_str() + slash + 3, "%d.%d", &major, &minor), 2) << desc;
+    EXPECT_GE(major * 10 + minor, 33) << desc;
+    // The same from the context itself, and the profile bit (a compatibility context would
+    // let the renderer use calls a core-only driver lacks).
+    auto fns = loadGlFunctions(OffscreenContext::loader());
+    ASSERT_TRUE(fns) << fns.error().format();
+    GLint queriedMajor = 0, queriedMinor = 0, profile = 0;
+    fns->GetIntegerv(GL_MAJOR_VERSION, &queriedMajor);
+    fns->GetIntegerv(GL_MINOR_VERSION, &queriedMinor);
+    fns->GetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+    EXPECT_EQ(queriedMajor, major);
+    EXPECT_EQ(queriedMinor, minor);
+    EXPECT_GE(queriedMajor * 10 + queriedMinor, 33);
+    EXPECT_NE(profile & GL_CONTEXT_CORE_PROFILE_BIT, 0) << "not a core profile: " << desc;
 }
 
 TEST(Renderer, SameInputRendersIdenticallyTwice) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     const DrawData d = demoDrawData();
     const Image a = gl->render(d, 320, 180);
     const Image b = gl->render(d, 320, 180);
@@ -60,7 +74,7 @@ TEST(Renderer, SameInputRendersIdenticallyTwice) {
 }
 
 TEST(Renderer, CubeIsRedInTheMiddleAndBackgroundIsNot) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     const Image img = gl->render(cubeScene(), 160, 120);
     const std::uint8_t* centre = img.at(80, 60);
     EXPECT_GT(centre[0], 2 * centre[1]) << int(centre[0]) << "," << int(centre[1]);
@@ -71,7 +85,7 @@ TEST(Renderer, CubeIsRedInTheMiddleAndBackgroundIsNot) {
 }
 
 TEST(Renderer, ShadowDarkensTheFloorBesideTheCube) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData lit = cubeScene();
     lit.lighting.towardsLight = {1.0, 0.0, 1.0}; // the shadow falls towards -x
     lit.camera.yaw = -std::acos(0.0);            // looking along +y: -x is on the left
@@ -90,7 +104,7 @@ TEST(Renderer, ShadowDarkensTheFloorBesideTheCube) {
 }
 
 TEST(Renderer, PickReturnsTheEntityAndAPointOnItsSurface) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData d = cubeScene();
     d.camera.pitch = 1.5707963; // top view: the centre pixel looks at the top face
     d.camera.yaw = -1.5707963;
@@ -125,7 +139,7 @@ TEST(Renderer, PickReturnsTheEntityAndAPointOnItsSurface) {
 }
 
 TEST(Renderer, PickAgreesWithAFullIdRenderOfTheDemoScene) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     const DrawData d = demoDrawData(false);
     // The robot stand-in's torso and the table top, by projecting their centres.
     for (const auto& [id, point] : std::vector<std::pair<std::uint32_t, Eigen::Vector3d>>{
@@ -141,7 +155,7 @@ TEST(Renderer, PickAgreesWithAFullIdRenderOfTheDemoScene) {
 }
 
 TEST(Renderer, SelectionDrawsAnOutlineInTheSelectionColour) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData d = cubeScene();
     d.items[0].color = {0.3f, 0.3f, 0.9f, 1.0f};
     d.selectionColor = {0.0f, 1.0f, 0.0f, 1.0f};
@@ -152,7 +166,7 @@ TEST(Renderer, SelectionDrawsAnOutlineInTheSelectionColour) {
 }
 
 TEST(Renderer, GhostBlendsWithWhatIsBehindIt) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData d = cubeScene();
     d.grid.visible = false;
     d.backgroundTop = d.backgroundBottom = {1, 1, 1, 1};
@@ -168,7 +182,7 @@ TEST(Renderer, GhostBlendsWithWhatIsBehindIt) {
 }
 
 TEST(Renderer, PolylinesArrowsLabelsAndSurfacesReachThePixels) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData d;
     d.grid.visible = false;
     d.backgroundTop = d.backgroundBottom = {1, 1, 1, 1};
@@ -209,7 +223,7 @@ TEST(Renderer, PolylinesArrowsLabelsAndSurfacesReachThePixels) {
 }
 
 TEST(Renderer, MeshesAreCachedByIdentityAndEvicted) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     auto mesh = std::make_shared<MeshData>();
     mesh->positions = {{0, 0, 0}, {0.3f, 0, 0}, {0, 0.3f, 0}, {0, 0, 0.3f}};
     mesh->indices = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
@@ -233,7 +247,7 @@ TEST(Renderer, MeshesAreCachedByIdentityAndEvicted) {
 }
 
 TEST(Renderer, BadMeshesAndEmptyDataDoNotCrash) {
-    TS_NEED_GL(gl);
+    TS_REQUIRE_GL(gl);
     DrawData d;
     auto bad = std::make_shared<MeshData>();
     bad->positions = {{0, 0, 0}};

@@ -80,7 +80,7 @@ TEST(SceneDraw, EveryShapeBecomesAnItemWithItsEntityPickIdAndColour) {
 
 TEST(SceneDraw, RobotVisualsAtTheStartPoseAndAnAttachedItemFollowsTheGripper) {
     auto model = robot::tiago::loadTiago();
-    if (!model) GTEST_SKIP() << model.error().format();
+    ASSERT_TRUE(model) << model.error().format();
     const auto doc = mini();
     const auto& m = **model;
     std::size_t visuals = 0;
@@ -130,9 +130,7 @@ TEST(SceneDraw, ArrowsSurfacesAndPathsAttachToTheScene) {
 }
 
 TEST(SceneDraw, PickingTheRenderedWorldFindsTheItemUnderItsCentre) {
-    std::string why;
-    auto* gl = testing::OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << why;
+    TS_REQUIRE_GL(gl);
     const auto doc = mini();
     DrawData d = fromScene(doc.scene, {}, NamedView::Top, 1.0);
     const auto c1 = *doc.scene.idOf("c1");

@@ -39,12 +39,11 @@ bool updating() {
 class Snapshot : public ::testing::TestWithParam<testing::SnapshotCase> {};
 
 TEST_P(Snapshot, MatchesGolden) {
-    std::string why;
-    OffscreenRenderer* gl = OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const testing::SnapshotCase& c = GetParam();
     auto data = c.build();
-    if (!data) GTEST_SKIP() << c.name << ": " << data.error();
+    // A scene that does not build is a broken builder or fixture, never a reason to pass.
+    ASSERT_TRUE(data) << c.name << ": the scene failed to build: " << data.error();
     gl->renderer->setOptions(RenderOptions{}); // the goldens' fixed settings
     const Image actual = gl->render(*data, c.width, c.height);
     const fs::path golden = goldenDir() / (c.name + ".png");
