@@ -24,7 +24,9 @@ namespace {
 /// The parser's documented file size limit.
 constexpr std::size_t kMaxPddlBytes = 64u << 20;
 
-std::string jsonString(const std::string& s) {
+std::string jsonString(const std::string& text) {
+    // JSON is UTF-8: a stray byte from a file name or a PDDL name becomes U+FFFD.
+    const std::string s = core::sanitizeUtf8(text);
     std::string o = "\"";
     for (char c : s) {
         switch (c) {
@@ -57,43 +59,62 @@ struct Inputs {
     pddl::Problem problem;
 };
 
+/// With --json, bad input still prints one JSON object on standard output (the human
+/// message goes to stderr as always).
+void printBadInputJson(bool json, const std::string& message, const char* status = "bad-input") {
+    if (json)
+        std::printf("{\"status\": \"%s\", \"message\": %s}\n", status, jsonString(message).c_str());
+}
+
+/// The same for an engine error, its status from the error code.
+void printErrorJson(bool json, const core::Error& e) {
+    const char* status = "error";
+    switch (e.code) {
+    case core::ErrorCode::BadInput:
+    case core::ErrorCode::NotFound:
+    case core::ErrorCode::Io: status = "bad-input"; break;
+    case core::ErrorCode::Limit: status = "timeout"; break;
+    case core::ErrorCode::Cancelled: status = "cancelled"; break;
+    case core::ErrorCode::Unsolvable: status = "unsolvable"; break;
+    case core::ErrorCode::Internal: status = "internal-error"; break;
+    }
+    printBadInputJson(json, e.format(), status);
+}
+
 /// Reads and parses both files. On failure prints every diagnostic (or the read error)
-/// and returns the exit code in `exitCode`.
+/// and returns the exit code in `exitCode` (and, with `json`, a bad-input object).
 std::optional<Inputs> loadInputs(const std::string& command, const std::string& domainPath,
-                                 const std::string& problemPath, int& exitCode) {
+                                 const std::string& problemPath, int& exitCode, bool json = false) {
+    auto fail = [&](const core::Error& e) {
+        exitCode = reportError(command, e);
+        printErrorJson(json, e);
+        return std::nullopt;
+    };
+    auto diagnostics = [&](const auto& list) {
+        std::fputs(pddl::formatAll(list).c_str(), stderr);
+        exitCode = kExitBadInput;
+        std::string first = list.front().format();
+        if (list.size() > 1) first += " (and " + std::to_string(list.size() - 1) + " more)";
+        printBadInputJson(json, first);
+        return std::nullopt;
+    };
     auto domainText = core::readTextFile(domainPath, kMaxPddlBytes);
-    if (!domainText) {
-        exitCode = reportError(command, domainText.error());
-        return std::nullopt;
-    }
+    if (!domainText) return fail(domainText.error());
     auto problemText = core::readTextFile(problemPath, kMaxPddlBytes);
-    if (!problemText) {
-        exitCode = reportError(command, problemText.error());
-        return std::nullopt;
-    }
+    if (!problemText) return fail(problemText.error());
     auto domain = pddl::parseDomainAll(*domainText, domainPath);
     if (!domain.ok()) {
         if (domain.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the domain parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(domain.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the domain parser gave no result and no diagnostic"));
+        return diagnostics(domain.diagnostics);
     }
     for (const auto& w : domain.value->warnings)
         std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     auto problem = pddl::parseProblemAll(*problemText, problemPath, *domain.value);
     if (!problem.ok()) {
         if (problem.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the problem parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(problem.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the problem parser gave no result and no diagnostic"));
+        return diagnostics(problem.diagnostics);
     }
     return Inputs{std::move(*domain.value), std::move(*problem.value)};
 }
@@ -256,10 +277,13 @@ std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
 
 int runPlan(const ParsedArgs& args) {
     auto settings = readSettings(args);
-    if (!settings) return kExitBadInput;
+    if (!settings) {
+        printBadInputJson(args.has("json"), "invalid options (see the message on stderr)");
+        return kExitBadInput;
+    }
     const PlanSettings& s = *settings;
     int code = kExitOk;
-    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code, s.json);
     if (!inputs) return code;
 
     pddl::GroundOptions groundOptions;
@@ -280,6 +304,7 @@ int runPlan(const ParsedArgs& args) {
                             jsonString(e.message).c_str());
             return kExitUnsolvable;
         }
+        printErrorJson(s.json, e);
         return reportError("plan", e);
     }
 
@@ -325,8 +350,10 @@ int runPlan(const ParsedArgs& args) {
     if (r.status == pddl::SearchStatus::Solved) {
         planText = pddl::writePlan(steps, r.cost, task->unitCost);
         if (s.out)
-            if (auto w = core::writeFileAtomic(*s.out, planText); !w)
+            if (auto w = core::writeFileAtomic(*s.out, planText); !w) {
+                printErrorJson(s.json, w.error());
                 return reportError("plan", w.error());
+            }
     }
 
     if (s.json) {
@@ -351,11 +378,14 @@ int runPlan(const ParsedArgs& args) {
 int runValidate(const ParsedArgs& args) {
     const bool json = args.has("json");
     int code = kExitOk;
-    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code, json);
     if (!inputs) return code;
     const std::string& planPath = args.positional[2];
     auto plan = pddl::readPlanFile(planPath);
-    if (!plan) return reportError("validate", plan.error());
+    if (!plan) {
+        printErrorJson(json, plan.error());
+        return reportError("validate", plan.error());
+    }
 
     const pddl::ValidationReport report =
         pddl::validatePlan(inputs->domain, inputs->problem, *plan);

@@ -55,12 +55,11 @@ public:
     /// sum does not fit the clock.
     [[nodiscard]] static Clock::time_point saturatedEnd(Clock::time_point start, double seconds) {
         if (!(seconds > 0.0)) return Clock::time_point::max();
-        const double room =
-            std::chrono::duration<double>(Clock::time_point::max() - start).count();
+        const double room = std::chrono::duration<double>(Clock::time_point::max() - start).count();
         // Compare in double with a margin: the conversion back to ticks rounds.
         if (!(seconds < 0.5 * room)) return Clock::time_point::max();
-        return start + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(seconds));
+        return start +
+               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     }
 
 private:

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string_view>
 #include <utility>
@@ -92,8 +92,9 @@ Result<std::string> resolveLinks(const std::string& path) {
         if (::lstat(current.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return current;
         std::string target(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 1, '\0');
         const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
-        if (n < 0) return fail(ioError("cannot read the symlink '" + current +
-                                       "': " + std::strerror(errno)));
+        if (n < 0)
+            return fail(
+                ioError("cannot read the symlink '" + current + "': " + std::strerror(errno)));
         target.resize(static_cast<std::size_t>(n));
         if (target.empty() || target.front() != '/') {
             const auto slash = current.rfind('/');
@@ -214,7 +215,8 @@ Status writeFileAtomic(const std::string& path, const std::string& contents,
     const bool exists = ::stat(path.c_str(), &st) == 0;
     if (exists) {
         if (!S_ISREG(st.st_mode)) {
-            if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return writeThrough(path, st, contents);
+            if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
+                return writeThrough(path, st, contents);
             return fail(badInput("cannot write " + quoted(path) + ": it is " + kindOf(st.st_mode)));
         }
         // The file behind any symlinks: it is replaced, the links stay.
@@ -308,6 +310,22 @@ std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
 
 bool isValidUtf8(std::string_view text) {
     return !firstInvalidUtf8(text).has_value();
+}
+
+std::string sanitizeUtf8(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    while (!text.empty()) {
+        const auto bad = firstInvalidUtf8(text);
+        if (!bad) {
+            out += text;
+            break;
+        }
+        out += text.substr(0, *bad);
+        out += "\xEF\xBF\xBD"; // U+FFFD REPLACEMENT CHARACTER
+        text.remove_prefix(*bad + 1);
+    }
+    return out;
 }
 
 } // namespace ts::core

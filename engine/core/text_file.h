@@ -49,4 +49,8 @@ struct WriteOptions {
 /// above U+10FFFF).
 [[nodiscard]] bool isValidUtf8(std::string_view text);
 
+/// `text` with every byte that does not start a well-formed UTF-8 sequence replaced by
+/// U+FFFD, so it can go into JSON (which must be UTF-8) whatever it came from.
+[[nodiscard]] std::string sanitizeUtf8(std::string_view text);
+
 } // namespace ts::core

@@ -7,10 +7,10 @@
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
-#include <map>
-#include <optional>
 #include <exception>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 
 #include <assimp/IOSystem.hpp>
@@ -145,8 +145,7 @@ private:
             return core::badInput("refers to another file, '" + file +
                                   "', which is not read for a mesh given as bytes");
         char* r = ::realpath(file.c_str(), nullptr);
-        if (r == nullptr)
-            return core::notFound("refers to '" + file + "', which does not exist");
+        if (r == nullptr) return core::notFound("refers to '" + file + "', which does not exist");
         real = r;
         std::free(r);
         if (!real.starts_with(root_))
@@ -160,7 +159,8 @@ private:
         std::string real;
         if (auto e = inside(file, real)) return core::fail(*e);
         if (auto it = cache_.find(real); it != cache_.end()) return it->second;
-        const std::size_t room = limits_.maxTotalBytes > total_ ? limits_.maxTotalBytes - total_ : 0;
+        const std::size_t room =
+            limits_.maxTotalBytes > total_ ? limits_.maxTotalBytes - total_ : 0;
         auto bytes = core::readRegularFile(real, std::min(limits_.maxFileBytes, room));
         if (!bytes) {
             core::Error e = bytes.error();
@@ -235,9 +235,11 @@ core::Status checkPlyHeader(std::string_view bytes, const MeshLimits& limits) {
                                              " faces, more than the limit of " +
                                              std::to_string(limits.maxTriangles)));
         if (n > bytes.size())
-            return core::fail(core::badInput(
-                "PLY header declares " + std::to_string(n) + " " + name + " elements, but the "
-                "file has only " + std::to_string(bytes.size()) + " bytes"));
+            return core::fail(core::badInput("PLY header declares " + std::to_string(n) + " " +
+                                             name +
+                                             " elements, but the "
+                                             "file has only " +
+                                             std::to_string(bytes.size()) + " bytes"));
     }
     return {};
 }

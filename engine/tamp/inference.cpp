@@ -232,8 +232,12 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
 }
 
 std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
-                                           const std::vector<Atom>& goal) {
+                                           const std::vector<Atom>& goal,
+                                           const core::Deadline& deadline) {
     std::vector<SampleRequest> out;
+    // Items by support once (a support index), not a scan of every item per support: a
+    // stack of n boxes has n supports.
+    const auto onSupport = state.itemsBySupport();
     std::map<std::string, std::vector<std::string>> wanted; // support → goal items
     for (const auto& g : goal) {
         if (!g.positive || g.predicate != "attached_to" || g.args.size() != 2) continue;
@@ -242,7 +246,9 @@ std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
         wanted[g.args[1]].push_back(g.args[0]);
     }
     for (const auto& s : state.supports()) {
+        if (deadline.stop()) break; // the caller sees the stop; partial requests are fine
         auto free = state.freePositions(s);
+        const auto on = onSupport.find(s);
         auto it = wanted.find(s);
         std::size_t need = it == wanted.end() ? 0 : it->second.size();
         std::size_t add = need > free.size() ? need - free.size() : 0;
@@ -251,8 +257,8 @@ std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
             std::string item;
             if (it != wanted.end() && k < it->second.size())
                 item = it->second[k];
-            else if (!state.itemsOn(s).empty())
-                item = state.itemsOn(s).front().first;
+            else if (on != onSupport.end() && !on->second.empty())
+                item = on->second.front().first;
             else if (!wanted.empty())
                 item = wanted.begin()->second.front();
             out.push_back({SampleRequest::Kind::PlacePosition, s, item});

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancel.h"
 #include "tamp/backend.h"
 #include "tamp/symbolic_state.h"
 
@@ -97,8 +98,11 @@ struct InferenceMemory {
 /// The response to "no plan": new place positions where the goal needs room (one per goal
 /// item still to be placed on a support beyond the free positions there, at least one per
 /// support) and a base pose near every support whose every base pose is ruled out.
+/// O(supports · log facts); stops early (returning the requests so far) when `deadline`
+/// stops.
 [[nodiscard]] std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
-                                                         const std::vector<Atom>& goal);
+                                                         const std::vector<Atom>& goal,
+                                                         const core::Deadline& deadline = {});
 
 /// Applies learned facts to the state (and clears blocks first when asked).
 void applyInference(const Inference& inference, SymbolicState& state);

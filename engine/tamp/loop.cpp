@@ -595,7 +595,7 @@ private:
                     memory_.doubleBlocks = 0;
                     continue;
                 }
-                auto requests = inferFromNoPlan(state_, goal_);
+                auto requests = inferFromNoPlan(state_, goal_, deadline_);
                 auto names = sample(requests, true);
                 if (names.empty()) {
                     if (auto s = stopped()) return *s;

@@ -284,16 +284,26 @@ void SymbolicState::resetBaseFacts(const std::string& base) {
     });
 }
 
-std::string SymbolicState::supportOf(const std::string& item) const {
-    for (const auto& f : facts_)
-        if (f.predicate == "attached_to" && f.args[0] == item) return f.args[1];
+namespace {
+// The second argument of the first fact (predicate first second): facts_ is ordered by
+// predicate, then arguments, so (predicate first) sorts right before all of them. O(log n)
+// instead of a scan of every fact (stacks of thousands of items call this per item).
+std::string secondArgument(const std::set<Atom>& facts, const char* predicate,
+                           const std::string& first) {
+    auto it = facts.lower_bound(Atom{predicate, {first}});
+    if (it != facts.end() && it->predicate == predicate && it->args.size() == 2 &&
+        it->args[0] == first)
+        return it->args[1];
     return {};
+}
+} // namespace
+
+std::string SymbolicState::supportOf(const std::string& item) const {
+    return secondArgument(facts_, "attached_to", item);
 }
 
 std::string SymbolicState::positionOf(const std::string& item) const {
-    for (const auto& f : facts_)
-        if (f.predicate == "obj_at" && f.args[0] == item) return f.args[1];
-    return {};
+    return secondArgument(facts_, "obj_at", item);
 }
 
 std::string SymbolicState::currentBase() const {
@@ -316,10 +326,28 @@ SymbolicState::itemsOn(const std::string& support) const {
     return out;
 }
 
+std::map<std::string, std::vector<std::pair<std::string, std::string>>>
+SymbolicState::itemsBySupport() const {
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> out;
+    for (const auto& item : items_)
+        if (std::string s = supportOf(item); !s.empty())
+            out[s].emplace_back(item, positionOf(item));
+    return out;
+}
+
 std::vector<std::string> SymbolicState::freePositions(const std::string& support) const {
+    // The (free_pos support p) facts of known positions, in position order: a range of the
+    // ordered fact set instead of one lookup per position object.
     std::vector<std::string> out;
-    for (const auto& p : armPosOrder_)
-        if (facts_.contains(Atom{"free_pos", {support, p}})) out.push_back(p);
+    for (auto it = facts_.lower_bound(Atom{"free_pos", {support}});
+         it != facts_.end() && it->predicate == "free_pos" && !it->args.empty() &&
+         it->args[0] == support;
+         ++it)
+        if (it->args.size() == 2 && armPos_.contains(it->args[1])) out.push_back(it->args[1]);
+    if (out.size() > 1)
+        std::ranges::sort(out, {}, [&](const std::string& p) {
+            return std::ranges::find(armPosOrder_, p) - armPosOrder_.begin();
+        });
     return out;
 }
 

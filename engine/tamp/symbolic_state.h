@@ -132,6 +132,9 @@ public:
     /// Items resting on `support`, with their position objects.
     [[nodiscard]] std::vector<std::pair<std::string, std::string>>
     itemsOn(const std::string& support) const;
+    /// itemsOn for every support at once, in one pass (support → items in item order).
+    [[nodiscard]] std::map<std::string, std::vector<std::pair<std::string, std::string>>>
+    itemsBySupport() const;
     /// Place positions still free on `support`.
     [[nodiscard]] std::vector<std::string> freePositions(const std::string& support) const;
 

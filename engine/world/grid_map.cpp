@@ -227,8 +227,8 @@ geometry::Grid2D projectScene(const Scene& scene, const GridMapOptions& opt) {
     // Clamped as doubles: a far-away include point must not overflow the int conversion.
     auto cells = [&](double extent) {
         const double n = std::ceil(extent / grid.resolution);
-        return static_cast<int>(std::clamp(std::isfinite(n) ? n : 1.0, 1.0,
-                                           static_cast<double>(kMaxCellsPerSide)));
+        return static_cast<int>(
+            std::clamp(std::isfinite(n) ? n : 1.0, 1.0, static_cast<double>(kMaxCellsPerSide)));
     };
     grid.width = cells(x1 - grid.originX);
     grid.height = cells(y1 - grid.originY);

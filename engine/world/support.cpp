@@ -10,8 +10,9 @@ namespace ts::world {
 namespace {
 
 // Lowest point of the entity's shapes along -normal, as height in the surface frame.
-double lowestHeight(const Scene& scene, const Entity& e, const geometry::Pose& world_T_s) {
-    const geometry::Pose s_T_e = world_T_s.inverse() * scene.globalPose(e.id);
+double lowestHeight(const Entity& e, const geometry::Pose& world_T_e,
+                    const geometry::Pose& world_T_s) {
+    const geometry::Pose s_T_e = world_T_s.inverse() * world_T_e;
     double lowest = std::numeric_limits<double>::infinity();
     for (const auto& shape : e.shapes) {
         const geometry::Pose s_T_shape = s_T_e * shape.entity_T_shape;
@@ -52,6 +53,28 @@ std::vector<SurfaceRef> allSurfaces(const Scene& scene) {
     return out;
 }
 
+namespace {
+
+// The resting test on given poses (shared by the free function and the index).
+bool restingAt(const Entity& e, const geometry::Pose& world_T_e, const SupportSurface& s,
+               const geometry::Pose& world_T_s, const RestingTolerance& tol) {
+    if (e.shapes.empty()) return false;
+    if (std::abs(lowestHeight(e, world_T_e, world_T_s)) > tol.height) return false;
+    const geometry::Aabb local = localAabb(e);
+    const Eigen::Vector3d centre = world_T_s.inverse() * (world_T_e * local.centre());
+    if (std::abs(centre.x()) > 0.5 * s.sizeX || std::abs(centre.y()) > 0.5 * s.sizeY) return false;
+    if (tol.tilt >= 0.0) {
+        const Eigen::Vector3d up = world_T_s.rotate(Eigen::Vector3d::UnitZ());
+        const Eigen::Vector3d itemUp = world_T_e.rotate(Eigen::Vector3d::UnitZ());
+        if (std::acos(std::clamp(up.dot(itemUp), -1.0, 1.0)) > tol.tilt) return false;
+    }
+    return true;
+}
+
+constexpr double kUpTolerance = 1e-9; // |1 - n.z| below this: a horizontal, upward surface
+
+} // namespace
+
 bool restingOn(const Scene& scene, EntityId item, const SurfaceRef& ref,
                const RestingTolerance& tol) {
     const Entity* e = scene.find(item);
@@ -60,33 +83,180 @@ bool restingOn(const Scene& scene, EntityId item, const SurfaceRef& ref,
     const SupportSurface* s = owner->surface(ref.surface);
     if (!s) return false;
     const geometry::Pose world_T_s = scene.globalPose(ref.owner) * s->entity_T_surface;
-    if (std::abs(lowestHeight(scene, *e, world_T_s)) > tol.height) return false;
-    const geometry::Aabb local = localAabb(*e);
-    const Eigen::Vector3d centre = world_T_s.inverse() * (scene.globalPose(item) * local.centre());
-    if (std::abs(centre.x()) > 0.5 * s->sizeX || std::abs(centre.y()) > 0.5 * s->sizeY)
-        return false;
-    if (tol.tilt >= 0.0) {
-        const Eigen::Vector3d up = world_T_s.rotate(Eigen::Vector3d::UnitZ());
-        const Eigen::Vector3d itemUp = scene.globalPose(item).rotate(Eigen::Vector3d::UnitZ());
-        if (std::acos(std::clamp(up.dot(itemUp), -1.0, 1.0)) > tol.tilt) return false;
-    }
-    return true;
+    return restingAt(*e, scene.globalPose(item), *s, world_T_s, tol);
 }
 
 std::optional<SurfaceRef> surfaceUnder(const Scene& scene, EntityId item,
                                        const RestingTolerance& tol) {
-    const Entity* e = scene.find(item);
-    if (!e) return std::nullopt;
+    return SupportIndex(scene).surfaceUnder(item, tol);
+}
+
+SupportIndex::SupportIndex(const Scene& scene) : scene_(scene) {
+    ids_ = scene.ids();
+    const std::size_t n = ids_.size();
+    slot_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        slot_.emplace(toIndex(ids_[i]), i);
+    poses_.resize(n);
+    bounds_.resize(n);
+    // Parents before children without relying on the entity order: resolve each pose from its
+    // parent's, iteratively along the chain (no recursion: chains may be thousands deep).
+    std::vector<char> done(n, 0);
+    std::vector<std::size_t> chain;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t k = i;
+        chain.clear();
+        while (!done[k]) {
+            chain.push_back(k);
+            const Entity* e = scene.find(ids_[k]);
+            if (e->parent == kWorld) break;
+            auto it = slot_.find(toIndex(e->parent));
+            if (it == slot_.end() || chain.size() > n) break; // bug guard (acyclic by design)
+            k = it->second;
+        }
+        for (auto c = chain.rbegin(); c != chain.rend(); ++c) {
+            if (done[*c]) continue;
+            const Entity& e = *scene.find(ids_[*c]);
+            geometry::Pose frame;
+            if (e.parent != kWorld) {
+                auto it = slot_.find(toIndex(e.parent));
+                if (it != slot_.end() && done[it->second]) {
+                    frame = poses_[it->second];
+                    if (!e.parentSurface.empty())
+                        if (const SupportSurface* s =
+                                scene.find(e.parent)->surface(e.parentSurface))
+                            frame = frame * s->entity_T_surface;
+                }
+            }
+            poses_[*c] = frame * e.local;
+            for (const auto& sh : e.shapes)
+                bounds_[*c].extend(geometry::shapeAabb(sh.shape, poses_[*c] * sh.entity_T_shape));
+            done[*c] = 1;
+        }
+    }
+    surfaceRange_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Entity& e = *scene.find(ids_[i]);
+        surfaceRange_[i] = {surfaces_.size(), e.surfaces.size()};
+        for (const auto& s : e.surfaces) {
+            surfaces_.push_back({{e.id, s.name}, &s, poses_[i] * s.entity_T_surface});
+            const Eigen::Vector3d up =
+                surfaces_.back().world_T_surface.rotate(Eigen::Vector3d::UnitZ());
+            (std::abs(1.0 - up.z()) < kUpTolerance ? horizontal_ : tilted_)
+                .push_back(surfaces_.size() - 1);
+        }
+        if (!bounds_[i].empty()) byTop_.push_back(i);
+    }
+    std::ranges::sort(horizontal_, {},
+                      [&](std::size_t k) { return surfaces_[k].world_T_surface.position.z(); });
+    std::ranges::sort(byTop_, {}, [&](std::size_t k) { return bounds_[k].max.z(); });
+}
+
+const geometry::Pose& SupportIndex::pose(EntityId id) const {
+    static const geometry::Pose identity;
+    auto it = slot_.find(toIndex(id));
+    return it == slot_.end() ? identity : poses_[it->second];
+}
+
+const geometry::Aabb& SupportIndex::bounds(EntityId id) const {
+    static const geometry::Aabb none;
+    auto it = slot_.find(toIndex(id));
+    return it == slot_.end() ? none : bounds_[it->second];
+}
+
+bool SupportIndex::restingOn(EntityId item, const Surface& s, const RestingTolerance& tol) const {
+    const Entity* e = scene_.find(item);
+    if (!e || item == s.ref.owner) return false;
+    return restingAt(*e, pose(item), *s.surface, s.world_T_surface, tol);
+}
+
+std::optional<SurfaceRef> SupportIndex::surfaceUnder(EntityId item,
+                                                     const RestingTolerance& tol) const {
+    const Entity* e = scene_.find(item);
+    if (!e || e->shapes.empty()) return std::nullopt;
     // The surface the item is attached to wins when it holds.
-    if (!e->parentSurface.empty()) {
-        SurfaceRef parentRef{e->parent, e->parentSurface};
-        if (restingOn(scene, item, parentRef, tol)) return parentRef;
+    if (!e->parentSurface.empty())
+        if (auto it = slot_.find(toIndex(e->parent)); it != slot_.end()) {
+            const auto [first, count] = surfaceRange_[it->second];
+            for (std::size_t k = first; k < first + count; ++k)
+                if (surfaces_[k].ref.surface == e->parentSurface) {
+                    if (restingOn(item, surfaces_[k], tol)) return surfaces_[k].ref;
+                    break;
+                }
+        }
+    // surfaces_ is in entity order (then surface order): the smallest index wins.
+    std::optional<std::size_t> best;
+    auto consider = [&](std::size_t k) {
+        const Surface& s = surfaces_[k];
+        if (best && *best <= k) return;
+        if (scene_.isAncestor(item, s.ref.owner)) return;
+        if (restingOn(item, s, tol)) best = k;
+    };
+    // A horizontal surface can only hold the item at the height of the item's lowest point
+    // (exact, from the shapes' support points: bounding boxes of rotated shapes may be loose).
+    const double bottom = lowestHeight(*e, pose(item), geometry::Pose{});
+    auto lo =
+        std::ranges::lower_bound(horizontal_, bottom - tol.height - 1e-9, {}, [&](std::size_t k) {
+            return surfaces_[k].world_T_surface.position.z();
+        });
+    for (auto it = lo; it != horizontal_.end() &&
+                       surfaces_[*it].world_T_surface.position.z() <= bottom + tol.height + 1e-9;
+         ++it)
+        consider(*it);
+    for (std::size_t k : tilted_)
+        consider(k);
+    if (!best) return std::nullopt;
+    return surfaces_[*best].ref;
+}
+
+std::optional<EntityId> SupportIndex::entityUnder(EntityId item, double tolerance) const {
+    const geometry::Aabb& box = bounds(item);
+    if (box.empty()) return std::nullopt;
+    const double bottom = box.min.z();
+    auto lo = std::ranges::lower_bound(byTop_, bottom - tolerance, {},
+                                       [&](std::size_t k) { return bounds_[k].max.z(); });
+    std::optional<std::size_t> best;
+    for (auto it = lo; it != byTop_.end() && bounds_[*it].max.z() <= bottom + tolerance; ++it) {
+        const std::size_t k = *it;
+        const EntityId other = ids_[k];
+        if (other == item || (best && *best <= k)) continue;
+        if (scene_.isAncestor(item, other) || scene_.isAncestor(other, item)) continue;
+        const geometry::Aabb& b = bounds_[k];
+        // Footprints overlap with some area (touching edges do not hold anything up).
+        const double ox = std::min(box.max.x(), b.max.x()) - std::max(box.min.x(), b.min.x());
+        const double oy = std::min(box.max.y(), b.max.y()) - std::max(box.min.y(), b.min.y());
+        if (ox > 1e-6 && oy > 1e-6) best = k;
     }
-    for (const auto& ref : allSurfaces(scene)) {
-        if (scene.isAncestor(item, ref.owner)) continue;
-        if (restingOn(scene, item, ref, tol)) return ref;
+    if (!best) return std::nullopt;
+    return ids_[*best];
+}
+
+double SupportIndex::gapBelow(EntityId item, double tolerance) const {
+    const geometry::Aabb& box = bounds(item);
+    if (box.empty()) return 0.0;
+    double best = box.min.z();
+    const Eigen::Vector3d c = box.centre();
+    for (const auto& s : surfaces_) {
+        if (scene_.isAncestor(item, s.ref.owner)) continue;
+        const Eigen::Vector3d local = s.world_T_surface.inverse() * c;
+        if (std::abs(local.x()) > 0.5 * s.surface->sizeX ||
+            std::abs(local.y()) > 0.5 * s.surface->sizeY)
+            continue;
+        const double gap = box.min.z() - s.world_T_surface.position.z();
+        if (gap > -tolerance && gap < best) best = gap;
     }
-    return std::nullopt;
+    for (std::size_t k : byTop_) {
+        const EntityId other = ids_[k];
+        if (other == item || scene_.isAncestor(item, other) || scene_.isAncestor(other, item))
+            continue;
+        const geometry::Aabb& b = bounds_[k];
+        const double ox = std::min(box.max.x(), b.max.x()) - std::max(box.min.x(), b.min.x());
+        const double oy = std::min(box.max.y(), b.max.y()) - std::max(box.min.y(), b.min.y());
+        if (ox <= 1e-6 || oy <= 1e-6) continue;
+        const double gap = box.min.z() - b.max.z();
+        if (gap > -tolerance && gap < best) best = gap;
+    }
+    return best;
 }
 
 Footprint footprintOf(const Entity& e) {

@@ -3,8 +3,12 @@
 
 // Support-surface queries (thesis 6.4.1): "is X resting on S" and "sample a free spot on S".
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -36,6 +40,61 @@ struct RestingTolerance {
 /// considered too, for stacks).
 [[nodiscard]] std::optional<SurfaceRef> surfaceUnder(const Scene& scene, EntityId item,
                                                      const RestingTolerance& tol = {});
+
+/// World poses and bounds of every entity and the world frame of every support surface,
+/// computed once in O(entities) (each pose from its parent's, so a stack of n boxes costs n,
+/// not n² frame-tree walks), with the horizontal surfaces sorted by height. Queries over a
+/// whole scene use it instead of walking the tree per (item, surface) pair. It describes the
+/// scene as it was when built: rebuild after a change.
+class SupportIndex {
+public:
+    explicit SupportIndex(const Scene& scene);
+
+    struct Surface {
+        SurfaceRef ref;
+        const SupportSurface* surface = nullptr;
+        geometry::Pose world_T_surface;
+    };
+
+    [[nodiscard]] const Scene& scene() const { return scene_; }
+    /// world_T_entity (identity for unknown ids).
+    [[nodiscard]] const geometry::Pose& pose(EntityId id) const;
+    /// World bounds of the entity's shapes (empty for frames and unknown ids).
+    [[nodiscard]] const geometry::Aabb& bounds(EntityId id) const;
+    /// In entity order, then each entity's surface order.
+    [[nodiscard]] const std::vector<Surface>& surfaces() const { return surfaces_; }
+
+    /// Same rule and answer as surfaceUnder(scene, item, tol), in O(log surfaces + k) for the
+    /// k surfaces at the item's height.
+    [[nodiscard]] std::optional<SurfaceRef> surfaceUnder(EntityId item,
+                                                         const RestingTolerance& tol = {}) const;
+    /// Same as restingOn(scene, item, surface, tol) with the cached poses.
+    [[nodiscard]] bool restingOn(EntityId item, const Surface& surface,
+                                 const RestingTolerance& tol = {}) const;
+
+    /// An entity (not the item, nor one of its descendants or ancestors) whose top the item
+    /// stands on: the item's bounding-box bottom within `tolerance` of the other's top, with
+    /// overlapping footprints. Catches what has no support surface, e.g. a lid on the walls
+    /// of a box, an item leaning on a furniture part. The first in entity order.
+    [[nodiscard]] std::optional<EntityId> entityUnder(EntityId item, double tolerance) const;
+
+    /// Highest surface or entity top below the item's bottom, under the item's centre (for
+    /// surfaces) or footprint (for entities): the item's bottom minus it, or the height of the
+    /// item's bottom above the floor when nothing is below.
+    [[nodiscard]] double gapBelow(EntityId item, double tolerance) const;
+
+private:
+    const Scene& scene_;
+    std::unordered_map<std::uint32_t, std::size_t> slot_; ///< id → index in the arrays below
+    std::vector<geometry::Pose> poses_;
+    std::vector<geometry::Aabb> bounds_;
+    std::vector<EntityId> ids_;
+    std::vector<Surface> surfaces_;
+    std::vector<std::pair<std::size_t, std::size_t>> surfaceRange_; ///< per slot: first, count
+    std::vector<std::size_t> horizontal_; ///< indices of surfaces_ facing up, by height
+    std::vector<std::size_t> tilted_;     ///< the others, always tested
+    std::vector<std::size_t> byTop_;      ///< entity slots with shapes, by bounds max z
+};
 
 /// The footprint to place: a rectangle (sizeX × sizeY) or a disc (radius > 0), centred on the
 /// item's origin in the surface plane. `height` is the item's extent above the surface.

@@ -1240,25 +1240,15 @@ std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance) {
     std::vector<FloatingItem> out;
     RestingTolerance tol;
     tol.height = tolerance;
+    const SupportIndex index(scene); // one pass over the frame tree, not one per item
     scene.forEach([&](const Entity& e) {
         if (e.kind != EntityKind::Item || e.shapes.empty()) return;
-        const geometry::Aabb box = scene.worldAabb(e.id);
+        const geometry::Aabb& box = index.bounds(e.id);
         if (box.min.z() <= tolerance) return; // on the floor
-        if (surfaceUnder(scene, e.id, tol)) return;
-        // Gap down to the highest surface below the item's centre (or the floor).
-        double best = box.min.z();
-        const Eigen::Vector3d c = box.centre();
-        for (const auto& ref : allSurfaces(scene)) {
-            if (scene.isAncestor(e.id, ref.owner)) continue;
-            const auto pose = scene.surfacePose(ref.owner, ref.surface);
-            const SupportSurface* s = scene.find(ref.owner)->surface(ref.surface);
-            const Eigen::Vector3d local = pose->inverse() * c;
-            if (std::abs(local.x()) > 0.5 * s->sizeX || std::abs(local.y()) > 0.5 * s->sizeY)
-                continue;
-            const double gap = box.min.z() - pose->position.z();
-            if (gap > -tolerance && gap < best) best = gap;
-        }
-        out.push_back({e.id, e.name, best});
+        if (index.surfaceUnder(e.id, tol)) return;
+        // Held up by an entity without a support surface: a lid on the walls of a box.
+        if (index.entityUnder(e.id, tolerance)) return;
+        out.push_back({e.id, e.name, index.gapBelow(e.id, tolerance)});
     });
     return out;
 }

@@ -125,6 +125,8 @@ struct FloatingItem {
     std::string name;
     double gap = 0.0; ///< distance from the item's bottom down to the closest surface (m)
 };
+/// Items above the floor that rest neither on a support surface nor on the top of another
+/// entity (a lid on the walls of a box is held up; bounding boxes decide the latter).
 [[nodiscard]] std::vector<FloatingItem> floatingItems(const Scene& scene, double tolerance = 0.005);
 
 } // namespace ts::world

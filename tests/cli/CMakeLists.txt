@@ -2,3 +2,8 @@
 ts_add_gtest(test_cli SOURCES test_cli.cpp DEPS ts::core)
 target_compile_definitions(test_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
 add_dependencies(test_cli tamp)
+# Hostile input (issue 19): FIFOs, devices, /dev/full, early signals. A hang is a failure
+# through the TIMEOUT, not a timed assertion.
+ts_add_gtest(test_cli_hostile SOURCES test_cli_hostile.cpp DEPS ts::core TIMEOUT 300)
+target_compile_definitions(test_cli_hostile PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_cli_hostile tamp)

@@ -119,10 +119,8 @@ TEST(TextFile, DirectoryAndSymlinkLoopAreNamedForWhatTheyAre) {
     ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
     auto loop = readTextFile(a);
     ASSERT_FALSE(loop);
-    EXPECT_NE(loop.error().message.find("symlink loop"), std::string::npos)
-        << loop.error().message;
-    EXPECT_EQ(loop.error().message.find("no such file"), std::string::npos)
-        << loop.error().message;
+    EXPECT_NE(loop.error().message.find("symlink loop"), std::string::npos) << loop.error().message;
+    EXPECT_EQ(loop.error().message.find("no such file"), std::string::npos) << loop.error().message;
 
     auto missing = readRegularFile(dir.file("none"), 10);
     ASSERT_FALSE(missing);
@@ -235,8 +233,7 @@ TEST(TextFile, AtomicWriteToAFifoWithoutReaderFailsInsteadOfHanging) {
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     auto r = writeFileAtomic(fifo, "x");
     ASSERT_FALSE(r);
-    EXPECT_NE(r.error().message.find("no process reads"), std::string::npos)
-        << r.error().message;
+    EXPECT_NE(r.error().message.find("no process reads"), std::string::npos) << r.error().message;
     struct stat st {};
     ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
     EXPECT_TRUE(S_ISFIFO(st.st_mode));

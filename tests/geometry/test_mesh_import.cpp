@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +107,148 @@ TEST(MeshImport, RejectsBadInput) {
     EXPECT_FALSE(importMeshFromMemory(kQuadObj, "fbx"));
     EXPECT_TRUE(isSupportedMeshExtension(".GLB"));
     EXPECT_FALSE(isSupportedMeshExtension("blend"));
+}
+
+// --- hostile files: everything assimp opens is checked ---------------------------------------
+
+/// Three float vertices (0,0,0) (0.1,0,0) (0,0.1,0): one triangle, 36 bytes.
+std::string triangleBytes() {
+    const float v[9] = {0, 0, 0, 0.1f, 0, 0, 0, 0.1f, 0};
+    return std::string(reinterpret_cast<const char*>(v), sizeof v);
+}
+/// The same bytes as a base64 data: URI.
+constexpr const char* kTriangleDataUri =
+    "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAzczMPQAAAAAAAAAAAAAAAM3MzD0AAAAA";
+
+/// A glTF whose one triangle's vertices come from the buffer at `uri`.
+std::string gltfWithBuffer(const std::string& uri) {
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+  "buffers": [{"uri": ")" +
+           uri + R"(", "byteLength": 36}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [0.1, 0.1, 0]}]})";
+}
+
+/// dir/outside.bin (a valid buffer someone else owns) and dir/world/ (the mesh's folder).
+struct HostileDir : TempDir {
+    fs::path world = path / "world";
+    HostileDir() {
+        fs::create_directories(world);
+        write("outside.bin", triangleBytes());
+        write("outside.mtl", "newmtl stolen\nKd 1 0 0\n");
+    }
+    std::string inWorld(const std::string& name, const std::string& text) const {
+        return write("world/" + name, text);
+    }
+};
+
+TEST(MeshImport, GltfBufferInsideTheFolderAndDataUrisLoad) {
+    HostileDir dir;
+    dir.inWorld("tri.bin", triangleBytes());
+    auto file = importMesh(dir.inWorld("file.gltf", gltfWithBuffer("tri.bin")));
+    ASSERT_TRUE(file) << file.error().format();
+    EXPECT_EQ((*file)->triangles.size(), 1u);
+    auto data = importMesh(dir.inWorld("data.gltf", gltfWithBuffer(kTriangleDataUri)));
+    ASSERT_TRUE(data) << data.error().format();
+    EXPECT_EQ((*data)->triangles.size(), 1u);
+}
+
+TEST(MeshImport, GltfBufferOutsideTheFolderTreeIsRefused) {
+    HostileDir dir;
+    const std::string outside = (dir.path / "outside.bin").string();
+    ASSERT_EQ(::symlink(outside.c_str(), (dir.world / "link.bin").c_str()), 0);
+    for (const std::string& uri : {std::string("../outside.bin"), "../../../../../../.." + outside,
+                                   outside, std::string("link.bin")}) {
+        auto r = importMesh(dir.inWorld("escape.gltf", gltfWithBuffer(uri)));
+        ASSERT_FALSE(r) << uri << ": the bytes of a file outside the mesh's folder were read";
+        EXPECT_NE(r.error().message.find("outside the folder tree"), std::string::npos)
+            << uri << ": " << r.error().message;
+    }
+    // A mesh in a subfolder may use a buffer elsewhere in the root's tree (the world loader
+    // passes the world's folder), never above it.
+    fs::create_directories(dir.world / "meshes");
+    dir.inWorld("tri.bin", triangleBytes());
+    const std::string nested = dir.inWorld("meshes/up.gltf", gltfWithBuffer("../tri.bin"));
+    EXPECT_FALSE(importMesh(nested)); // default root: the mesh's own folder
+    EXPECT_TRUE(importMesh(nested, 1.0, {}, dir.world.string()));
+    EXPECT_FALSE(importMesh(dir.inWorld("meshes/up2.gltf", gltfWithBuffer("../../outside.bin")),
+                            1.0, {}, dir.world.string()));
+}
+
+TEST(MeshImport, ObjMaterialLibraryOutsideTheFolderTreeIsRefused) {
+    HostileDir dir;
+    const std::string obj = std::string("mtllib ../outside.mtl\n") + kQuadObj;
+    auto r = importMesh(dir.inWorld("m.obj", obj));
+    ASSERT_FALSE(r) << "the OBJ's mtllib outside the folder was read";
+    EXPECT_NE(r.error().message.find("outside the folder tree"), std::string::npos)
+        << r.error().message;
+    dir.inWorld("inside.mtl", "newmtl ok\nKd 0 1 0\n");
+    auto ok = importMesh(dir.inWorld("ok.obj", std::string("mtllib inside.mtl\n") + kQuadObj));
+    EXPECT_TRUE(ok) << ok.error().format();
+}
+
+TEST(MeshImport, ReferencesFromMemoryAreNeverOpened) {
+    auto r = importMeshFromMemory(gltfWithBuffer("outside.bin"), "gltf");
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("not read for a mesh given as bytes"), std::string::npos)
+        << r.error().message;
+}
+
+TEST(MeshImport, SpecialFilesAreNamedAndNeverBlock) {
+    HostileDir dir;
+    // The mesh itself: a directory, a FIFO (opening it would block forever), a symlink loop.
+    fs::create_directories(dir.world / "dir.stl");
+    auto d = importMesh((dir.world / "dir.stl").string());
+    ASSERT_FALSE(d);
+    EXPECT_NE(d.error().message.find("is a directory"), std::string::npos) << d.error().message;
+    const std::string fifo = (dir.world / "fifo.stl").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    auto f = importMesh(fifo);
+    ASSERT_FALSE(f);
+    EXPECT_NE(f.error().message.find("FIFO"), std::string::npos) << f.error().message;
+    const std::string a = (dir.world / "a.stl").string(), b = (dir.world / "b.stl").string();
+    ASSERT_EQ(::symlink(b.c_str(), a.c_str()), 0);
+    ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
+    auto loop = importMesh(a);
+    ASSERT_FALSE(loop);
+    EXPECT_NE(loop.error().message.find("symlink loop"), std::string::npos) << loop.error().message;
+    for (const auto* e : {&d, &f, &loop})
+        EXPECT_EQ(e->error().message.find("no such file"), std::string::npos) << e->error().message;
+    // A referenced buffer that is a FIFO.
+    ASSERT_EQ(::mkfifo((dir.world / "pipe.bin").c_str(), 0600), 0);
+    auto buf = importMesh(dir.inWorld("pipe.gltf", gltfWithBuffer("pipe.bin")));
+    ASSERT_FALSE(buf);
+    EXPECT_NE(buf.error().message.find("FIFO"), std::string::npos) << buf.error().message;
+}
+
+TEST(MeshImport, PlyHeaderCountsAreCheckedBeforeAssimpAllocates) {
+    // 2e9 vertices claimed by a 150-byte file: std::bad_alloc inside assimp without the check.
+    const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\n"
+                            "property float x\nproperty float y\nproperty float z\n"
+                            "end_header\n" +
+                            std::string(36, '\0');
+    auto mem = importMeshFromMemory(ply, "ply");
+    ASSERT_FALSE(mem);
+    EXPECT_NE(mem.error().message.find("PLY header declares 2000000000 vertices"),
+              std::string::npos)
+        << mem.error().message;
+    EXPECT_EQ(mem.error().message.find("bad_alloc"), std::string::npos) << mem.error().message;
+    TempDir dir;
+    auto file = importMesh(dir.write("huge.ply", ply));
+    ASSERT_FALSE(file);
+    EXPECT_NE(file.error().message.find("PLY header declares"), std::string::npos)
+        << file.error().message;
+    // Within the limits but beyond the file: every element needs a byte at least.
+    const std::string faces = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                              "property float y\nproperty float z\nelement face 900000\n"
+                              "property list uchar int vertex_indices\nend_header\n"
+                              "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    auto truncated = importMeshFromMemory(faces, "ply");
+    ASSERT_FALSE(truncated);
+    EXPECT_NE(truncated.error().message.find("but the file has only"), std::string::npos)
+        << truncated.error().message;
 }
 
 } // namespace

@@ -52,7 +52,16 @@ TEST(FuzzRegressions, MeshImport) {
         auto r = geometry::importMeshFromMemory(*bytes, ext.empty() ? "stl" : ext);
         if (r) {
             EXPECT_TRUE(geometry::validateMesh(**r));
+        } else {
+            // Refusals say why; running out of memory on a lying header is not a reason.
+            EXPECT_EQ(r.error().message.find("bad_alloc"), std::string::npos)
+                << p << ": " << r.error().message;
         }
+        // Inputs named after an escape (a glTF buffer or mtllib outside the folder) must not
+        // load from memory at all: no file is opened for them.
+        const std::string name = p.filename().string();
+        if (name.find("outside") != std::string::npos || name.find("escape") != std::string::npos)
+            EXPECT_FALSE(r) << p << " loaded: an external reference was resolved";
     }
 }
 
