@@ -123,7 +123,7 @@ public:
     }
     [[nodiscard]] bool allowed(const std::string& file) const {
         std::string real;
-        return inside(file, real).has_value();
+        return !inside(file, real).has_value();
     }
     [[nodiscard]] const std::optional<core::Error>& refusal() const { return refusal_; }
 

@@ -100,9 +100,9 @@ struct InferenceMemory {
 /// support) and a base pose near every support whose every base pose is ruled out.
 /// O(supports · log facts); stops early (returning the requests so far) when `deadline`
 /// stops.
-[[nodiscard]] std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
-                                                         const std::vector<Atom>& goal,
-                                                         const core::Deadline& deadline = {});
+[[nodiscard]] std::vector<SampleRequest>
+inferFromNoPlan(const SymbolicState& state, const std::vector<Atom>& goal,
+                const core::Deadline& deadline = core::Deadline());
 
 /// Applies learned facts to the state (and clears blocks first when asked).
 void applyInference(const Inference& inference, SymbolicState& state);

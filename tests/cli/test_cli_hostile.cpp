@@ -211,7 +211,9 @@ TEST(HostileCli, ASignalSoonAfterStartIsExitFourNotDeath) {
             ASSERT_NE(status, -1);
             EXPECT_FALSE(WIFSIGNALED(status))
                 << "killed by signal " << WTERMSIG(status) << " sent after " << ms << " ms";
-            if (WIFEXITED(status)) EXPECT_EQ(WEXITSTATUS(status), 4) << "after " << ms << " ms";
+            if (WIFEXITED(status)) {
+                EXPECT_EQ(WEXITSTATUS(status), 4) << "after " << ms << " ms";
+            }
         }
     }
 }

@@ -39,10 +39,12 @@ TEST(SupportChain, OnePassQueriesMatchThePerItemOnes) {
          {std::string("table"), std::string("b0"), std::string("b1234"), std::string("b1999")}) {
         const auto it = bySupport.find(sup);
         const auto expected = s.itemsOn(sup);
-        if (expected.empty())
+        if (expected.empty()) {
             EXPECT_EQ(it, bySupport.end()) << sup;
-        else
+        } else {
+            ASSERT_NE(it, bySupport.end()) << sup;
             EXPECT_EQ(it->second, expected) << sup;
+        }
     }
     EXPECT_EQ(s.supportOf("b1234"), "b1233");
     EXPECT_EQ(s.positionOf("b1234"), "b1234_pos");

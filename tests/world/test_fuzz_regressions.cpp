@@ -60,8 +60,10 @@ TEST(FuzzRegressions, MeshImport) {
         // Inputs named after an escape (a glTF buffer or mtllib outside the folder) must not
         // load from memory at all: no file is opened for them.
         const std::string name = p.filename().string();
-        if (name.find("outside") != std::string::npos || name.find("escape") != std::string::npos)
+        if (name.find("outside") != std::string::npos ||
+            name.find("escape") != std::string::npos) {
             EXPECT_FALSE(r) << p << " loaded: an external reference was resolved";
+        }
     }
 }
 
