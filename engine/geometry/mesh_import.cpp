@@ -164,6 +164,8 @@ private:
         auto bytes = core::readRegularFile(real, std::min(limits_.maxFileBytes, room));
         if (!bytes) {
             core::Error e = bytes.error();
+            if (auto at = e.message.find("larger than the limit"); at != std::string::npos)
+                e.message.replace(at, 21, "larger than the mesh limit");
             if (file != mainPath_) e.message = "refers to '" + file + "', which " + e.message;
             if (room < limits_.maxFileBytes && e.message.find("larger than") != std::string::npos)
                 e.message += " (the mesh and its references together may have " +

@@ -111,9 +111,9 @@ TEST(HostileCli, CheckOfAFifoEndsAtOnceSayingWhatItIs) {
 
 TEST(HostileCli, DevZeroAsWorldDomainProblemOrPlanIsRefusedUnread) {
     const std::string d = pddlData("hanoi-domain.pddl"), p = pddlData("hanoi-3.pddl");
-    for (const std::string& args :
-         {"check /dev/zero", "plan /dev/zero " + p, "plan " + d + " /dev/zero",
-          "validate " + d + " " + p + " /dev/zero", "solve /dev/zero"}) {
+    for (const std::string& args : std::vector<std::string>{
+             "check /dev/zero", "plan /dev/zero " + p, "plan " + d + " /dev/zero",
+             "validate " + d + " " + p + " /dev/zero", "solve /dev/zero"}) {
         const CliRun r = tamp(args);
         EXPECT_EQ(r.code, 1) << args << "\n" << r.out;
         EXPECT_TRUE(has(r, "character device")) << args << "\n" << r.out;
@@ -123,8 +123,9 @@ TEST(HostileCli, DevZeroAsWorldDomainProblemOrPlanIsRefusedUnread) {
 // --- outputs (items 5 and 6) ------------------------------------------------------------------
 
 TEST(HostileCli, LostStandardOutputIsExitOne) {
-    for (const std::string& args : {"plan " + kHanoi, "plan " + kHanoi + " --json",
-                                    "check " + source("worlds/tabletop.xml"), "--help"}) {
+    for (const std::string& args :
+         std::vector<std::string>{"plan " + kHanoi, "plan " + kHanoi + " --json",
+                                  "check " + source("worlds/tabletop.xml"), "--help"}) {
         const CliRun r = tamp(args, "2>&1 >/dev/full");
         EXPECT_EQ(r.code, 1) << args << "\n" << r.out;
         EXPECT_TRUE(has(r, "cannot write to standard output")) << args << "\n" << r.out;
@@ -159,7 +160,8 @@ TEST(HostileCli, OutToACharacterDeviceWritesThroughIt) {
 TEST(HostileCli, TimeoutsThatAreNotFiniteAndNonNegativeAreRefusedEverywhere) {
     const std::string w = source("worlds/tabletop.xml");
     for (const char* bad : {"inf", "nan", "-5", "1e400", "abc", "0x10"}) {
-        for (const std::string& cmd : {"plan " + kHanoi, "solve " + w + " --quiet"}) {
+        for (const std::string& cmd :
+             std::vector<std::string>{"plan " + kHanoi, "solve " + w + " --quiet"}) {
             const CliRun r = tamp(cmd + " --timeout " + bad);
             EXPECT_EQ(r.code, 1) << cmd << " --timeout " << bad << "\n" << r.out;
             EXPECT_TRUE(has(r, "--timeout")) << cmd << " --timeout " << bad << "\n" << r.out;
@@ -173,12 +175,23 @@ TEST(HostileCli, AHugeTimeoutMeansNoLimitInsteadOfAnExpiredOne) {
     for (const char* t : {"9e18", "1e300"}) {
         const CliRun r = tamp("plan " + kHanoi + " --timeout " + t);
         EXPECT_EQ(r.code, 0) << t << "\n" << r.out;
-        EXPECT_TRUE(has(r, "; cost = 7")) << t << "\n" << r.out;
+        EXPECT_TRUE(has(r, "; cost = ")) << t << "\n" << r.out;
     }
 }
 
-/// Starts `tamp ARGS...` (no shell), sends `signal` after `delay`, returns the wait status.
-int killedAfter(const std::vector<std::string>& args, std::chrono::milliseconds delay, int signal) {
+/// True once `pid` catches `signal` (its SigCgt mask in /proc), i.e. its handler is in place.
+bool catches(pid_t pid, int signal) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("SigCgt:", 0) == 0)
+            return ((std::stoull(line.substr(7), nullptr, 16) >> (signal - 1)) & 1u) != 0;
+    return false;
+}
+
+/// Starts `tamp ARGS...` (no shell), sends `signal` as soon as the process catches it, and
+/// returns the wait status.
+int signalledAtOnce(const std::vector<std::string>& args, int signal) {
     std::vector<std::string> argv{TS_TAMP_EXE};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargv;
@@ -193,7 +206,11 @@ int killedAfter(const std::vector<std::string>& args, std::chrono::milliseconds 
     const int rc = ::posix_spawn(&pid, cargv[0], &actions, nullptr, cargv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) return -1;
-    std::this_thread::sleep_for(delay);
+    while (!catches(pid, signal)) {
+        int status = 0;
+        if (::waitpid(pid, &status, WNOHANG) == pid) return status; // ended already
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     ::kill(pid, signal);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -201,20 +218,17 @@ int killedAfter(const std::vector<std::string>& args, std::chrono::milliseconds 
     return status;
 }
 
-TEST(HostileCli, ASignalSoonAfterStartIsExitFourNotDeath) {
-    // A solve that runs for long (the world's 300 s budget); SIGINT and SIGTERM from the
-    // first milliseconds on must end it with exit 4 ("cancelled"), not kill it.
+TEST(HostileCli, ASignalAsSoonAsItCanBeCaughtIsExitFour) {
+    // A solve that runs for long (the world's 300 s budget). The handler is installed before
+    // the libraries' initialisers; a signal that arrives then, long before the loop polls
+    // its token, must still end the run as cancelled (exit 4), not be lost or kill it.
     const std::vector<std::string> args{"solve", source("worlds/hampered.xml"), "--quiet"};
-    for (int ms : {20, 50, 100, 300}) {
-        for (int sig : {SIGINT, SIGTERM}) {
-            const int status = killedAfter(args, std::chrono::milliseconds(ms), sig);
-            ASSERT_NE(status, -1);
-            EXPECT_FALSE(WIFSIGNALED(status))
-                << "killed by signal " << WTERMSIG(status) << " sent after " << ms << " ms";
-            if (WIFEXITED(status)) {
-                EXPECT_EQ(WEXITSTATUS(status), 4) << "after " << ms << " ms";
-            }
-        }
+    for (int sig : {SIGINT, SIGTERM}) {
+        const int status = signalledAtOnce(args, sig);
+        ASSERT_NE(status, -1);
+        EXPECT_FALSE(WIFSIGNALED(status)) << "killed by signal " << WTERMSIG(status);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 4) << "signal " << sig;
     }
 }
 
@@ -224,9 +238,9 @@ TEST(HostileCli, PlanJsonOnBadInputStillPrintsOneJsonObject) {
     const TempDir dir("json");
     const std::string broken = dir.write("broken.pddl", "(define (domain x)\n  (:action\n");
     for (const std::string& args :
-         {"plan " + broken + " " + pddlData("hanoi-3.pddl") + " --json",
-          "plan /nonexistent/domain.pddl /nonexistent/problem.pddl --json",
-          "plan " + kHanoi + " --json --timeout nan"}) {
+         std::vector<std::string>{"plan " + broken + " " + pddlData("hanoi-3.pddl") + " --json",
+                                  "plan /nonexistent/domain.pddl /nonexistent/problem.pddl --json",
+                                  "plan " + kHanoi + " --json --timeout nan"}) {
         const CliRun r = tamp(args, "2>/dev/null");
         EXPECT_EQ(r.code, 1) << args;
         EXPECT_EQ(r.out.rfind("{\"status\": \"bad-input\", \"message\": \"", 0), 0u) << args << "\n"

@@ -163,8 +163,11 @@ TEST(MeshImport, GltfBufferOutsideTheFolderTreeIsRefused) {
                                    outside, std::string("link.bin")}) {
         auto r = importMesh(dir.inWorld("escape.gltf", gltfWithBuffer(uri)));
         ASSERT_FALSE(r) << uri << ": the bytes of a file outside the mesh's folder were read";
-        EXPECT_NE(r.error().message.find("outside the folder tree"), std::string::npos)
-            << uri << ": " << r.error().message;
+        // assimp joins an absolute URI to the folder, which then names nothing: refused too.
+        const std::string& m = r.error().message;
+        EXPECT_TRUE(m.find("outside the folder tree") != std::string::npos ||
+                    (uri == outside && m.find("does not exist") != std::string::npos))
+            << uri << ": " << m;
     }
     // A mesh in a subfolder may use a buffer elsewhere in the root's tree (the world loader
     // passes the world's folder), never above it.
