@@ -312,20 +312,4 @@ bool isValidUtf8(std::string_view text) {
     return !firstInvalidUtf8(text).has_value();
 }
 
-std::string sanitizeUtf8(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    while (!text.empty()) {
-        const auto bad = firstInvalidUtf8(text);
-        if (!bad) {
-            out += text;
-            break;
-        }
-        out += text.substr(0, *bad);
-        out += "\xEF\xBF\xBD"; // U+FFFD REPLACEMENT CHARACTER
-        text.remove_prefix(*bad + 1);
-    }
-    return out;
-}
-
 } // namespace ts::core

@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/json.h"
+
 extern char** environ;
 
 namespace {
@@ -243,8 +245,10 @@ TEST(HostileCli, PlanJsonOnBadInputStillPrintsOneJsonObject) {
                                   "plan " + kHanoi + " --json --timeout nan"}) {
         const CliRun r = tamp(args, "2>/dev/null");
         EXPECT_EQ(r.code, 1) << args;
-        EXPECT_EQ(r.out.rfind("{\"status\": \"bad-input\", \"message\": \"", 0), 0u) << args << "\n"
-                                                                                     << r.out;
+        auto j = ts::core::parseJson(r.out);
+        ASSERT_TRUE(j) << args << "\n" << r.out;
+        EXPECT_EQ(j->value("status", ""), "bad-input") << r.out;
+        EXPECT_FALSE(j->value("message", "").empty()) << r.out;
         EXPECT_EQ(r.out.back(), '\n');
         EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "one line: " << r.out;
     }

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
-#if defined(TS_RENDER_HAS_SCENE)
-
 #include "render/scene_draw.h"
 #include "render_fixture.h"
 #include "robot/tiago.h"
@@ -78,6 +76,58 @@ TEST(SceneDraw, EveryShapeBecomesAnItemWithItsEntityPickIdAndColour) {
     EXPECT_EQ(fromScene(doc.scene, opt).items.size(), shapeCount(doc.scene) - 1);
 }
 
+TEST(SceneDraw, EditorStateUnpickableSurfaceTintsAndGhosts) {
+    // What the GUI's viewport asks of the one builder: the dragged entity drawn but not
+    // pickable, every support surface tinted (the hovered owner's brighter), goal ghosts.
+    const auto doc = mini();
+    const auto c1 = *doc.scene.idOf("c1");
+    const auto table = *doc.scene.idOf("table-1");
+    SceneDrawOptions opt;
+    opt.unpickable = {c1};
+    opt.hovered = {table};
+    opt.highlightSurfaces = true;
+    const geometry::Pose ghostPose = geometry::Pose::fromXyzYaw(2, 0, 0.5, 0);
+    opt.ghosts = {{c1, ghostPose}};
+    DrawData d;
+    addScene(d, doc.scene, opt);
+    ASSERT_EQ(d.items.size(), shapeCount(doc.scene) + 1);
+    int ghosts = 0, unpickable = 0;
+    for (const auto& item : d.items) {
+        if (item.flags & kGhost) {
+            ++ghosts;
+            EXPECT_TRUE(item.flags & kNoPick);
+            EXPECT_TRUE(item.world_T_shape.translation().isApprox(ghostPose.position));
+        } else if (item.flags & kNoPick) {
+            ++unpickable;
+            EXPECT_EQ(entityOfPick(item.entityId), c1);
+        }
+    }
+    EXPECT_EQ(ghosts, 1);
+    EXPECT_EQ(unpickable, 1);
+    ASSERT_EQ(d.surfaces.size(), doc.scene.find(table)->surfaces.size());
+    for (const auto& s : d.surfaces) {
+        EXPECT_EQ(entityOfPick(s.entityId), table);
+        EXPECT_EQ(s.color, kSurfaceHoverTint);
+    }
+    opt.hovered.clear();
+    DrawData plain;
+    addScene(plain, doc.scene, opt);
+    ASSERT_FALSE(plain.surfaces.empty());
+    EXPECT_EQ(plain.surfaces.front().color, kSurfaceTint);
+}
+
+TEST(SceneDraw, TheSilhouetteStandsAtTheBasePoseWithThePickId) {
+    DrawData d;
+    addRobotSilhouette(d, 1.0, -2.0, 0.5, kSelected, 77u);
+    ASSERT_FALSE(d.items.empty());
+    for (const auto& item : d.items) {
+        EXPECT_EQ(item.entityId, 77u);
+        EXPECT_TRUE(item.flags & kSelected);
+        EXPECT_LT((item.world_T_shape.translation().head<2>() - Eigen::Vector2d(1, -2)).norm(),
+                  0.4);
+    }
+}
+
 TEST(SceneDraw, RobotVisualsAtTheStartPoseAndAnAttachedItemFollowsTheGripper) {
     auto model = robot::tiago::loadTiago();
     ASSERT_TRUE(model) << model.error().format();
@@ -146,5 +196,3 @@ TEST(SceneDraw, PickingTheRenderedWorldFindsTheItemUnderItsCentre) {
 
 } // namespace
 } // namespace ts::render
-
-#endif
