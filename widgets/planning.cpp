@@ -5,13 +5,9 @@
 #include <chrono>
 #include <exception>
 
-#include "tamp/solve_request.h"
-
-#if __has_include("tamp/geometric_backend.h")
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
-#define TS_HAVE_GEOMETRIC_BACKEND 1
-#endif
+#include "tamp/solve_request.h"
 
 namespace ts::widgets {
 
@@ -23,19 +19,14 @@ std::int64_t steadyNs() {
 }
 } // namespace
 
-bool geometricBackendAvailable() {
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
-    return true;
-#else
-    return false;
-#endif
+const core::Result<robot::RobotModelPtr>& tiagoModel() {
+    static const auto model = robot::tiago::loadTiago();
+    return model;
 }
 
 BackendFactory defaultBackendFactory() {
     return [](const world::WorldDocument& world) -> core::Result<std::unique_ptr<tamp::Backend>> {
-#ifdef TS_HAVE_GEOMETRIC_BACKEND
-        // The model is immutable and shared between runs.
-        static const auto model = robot::tiago::loadTiago();
+        const auto& model = tiagoModel();
         if (!model) return core::fail(model.error());
         tamp::GeometricOptions options;
         options.topGrasp = world.planner.topGraspAllowed;
@@ -43,11 +34,6 @@ BackendFactory defaultBackendFactory() {
         auto backend = tamp::GeometricBackend::create(world, *model, world.planner.seed, options);
         if (!backend) return core::fail(backend.error());
         return std::unique_ptr<tamp::Backend>(std::move(*backend));
-#else
-        (void)world;
-        return core::fail(core::internalError(
-            "this build has no geometric backend (engine/tamp/geometric_backend.h)"));
-#endif
     };
 }
 

@@ -8,19 +8,16 @@
 
 #include "cli.h"
 
-#if defined(TS_TAMP_HAVE_GEOMETRY) && defined(TS_TAMP_HAVE_PDDL_PLANNER)
+#include "core/parse.h"
 #include "core/text_file.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
 #include "tamp/solve_request.h"
 #include "world/world_file.h"
-#define TS_CLI_HAVE_TAMP 1
-#endif
 
 namespace ts::cli {
 
-#ifdef TS_CLI_HAVE_TAMP
 namespace {
 
 struct Prepared {
@@ -43,9 +40,11 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     if (!seed) return core::fail(core::badInput("--seed expects an integer"));
     if (*seed < 0) return core::fail(core::badInput("--seed must not be negative"));
     world::PlannerSettings settings = p.doc.planner;
-    auto timeout = args.number("timeout", settings.timeBudget);
-    if (!timeout) return core::fail(core::badInput("--timeout expects a number of seconds"));
-    settings.timeBudget = *timeout;
+    if (auto text = args.value("timeout")) {
+        auto t = core::parseSeconds(*text, "--timeout");
+        if (!t) return core::fail(t.error());
+        settings.timeBudget = *t;
+    }
     settings.optimal = settings.optimal || args.has("optimal");
     for (auto [option, field] : {std::pair{"max-iterations", &settings.maxIterations},
                                  std::pair{"max-base-poses", &settings.maxBasePoses},
@@ -205,7 +204,6 @@ int runExport(const ParsedArgs& args) {
 }
 
 } // namespace
-#endif
 
 CommandSpec solveCommand() {
     CommandSpec spec;
@@ -234,14 +232,7 @@ CommandSpec solveCommand() {
         {"record", "FILE", "write the execution record (JSON) to FILE"},
         {"quiet", "", "no progress line and no tables, only the final sentence"},
     };
-#ifdef TS_CLI_HAVE_TAMP
     spec.run = runSolve;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp solve: this build lacks the planner or motion modules\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 
@@ -264,14 +255,7 @@ CommandSpec exportPddlCommand() {
         {"optimal", "", "use the optimal planner setting"},
         {"timeout", "S", "time budget for the iterations before K"},
     };
-#ifdef TS_CLI_HAVE_TAMP
     spec.run = runExport;
-#else
-    spec.run = [](const ParsedArgs&) {
-        std::fprintf(stderr, "tamp export-pddl: this build lacks the planner or motion modules\n");
-        return int(kExitInternal);
-    };
-#endif
     return spec;
 }
 

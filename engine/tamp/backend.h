@@ -17,7 +17,7 @@
 #include "core/rng.h"
 #include "tamp/symbolic_state.h"
 #include "tamp/trajectory.h"
-#include "world/goal.h"
+#include "world/goal_pin.h"
 
 namespace ts::tamp {
 

@@ -25,7 +25,7 @@
 #include "tamp/inference.h"
 #include "tamp/symbolic_state.h"
 #include "tamp/task_planner.h"
-#include "world/goal.h"
+#include "world/goal_pin.h"
 
 namespace ts::tamp {
 

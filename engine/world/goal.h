@@ -13,6 +13,7 @@
 
 #include "core/result.h"
 #include "geometry/pose.h"
+#include "world/goal_pin.h"
 #include "world/scene.h"
 
 namespace ts::world {
@@ -21,17 +22,6 @@ namespace ts::world {
 inline constexpr EntityId kRobotArg{0xFFFFFFFFu};
 /// The goal argument's spelling for the robot.
 inline constexpr std::string_view kRobotSymbol = "robot";
-
-/// An exact placement for the goal (attached_to ITEM OWNER): the item's pose in the frame of
-/// one of OWNER's support surfaces (origin at the centre of the top face, z up), upright and
-/// resting on it. Written as attributes of that goal's <goal> element.
-struct GoalPin {
-    std::string surface; ///< one of the owner's support surfaces
-    double x = 0.0;      ///< m, surface frame
-    double y = 0.0;      ///< m, surface frame
-    double yaw = 0.0;    ///< rad about the surface normal
-    friend bool operator==(const GoalPin&, const GoalPin&) = default;
-};
 
 struct Goal {
     std::string predicate;      ///< lower case: "attached_to"

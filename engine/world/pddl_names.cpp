@@ -9,19 +9,6 @@
 
 namespace ts::world {
 
-std::string pddlSafeName(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x80 && (std::isalnum(u) || c == '-' || c == '_'))
-            out += static_cast<char>(std::tolower(u));
-        else
-            out += '_';
-    }
-    if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "o" + out;
-    return out;
-}
-
 bool isReservedPddlName(std::string_view name) {
     // The arm and the TIAGo domain's constants and start base (tamp/symbolic_state.h), and the
     // PDDL words a parser may read as syntax where an object is expected.

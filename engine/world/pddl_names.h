@@ -8,6 +8,7 @@
 // (not an entity's own name, not taken before, not a symbol of the domain such as "robot").
 // So the map is unique and reversible, and any two worlds with the same names agree.
 
+#include <cctype>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,8 +18,20 @@
 
 namespace ts::world {
 
-/// The PDDL-safe spelling of `name` (before collisions are resolved).
-[[nodiscard]] std::string pddlSafeName(std::string_view name);
+/// The PDDL-safe spelling of `name` (before collisions are resolved). Inline: the loop's
+/// library (ts_tamp_core) uses it without linking the world module.
+[[nodiscard]] inline std::string pddlSafeName(std::string_view name) {
+    std::string out;
+    for (char c : name) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x80 && (std::isalnum(u) || c == '-' || c == '_'))
+            out += static_cast<char>(std::tolower(u));
+        else
+            out += '_';
+    }
+    if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "o" + out;
+    return out;
+}
 
 /// Symbols the domain or the loop use for themselves: the arm, its constants and keywords.
 [[nodiscard]] bool isReservedPddlName(std::string_view name);
