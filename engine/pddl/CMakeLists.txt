@@ -11,6 +11,7 @@ set(TS_PDDL_SOURCES
   grounder.cpp
   validator.cpp
   plan_io.cpp
+  axioms.cpp
   search.cpp
   search_space.cpp
   state_registry.cpp

@@ -27,10 +27,71 @@ bool Domain::hasRequirement(const std::string& n) const {
     return std::find(requirements.begin(), requirements.end(), n) != requirements.end();
 }
 
+bool Domain::isDerived(const std::string& n) const {
+    return std::any_of(axioms.begin(), axioms.end(),
+                       [&](const DerivedAxiom& a) { return a.predicate == n; });
+}
+
 bool operator==(const Domain& a, const Domain& b) {
     return a.name == b.name && a.requirements == b.requirements && a.types == b.types &&
            a.constants == b.constants && a.predicates == b.predicates &&
-           a.functions == b.functions && a.actions == b.actions;
+           a.functions == b.functions && a.actions == b.actions && a.axioms == b.axioms;
+}
+
+namespace {
+
+/// Calls fn(predicate, positive) for every atom of c, with its polarity in negation normal
+/// form.
+template <class F> void forEachLiteral(const Condition& c, bool positive, F&& fn) {
+    switch (c.kind) {
+    case Condition::Kind::Atom: fn(c.atom.predicate, positive); return;
+    case Condition::Kind::Not: forEachLiteral(c.children.at(0), !positive, fn); return;
+    case Condition::Kind::Imply:
+        forEachLiteral(c.children.at(0), !positive, fn);
+        forEachLiteral(c.children.at(1), positive, fn);
+        return;
+    default:
+        for (const auto& ch : c.children)
+            forEachLiteral(ch, positive, fn);
+    }
+}
+
+} // namespace
+
+core::Result<std::map<std::string, int>> stratify(const Domain& domain,
+                                                  const std::string& fileName) {
+    std::map<std::string, int> layer;
+    for (const auto& a : domain.axioms)
+        layer[a.predicate] = 0;
+    // Bellman-Ford style: a stratification needs at most one stratum per derived predicate,
+    // so a layer beyond that count means a cycle through a negative dependency.
+    const int limit = int(layer.size());
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& a : domain.axioms) {
+            int& head = layer[a.predicate];
+            const DerivedAxiom* culprit = nullptr;
+            std::string other;
+            forEachLiteral(a.body, true, [&](const std::string& p, bool positive) {
+                auto it = layer.find(p);
+                if (it == layer.end()) return;
+                const int need = it->second + (positive ? 0 : 1);
+                if (need <= head) return;
+                head = need;
+                changed = true;
+                if (head > limit && !culprit) {
+                    culprit = &a;
+                    other = p;
+                }
+            });
+            if (culprit)
+                return core::fail(core::badInput(
+                    "derived predicate '" + a.predicate + "' depends negatively on itself "
+                        "(through '" + other + "'): the rules are not stratifiable",
+                    core::SourceLocation{fileName, a.pos.line, a.pos.column}));
+        }
+    }
+    return layer;
 }
 
 bool operator==(const Problem& a, const Problem& b) {

@@ -6,10 +6,12 @@
 // its source position; positions never take part in equality, so parse(print(x)) == x.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/result.h"
 
 namespace ts::pddl {
 
@@ -107,6 +109,18 @@ struct Action {
     friend bool operator==(const Action&, const Action&) = default;
 };
 
+/// A rule of a derived predicate (PDDL 2.2 :derived-predicates, as Fast Downward reads it):
+/// `(:derived (predicate ?x - t ...) body)`. The predicate is declared in :predicates (or by
+/// its first rule); it is true exactly when some rule's body holds, evaluated to a fixpoint
+/// stratum by stratum (stratify()); no action effect and no :init fact may name it.
+struct DerivedAxiom {
+    std::string predicate;
+    std::vector<TypedName> params; ///< the head's variables, typed
+    Condition body;
+    Pos pos;
+    friend bool operator==(const DerivedAxiom&, const DerivedAxiom&) = default;
+};
+
 struct Domain {
     std::string name;
     std::string fileName;                  ///< not compared
@@ -116,6 +130,7 @@ struct Domain {
     std::vector<PredicateDecl> predicates;
     std::vector<FunctionDecl> functions;
     std::vector<Action> actions;
+    std::vector<DerivedAxiom> axioms;
     Pos pos;
     /// Accepted oddities (a type declared twice with the same parents, as FF and Fast
     /// Downward accept), with file:line; not compared.
@@ -125,6 +140,8 @@ struct Domain {
     [[nodiscard]] const FunctionDecl* findFunction(const std::string& name) const;
     [[nodiscard]] const Action* findAction(const std::string& name) const;
     [[nodiscard]] bool hasRequirement(const std::string& name) const;
+    /// Whether some :derived rule defines the predicate.
+    [[nodiscard]] bool isDerived(const std::string& predicate) const;
     friend bool operator==(const Domain& a, const Domain& b);
 };
 
@@ -148,8 +165,19 @@ struct Problem {
     Condition goal;
     bool minimizeTotalCost = false; ///< (:metric minimize (total-cost))
     Pos pos;
+    /// Accepted oddities (an object declared again with a domain constant's name and type),
+    /// with file:line; not compared.
+    std::vector<core::Error> warnings;
     friend bool operator==(const Problem& a, const Problem& b);
 };
+
+/// The stratum of every derived predicate: a rule's head lies in a stratum at least as high
+/// as every derived predicate its body uses positively, and strictly higher than every one it
+/// uses negatively (after pushing negations inward: `imply` negates its condition). Strata
+/// are 0, 1, ...; the lowest possible are chosen. Fails (BadInput, at the offending rule) when
+/// a derived predicate depends negatively on itself through the rules.
+[[nodiscard]] core::Result<std::map<std::string, int>> stratify(const Domain& domain,
+                                                                const std::string& fileName = {});
 
 /// Whether `type` equals `ancestor` or inherits from it (through any parent), given the
 /// domain's type declarations. Every type inherits from "object".

@@ -9,6 +9,8 @@
 #include <unordered_set>
 
 #include "core/stopwatch.h"
+#include "pddl/axioms.h"
+#include "pddl/heuristics.h"
 #include "pddl/normalise.h"
 #include "pddl/parser.h"
 
@@ -47,6 +49,7 @@ struct BaseAction {
     std::int64_t cost = 1;
     /// Compiled free parameters: (argument, atoms that may hold with their objects).
     std::vector<std::pair<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>>> free;
+    std::int32_t axiomLayer = -1; ///< >= 0: a rule of a derived predicate (LAction)
 };
 
 void sortUnique(std::vector<std::int32_t>& v) {
@@ -196,6 +199,13 @@ private:
     core::Error stopError() const {
         if (deadline_.cancelled()) return {core::ErrorCode::Cancelled, "grounding cancelled"};
         return {core::ErrorCode::Limit, "time limit reached while grounding"};
+    }
+
+    bool isDerived(std::int32_t atom) const {
+        return t_.predicates[std::size_t(atomPred_[std::size_t(atom)])].derivedLayer >= 0;
+    }
+    std::int32_t layerOf(std::int32_t atom) const {
+        return t_.predicates[std::size_t(atomPred_[std::size_t(atom)])].derivedLayer;
     }
 
     std::string atomName(std::int32_t id) const {
@@ -824,6 +834,7 @@ private:
 
     core::Status instantiateOne(const LAction& a, std::vector<std::int32_t>& b) {
         BaseAction g;
+        g.axiomLayer = a.axiomLayer;
         if (!addCnf(a.pre, b, a.slotDomain, g.pre, g.clauses) || tooLarge_ || stopped_) return {};
         if (!simplifyUnits(g.pre, g.clauses)) return {};
         g.name = "(" + a.name;
@@ -846,7 +857,9 @@ private:
             });
             g.free.emplace_back(fp.slot, std::move(choices));
         }
-        if (t_.metric) {
+        if (a.axiomLayer >= 0) {
+            g.cost = 0;
+        } else if (t_.metric) {
             g.cost = a.costConstant;
             for (const auto& term : a.costTerms) {
                 std::vector<std::int32_t> k{term.function};
@@ -999,6 +1012,7 @@ private:
         std::unordered_map<std::int32_t, std::vector<std::int32_t>> touching;
         for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
             const auto& g = actions_[ai];
+            if (g.axiomLayer >= 0) continue;
             auto mark = [&](std::int32_t x) {
                 auto& v = touching[x];
                 if (v.empty() || v.back() != std::int32_t(ai)) v.push_back(std::int32_t(ai));
@@ -1018,6 +1032,7 @@ private:
             if (deadline_.stop()) return core::fail(stopError());
             const std::int32_t x = work.back();
             work.pop_back();
+            if (isDerived(x)) continue; // set by the axiom evaluator
             auto it = touching.find(x);
             if (it == touching.end()) continue;
             const Lit notX = x * 2 + 1;
@@ -1104,6 +1119,26 @@ private:
         task.actions.reserve(actions_.size());
         bool anyCost = false;
         for (auto& g : actions_) {
+            if (g.axiomLayer >= 0) {
+                // A rule's body in disjunctive form: one axiom per term.
+                std::vector<std::vector<Lit>> terms;
+                if (!toDnf(g.pre, g.clauses, terms))
+                    return core::fail(core::Error{core::ErrorCode::Limit,
+                                                  "the condition of derived predicate rule " +
+                                                      g.name + " is too large"});
+                for (const auto& x : g.add)
+                    for (const auto& term : terms) {
+                        GroundAxiom ax;
+                        for (Lit l : term)
+                            ax.body.push_back(fact(l));
+                        sortInPlace(ax.body);
+                        ax.head = fact(x * 2);
+                        ax.layer = g.axiomLayer;
+                        task.axioms.push_back(std::move(ax));
+                    }
+                g = BaseAction{};
+                continue;
+            }
             GroundAction a;
             a.name = std::move(g.name);
             for (Lit l : g.pre)
@@ -1191,10 +1226,37 @@ private:
         }
         for (std::size_t l = 0; l < factOf.size(); ++l) {
             if (factOf[l] < 0) continue;
+            const auto atom = std::int32_t(l / 2);
+            if (isDerived(atom)) {
+                if (l & 1)
+                    task.negatedDerived.push_back({factOf[l], fact(Lit(l) - 1), layerOf(atom)});
+                else
+                    task.derivedFacts.push_back(factOf[l]);
+                continue;
+            }
             const bool trueInit = inInit_[l / 2] != 0;
             if ((l & 1) ? !trueInit : trueInit) task.init.push_back(factOf[l]);
         }
         sortInPlace(task.init);
+        if (!task.axioms.empty() || !task.negatedDerived.empty()) {
+            // A negation's fact may have been created just above.
+            for (const auto& n : task.negatedDerived)
+                if (std::find(task.derivedFacts.begin(), task.derivedFacts.end(), n.of) ==
+                    task.derivedFacts.end())
+                    task.derivedFacts.push_back(n.of);
+            sortInPlace(task.derivedFacts);
+            std::stable_sort(task.axioms.begin(), task.axioms.end(),
+                             [](const auto& x, const auto& y) { return x.layer < y.layer; });
+            std::stable_sort(
+                task.negatedDerived.begin(), task.negatedDerived.end(),
+                [](const auto& x, const auto& y) { return x.layer < y.layer; });
+            // The initial state holds the axioms' fixpoint, as every state does.
+            std::vector<std::uint64_t> packed = packState(task.init, task.facts.size());
+            AxiomEvaluator(task).evaluate(packed.data());
+            task.init.clear();
+            for (std::size_t f = 0; f < task.facts.size(); ++f)
+                if ((packed[f >> 6] >> (f & 63)) & 1u) task.init.push_back(FactId(f));
+        }
         task.unitCost = !t_.metric || !anyCost;
         if (task.unitCost)
             for (auto& a : task.actions)
@@ -1256,6 +1318,9 @@ std::string describe(const GroundTask& task) {
             out << "  when " << list(e.condition) << ": add " << list(e.add) << " del "
                 << list(e.del) << "\n";
     }
+    for (const auto& ax : task.axioms)
+        out << "axiom layer " << ax.layer << ": " << task.facts[std::size_t(ax.head)] << " :- "
+            << list(ax.body) << "\n";
     return out.str();
 }
 

@@ -75,8 +75,12 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         return it->second;
     };
 
-    actionCost_.resize(task.actions.size());
-    actionDel_.resize(task.actions.size());
+    // Axioms are relaxed actions of cost 0 after the task's actions (task.h).
+    const std::vector<GroundAction> axioms = axiomActions(task);
+    actions_ = std::int32_t(task.actions.size());
+    const std::size_t total = task.actions.size() + axioms.size();
+    actionCost_.resize(total);
+    actionDel_.resize(total);
     struct RawOp {
         ActionId action;
         std::vector<std::int32_t> pre; // sorted nodes
@@ -84,9 +88,10 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         std::int64_t cost;
     };
     std::vector<RawOp> raw;
-    for (std::size_t a = 0; a < task.actions.size(); ++a) {
-        const GroundAction& action = task.actions[a];
-        actionCost_[a] = priced(task, action, costType);
+    for (std::size_t a = 0; a < total; ++a) {
+        const bool isAxiom = a >= task.actions.size();
+        const GroundAction& action = isAxiom ? axioms[a - task.actions.size()] : task.actions[a];
+        actionCost_[a] = isAxiom ? 0 : priced(task, action, costType);
         actionDel_[a] = action.del;
         std::vector<std::int32_t> base(action.pre.begin(), action.pre.end());
         bool impossible = false;
@@ -245,7 +250,7 @@ RelaxedExploration::RelaxedExploration(const GroundTask& task, CostType costType
         opStateInit_[o] = {0, ops_[o].preCount};
     opState_ = opStateInit_;
     opMark_.assign(ops_.size(), 0);
-    actionMark_.assign(task.actions.size(), 0);
+    actionMark_.assign(total, 0);
     nodeMark_.assign(std::size_t(nodes_), 0);
     availMark_.assign(std::size_t(facts_), 0);
     availAt_.assign(std::size_t(facts_), 0);
@@ -454,7 +459,7 @@ std::int64_t RelaxedExploration::hFF(const std::uint64_t* state,
         opMark_[std::size_t(support)] = epoch_;
         const Op& op = ops_[std::size_t(support)];
         ActionId action = supportingAction(op);
-        if (actionMark_[std::size_t(action)] != epoch_) {
+        if (actionMark_[std::size_t(action)] != epoch_ && action < actions_) {
             actionMark_[std::size_t(action)] = epoch_;
             relaxedPlan.push_back(action);
             h += actionCost_[std::size_t(action)];

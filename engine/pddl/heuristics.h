@@ -8,7 +8,8 @@
 // - h_FF (Hoffmann & Nebel 2001): a relaxed plan extracted along h_add's cheapest supporters,
 //   its cost, and the actions it uses (for helpful / preferred actions);
 // - LM-cut (Helmert & Domshlak 2009), admissible, on splitDisjunctions(task).
-// Clauses (disjunctive preconditions) are nodes of the relaxed graph that are reached when
+// Axioms (derived predicates, task.h) are relaxed operators of cost 0 that never appear in a
+// relaxed plan's actions. Clauses (disjunctive preconditions) are nodes of the relaxed graph that are reached when
 // their cheapest fact is. Conditional effects are separate relaxed operators; LM-cut shares
 // one cost among the effects of an action, which keeps it admissible.
 // Evaluators are not thread-safe: use one per thread. Ties break on the lowest index.
@@ -74,7 +75,8 @@ private:
     void push(std::int64_t cost, std::int32_t node);
 
     std::int32_t facts_ = 0;
-    std::int32_t nodes_ = 0; ///< facts, then clause nodes
+    std::int32_t actions_ = 0; ///< of the task; relaxed ops of axioms come after (task.h)
+    std::int32_t nodes_ = 0;   ///< facts, then clause nodes
     std::vector<Op> ops_;
     std::vector<std::int32_t> opPre_; ///< nodes
     std::vector<FactId> opAdd_;

@@ -59,6 +59,19 @@ void buildCsr(std::size_t keys, std::vector<std::pair<std::int32_t, std::int32_t
 
 LandmarkGraph findLandmarks(const GroundTask& task, const core::Deadline& deadline,
                             double budgetSeconds) {
+    if (!task.axioms.empty() || !task.negatedDerived.empty()) {
+        // Axioms as actions of cost 0 (task.h): their ids follow the task's actions.
+        GroundTask relaxed;
+        relaxed.facts = task.facts;
+        relaxed.init = task.init;
+        relaxed.goal = task.goal;
+        relaxed.goalClauses = task.goalClauses;
+        relaxed.unitCost = task.unitCost;
+        relaxed.actions = task.actions;
+        for (auto& a : axiomActions(task))
+            relaxed.actions.push_back(std::move(a));
+        return findLandmarks(relaxed, deadline, budgetSeconds);
+    }
     const auto start = std::chrono::steady_clock::now();
     auto outOfTime = [&] {
         if (deadline.stop()) return true;
@@ -455,6 +468,10 @@ LandmarkCount::LandmarkCount(const GroundTask& task, LandmarkGraph graph, CostTy
         }
         std::int64_t best = kInfiniteCost;
         for (ActionId a : achievers) {
+            if (std::size_t(a) >= task.actions.size()) { // an axiom (findLandmarks)
+                best = std::min<std::int64_t>(best, 0);
+                continue;
+            }
             const std::int64_t c = task.unitCost ? 1 : task.actions[std::size_t(a)].cost;
             const std::int64_t price =
                 costType == CostType::Unit ? 1 : (costType == CostType::PlusOne ? c + 1 : c);

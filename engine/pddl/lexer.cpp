@@ -2,6 +2,7 @@
 #include "pddl/lexer.h"
 
 #include <cctype>
+#include <optional>
 
 namespace ts::pddl {
 namespace {
@@ -103,10 +104,25 @@ core::Result<SExpr> readSExpr(std::string_view text, const std::string& fileName
     if (toks.front().kind != Token::Kind::LParen)
         return core::fail(errorAt(fileName, toks.front().pos, "expected '(' at start of file"));
 
-    // Iterative reader: a stack of open lists.
+    // Iterative reader: a stack of open lists. For the message on a missing ')', each open
+    // list remembers the indentation of the line it opened on; the first list that goes on
+    // with an item starting a line no deeper than that (":effect" under "(and" opened in the
+    // middle of a line) is where a ')' was probably forgotten, even though a later ')' closed
+    // it and only the outermost list is left open at the end.
     std::vector<SExpr> stack;
+    std::vector<int> openIndent;
     SExpr result;
     bool done = false;
+    int line = 0, indent = 0;
+    struct Suspect {
+        Pos list, item;
+        std::string head, itemText;
+    };
+    std::optional<Suspect> suspect;
+    auto head = [](const SExpr& list) {
+        return !list.items.empty() && list.items[0].isName() ? "'(" + list.items[0].name + "'"
+                                                              : std::string("'('");
+    };
     std::size_t i = 0;
     for (; i < toks.size(); ++i) {
         const Token& t = toks[i];
@@ -114,6 +130,19 @@ core::Result<SExpr> readSExpr(std::string_view text, const std::string& fileName
         if (done)
             return core::fail(
                 errorAt(fileName, t.pos, "unexpected text after the end of the definition"));
+        const bool startsLine = t.pos.line != line;
+        if (startsLine) {
+            line = t.pos.line;
+            indent = t.pos.column;
+        }
+        if (!suspect && startsLine && t.kind != Token::Kind::RParen && stack.size() >= 2) {
+            const SExpr& list = stack.back();
+            const bool listStartsLine = list.pos.column == openIndent.back();
+            if (t.pos.column <= openIndent.back() &&
+                (!listStartsLine || t.pos.column < list.pos.column))
+                suspect = Suspect{list.pos, t.pos, head(list),
+                                  t.kind == Token::Kind::Name ? "'" + t.text + "'" : "a list"};
+        }
         if (t.kind == Token::Kind::LParen) {
             if (int(stack.size()) >= kMaxNesting)
                 return core::fail(errorAt(fileName, t.pos, "lists nested too deeply"));
@@ -121,10 +150,12 @@ core::Result<SExpr> readSExpr(std::string_view text, const std::string& fileName
             list.isList = true;
             list.pos = t.pos;
             stack.push_back(std::move(list));
+            openIndent.push_back(indent);
         } else if (t.kind == Token::Kind::RParen) {
             if (stack.empty()) return core::fail(errorAt(fileName, t.pos, "unbalanced ')'"));
             SExpr list = std::move(stack.back());
             stack.pop_back();
+            openIndent.pop_back();
             list.end = t.pos;
             if (stack.empty()) {
                 result = std::move(list);
@@ -141,11 +172,21 @@ core::Result<SExpr> readSExpr(std::string_view text, const std::string& fileName
         }
     }
     if (!done) {
-        const Pos open = stack.empty() ? toks.back().pos : stack.back().pos;
-        return core::fail(errorAt(fileName, toks.back().pos,
-                                  "unexpected end of file: missing ')' for the list opened at " +
-                                      std::to_string(open.line) + ":" +
-                                      std::to_string(open.column)));
+        const Pos end = toks.back().pos;
+        const std::string endText =
+            "unexpected end of file at " + std::to_string(end.line) + ":" +
+            std::to_string(end.column) + ": missing ')' for the list ";
+        auto where = [](Pos p) { return std::to_string(p.line) + ":" + std::to_string(p.column); };
+        if (suspect)
+            return core::fail(errorAt(
+                fileName, suspect->list,
+                endText + suspect->head + " opened at " + where(suspect->list) +
+                    " (it goes on at " + where(suspect->item) + " with " + suspect->itemText +
+                    ", indented no deeper than the line that opened it)"));
+        if (stack.empty()) return core::fail(errorAt(fileName, end, "unexpected end of file"));
+        return core::fail(errorAt(fileName, stack.back().pos,
+                                  endText + head(stack.back()) + " opened at " +
+                                      where(stack.back().pos)));
     }
     return result;
 }

@@ -72,6 +72,33 @@ public:
         for (std::size_t i = 0; i < d_.actions.size(); ++i)
             for (auto& a : actions(d_.actions[i], std::int32_t(i)))
                 t.actions.push_back(std::move(a));
+        std::vector<LAction> rules;
+        if (!d_.axioms.empty()) {
+            auto strata = stratify(d_, d_.fileName);
+            if (!strata) return core::fail(strata.error());
+            for (const auto& [name, layer] : *strata) {
+                auto& pred = t.predicates[std::size_t(predIndex_.at(name))];
+                pred.isStatic = false;
+                pred.derivedLayer = layer;
+            }
+            // A rule is an action whose precondition is the body and whose effect is the head.
+            for (const auto& ax : d_.axioms) {
+                Action rule;
+                rule.name = "derive-" + ax.predicate;
+                rule.params = ax.params;
+                rule.hasPrecondition = true;
+                rule.precondition = ax.body;
+                rule.hasEffect = true;
+                rule.effect.kind = Effect::Kind::Add;
+                rule.effect.atom.predicate = ax.predicate;
+                for (const auto& p : ax.params)
+                    rule.effect.atom.args.push_back(Term{p.name, p.pos});
+                for (auto& a : actions(rule, -1)) {
+                    a.axiomLayer = strata->at(ax.predicate);
+                    rules.push_back(std::move(a));
+                }
+            }
+        }
 
         for (const auto& atom : p_.init) {
             std::vector<std::int32_t> args;
@@ -90,6 +117,8 @@ public:
         }
         t.metric = p_.minimizeTotalCost;
         if (options_.compileFreeParameters) compileFreeParameters(t);
+        for (auto& r : rules)
+            t.actions.push_back(std::move(r));
 
         slotDomain_.clear();
         scope_.clear();

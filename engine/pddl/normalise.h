@@ -80,12 +80,16 @@ struct LAction {
     std::vector<LCostTerm> costTerms;
     bool hasCostEffect = false;
     std::vector<LFreeParameter> freeParameters;
+    /// >= 0: not an action but a rule of a derived predicate (its stratum): the precondition
+    /// is the rule's body, the one add effect its head, the cost 0.
+    std::int32_t axiomLayer = -1;
 };
 
 struct LPredicate {
     std::string name;
     std::int32_t arity = 0;
-    bool isStatic = true; ///< in no effect of any action
+    bool isStatic = true; ///< in no effect of any action, not derived
+    std::int32_t derivedLayer = -1; ///< >= 0: a derived predicate, in this stratum
 };
 
 struct LTask {
@@ -93,7 +97,7 @@ struct LTask {
     std::unordered_map<std::string, std::int32_t> objectIndex;
     std::vector<LPredicate> predicates;
     std::vector<std::string> functions;
-    std::vector<LAction> actions;
+    std::vector<LAction> actions; ///< the actions, then the rules of derived predicates
     std::vector<std::pair<std::int32_t, std::vector<std::int32_t>>> init; ///< (pred, args)
     /// (function, args...) → value, for action costs.
     std::vector<std::pair<std::vector<std::int32_t>, std::int64_t>> numericInit;

@@ -26,13 +26,13 @@ const std::set<std::string, std::less<>> kSupportedRequirements = {"strips",
                                                                    "quantified-preconditions",
                                                                    "conditional-effects",
                                                                    "adl",
-                                                                   "action-costs"};
+                                                                   "action-costs",
+                                                                   "derived-predicates"};
 
 const std::set<std::string, std::less<>> kUnsupportedRequirements = {"durative-actions",
                                                                      "fluents",
                                                                      "numeric-fluents",
                                                                      "object-fluents",
-                                                                     "derived-predicates",
                                                                      "timed-initial-literals",
                                                                      "preferences",
                                                                      "constraints",
@@ -98,8 +98,9 @@ public:
         domain_ = &dom;
 
         // Sections in dependency order, whatever their order in the file.
-        static const std::vector<std::string> kOrder = {":requirements", ":types",     ":constants",
-                                                        ":predicates",   ":functions", ":action"};
+        static const std::vector<std::string> kOrder = {
+            ":requirements", ":types", ":constants", ":predicates", ":functions", ":derived",
+            ":action"};
         std::vector<std::vector<const SExpr*>> sections(kOrder.size());
         std::set<std::string> seen;
         for (std::size_t i = 2; i < root.items.size(); ++i) {
@@ -112,15 +113,13 @@ public:
             const std::string& head = s.items[0].name;
             auto it = std::find(kOrder.begin(), kOrder.end(), head);
             if (it != kOrder.end()) {
-                if (head != ":action" && !seen.insert(head).second) {
+                if (head != ":action" && head != ":derived" && !seen.insert(head).second) {
                     diag_.error(s.pos, "duplicate section '" + head + "'");
                     continue;
                 }
                 sections[std::size_t(it - kOrder.begin())].push_back(&s);
             } else if (head == ":durative-action") {
                 diag_.error(s.pos, "durative actions (:durative-actions) are not supported");
-            } else if (head == ":derived") {
-                diag_.error(s.pos, "derived predicates (:derived-predicates) are not supported");
             } else if (head == ":constraints") {
                 diag_.error(s.pos, "constraints (:constraints) are not supported");
             } else if (head == ":process" || head == ":event") {
@@ -128,7 +127,7 @@ public:
             } else {
                 diag_.error(s.pos, "unknown domain section '" + head +
                                        "': expected :requirements, :types, :constants, "
-                                       ":predicates, :functions or :action");
+                                       ":predicates, :functions, :derived or :action");
             }
         }
         typeNames_.insert("object");
@@ -143,8 +142,17 @@ public:
             predicates(*s, dom);
         for (const SExpr* s : sections[4])
             functions(*s, dom);
+        // Heads first: actions and rules may use any derived predicate.
         for (const SExpr* s : sections[5])
+            derivedHead(*s, dom);
+        for (const SExpr* s : sections[5])
+            derived(*s, dom);
+        for (const SExpr* s : sections[6])
             action(*s, dom);
+        if (diag_.empty() && !dom.axioms.empty()) {
+            auto strata = stratify(dom, diag_.fileName());
+            if (!strata) diag_.add(strata.error());
+        }
         if (!diag_.empty()) return std::nullopt;
         return dom;
     }
@@ -225,20 +233,37 @@ public:
         if (sections[2]) {
             auto f = diag_.frame("in :objects");
             prob.objects = typedList(sections[2]->items, 1, false);
-            for (const auto& o : prob.objects) {
+            std::vector<TypedName> kept;
+            for (auto& o : prob.objects) {
                 if (auto it = objectPos_.find(o.name); it != objectPos_.end()) {
-                    const bool isConstant =
-                        std::any_of(dom.constants.begin(), dom.constants.end(),
-                                    [&](const TypedName& c) { return c.name == o.name; });
+                    auto c = std::find_if(dom.constants.begin(), dom.constants.end(),
+                                          [&](const TypedName& k) { return k.name == o.name; });
+                    if (c != dom.constants.end() && !redeclared_.contains(o.name) &&
+                        (fits(o.types, c->types) || fits(c->types, o.types))) {
+                        // FF reads this (the IPC logistics and depots problems repeat domain
+                        // constants as objects); the domain's declaration stands.
+                        core::Error w{core::ErrorCode::BadInput,
+                                      "object '" + o.name +
+                                          "' is also a constant of the domain, the "
+                                          "repetition is ignored"};
+                        w.location = diag_.location(o.pos);
+                        prob.warnings.push_back(std::move(w));
+                        redeclared_.insert(o.name);
+                        continue;
+                    }
+                    const bool isConstant = c != dom.constants.end() && !redeclared_.contains(o.name);
                     diag_.error(o.pos, "duplicate object '" + o.name + "' (" +
-                                           (isConstant ? "a constant of the domain"
+                                           (isConstant ? "a constant of the domain of type " +
+                                                             describeTypes(c->types)
                                                        : "first declared at " + at(it->second)) +
                                            ")");
                     continue;
                 }
+                kept.push_back(o);
                 objectTypes_[o.name] = o.types;
                 objectPos_[o.name] = o.pos;
             }
+            prob.objects = std::move(kept);
         }
         if (sections[3]) init(*sections[3], prob);
         if (!sections[4]) {
@@ -278,6 +303,8 @@ private:
     std::unordered_map<std::string, std::unordered_set<std::string>> ancestors_;
     std::unordered_map<std::string, std::vector<std::string>> objectTypes_;
     std::unordered_map<std::string, Pos> objectPos_;
+    std::unordered_set<std::string> redeclared_; ///< domain constants repeated in :objects
+    std::unordered_set<std::string> derivedNames_;
     std::vector<std::pair<std::string, std::vector<std::string>>> vars_;
 
     struct ScopeGuard {
@@ -520,15 +547,27 @@ private:
         }
     }
 
-    std::vector<TypedName> parameters(const std::vector<SExpr>& items, std::size_t start) {
+    /// A variable list. A repeated name is an error where variables bind (action
+    /// parameters, quantifiers, rule heads); in a declaration (`warnings`, for :predicates
+    /// and :functions) the names only count the arguments, so FF and Fast Downward accept
+    /// "(in ?obj ?obj)" and so do we, with a warning.
+    std::vector<TypedName> parameters(const std::vector<SExpr>& items, std::size_t start,
+                                      std::vector<core::Error>* warnings = nullptr) {
         auto params = typedList(items, start, true);
         std::unordered_map<std::string, Pos> seen;
         for (const auto& p : params) {
-            if (auto it = seen.find(p.name); it != seen.end())
+            if (auto it = seen.find(p.name); it == seen.end()) {
+                seen[p.name] = p.pos;
+            } else if (warnings) {
+                core::Error w{core::ErrorCode::BadInput,
+                              "parameter name '" + p.name + "' repeated (first at " +
+                                  at(it->second) + "); a declaration only counts its arguments"};
+                w.location = diag_.location(p.pos);
+                warnings->push_back(std::move(w));
+            } else {
                 diag_.error(p.pos, "duplicate parameter '" + p.name + "' (first at " +
                                        at(it->second) + ")");
-            else
-                seen[p.name] = p.pos;
+            }
         }
         return params;
     }
@@ -549,7 +588,7 @@ private:
                 continue;
             }
             auto pf = diag_.frame("in predicate " + p.name);
-            p.params = parameters(e.items, 1);
+            p.params = parameters(e.items, 1, &dom.warnings);
             if (auto it = seen.find(p.name); it != seen.end()) {
                 diag_.error(e.pos, "duplicate predicate '" + p.name + "' (first declared at " +
                                        at(it->second) + ")");
@@ -580,7 +619,7 @@ private:
                 continue;
             }
             FunctionDecl fn{e.items[0].name, {}, e.pos};
-            fn.params = parameters(e.items, 1);
+            fn.params = parameters(e.items, 1, &dom.warnings);
             if (auto it = seen.find(fn.name); it != seen.end()) {
                 diag_.error(e.pos, "duplicate function '" + fn.name + "' (first declared at " +
                                        at(it->second) + ")");
@@ -591,6 +630,73 @@ private:
             seen[fn.name] = e.pos;
             dom.functions.push_back(std::move(fn));
         }
+    }
+
+    /// (:derived (NAME ?x - t ...) CONDITION): checks the form and declares NAME when
+    /// :predicates does not (from the head's types).
+    const SExpr* derivedHeadOf(const SExpr& s) {
+        if (s.items.size() != 3 || !s.items[1].isList || s.items[1].items.empty() ||
+            !s.items[1].items[0].isName() || s.items[1].items[0].name[0] == '?' ||
+            s.items[1].items[0].name[0] == ':')
+            return nullptr;
+        return &s.items[1];
+    }
+
+    void derivedHead(const SExpr& s, Domain& dom) {
+        const SExpr* head = derivedHeadOf(s);
+        if (!head) {
+            diag_.error(s.pos, "expected '(:derived (PREDICATE ?x ...) CONDITION)'");
+            return;
+        }
+        const std::string& name = head->items[0].name;
+        derivedNames_.insert(name);
+        if (dom.findPredicate(name)) return;
+        if (name == "=" || name == "and" || name == "or" || name == "not") {
+            diag_.error(head->pos, "'" + name + "' cannot be a derived predicate");
+            return;
+        }
+        auto f = diag_.frame("in derived predicate " + name);
+        std::vector<core::Error> ignored; // reported when the rule itself is read
+        dom.predicates.push_back({name, parameters(head->items, 1, &ignored), head->pos});
+    }
+
+    void derived(const SExpr& s, Domain& dom) {
+        const SExpr* head = derivedHeadOf(s);
+        if (!head) return; // reported by derivedHead
+        DerivedAxiom ax;
+        ax.predicate = head->items[0].name;
+        ax.pos = s.pos;
+        auto f = diag_.frame("in derived predicate " + ax.predicate);
+        ax.params = parameters(head->items, 1);
+        const PredicateDecl* decl = dom.findPredicate(ax.predicate);
+        if (!decl) return; // reported by derivedHead
+        if (decl->params.size() != ax.params.size()) {
+            diag_.error(head->pos, "wrong arity: predicate '" + ax.predicate + "' takes " +
+                                       std::to_string(decl->params.size()) + " argument" +
+                                       (decl->params.size() == 1 ? "" : "s") + ", got " +
+                                       std::to_string(ax.params.size()));
+            return;
+        }
+        for (std::size_t i = 0; i < ax.params.size(); ++i) {
+            auto& p = ax.params[i];
+            const auto& want = decl->params[i].types;
+            // An untyped head variable takes the declared type.
+            if (p.types == std::vector<std::string>{"object"})
+                p.types = want;
+            else if (!overlaps(p.types, want))
+                diag_.error(p.pos, "type mismatch: '" + p.name + "' is of type " +
+                                       describeTypes(p.types) + ", but argument " +
+                                       std::to_string(i + 1) + " of '" + ax.predicate +
+                                       "' must be of type " + describeTypes(want));
+        }
+        ScopeGuard guard{*this, vars_.size()};
+        for (const auto& p : ax.params)
+            vars_.emplace_back(p.name, p.types);
+        {
+            auto bf = diag_.frame("in its condition");
+            ax.body = condition(s.items[2]);
+        }
+        dom.axioms.push_back(std::move(ax));
     }
 
     void action(const SExpr& s, Domain& dom) {
@@ -932,6 +1038,10 @@ private:
             diag_.error(e.pos, "equality cannot be an effect");
             return Atom{};
         }
+        if (derivedNames_.contains(e.items[0].name))
+            diag_.error(e.pos, "'" + e.items[0].name +
+                                   "' is a derived predicate: its value comes from its :derived "
+                                   "rules, no effect can change it");
         return atom(e);
     }
 
@@ -955,6 +1065,12 @@ private:
             }
             if (head == "=") {
                 numericInit(e, prob);
+                continue;
+            }
+            if (domain_->isDerived(head)) {
+                diag_.error(e.pos, "'" + head +
+                                       "' is a derived predicate: its value comes from its "
+                                       ":derived rules and cannot be given in :init");
                 continue;
             }
             Atom a = atom(e);

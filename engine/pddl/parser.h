@@ -4,9 +4,9 @@
 // PDDL domain and problem parser with semantic checks. Supported: :strips :typing
 // :negative-preconditions :disjunctive-preconditions :equality :existential-preconditions
 // :universal-preconditions :quantified-preconditions :conditional-effects :adl
-// :action-costs. Anything else (durative actions, numeric fluents other than total-cost,
-// derived predicates, timed initial literals, preferences, constraints) is rejected with an
-// error naming the construct. Every error carries file:line:col and a context trail; all
+// :action-costs :derived-predicates (stratified, see stratify() in ast.h). Anything else
+// (durative actions, numeric fluents other than total-cost, timed initial literals,
+// preferences, constraints) is rejected with an error naming the construct. Every error carries file:line:col and a context trail; all
 // errors of a file are collected (undefined or duplicate names, arity, type mismatches,
 // domain name mismatch) before anything is grounded.
 

@@ -159,7 +159,8 @@ std::vector<char> reachableWithout(const GroundTask& task, std::vector<char> rea
 std::vector<std::vector<FactId>> goalAgenda(const SearchSpace& space) {
     const GroundTask& task = space.task();
     std::size_t n = task.goal.size();
-    if (n <= 1) return {task.goal};
+    // Without axioms in its reachability test, derived goals would look unreachable.
+    if (n <= 1 || !task.derivedFacts.empty()) return {task.goal};
     // One relaxed reachability per goal: skip the agenda when that would cost more than
     // a few hundred milliseconds.
     std::size_t size = 0;

@@ -11,7 +11,7 @@
 namespace ts::pddl {
 
 SearchSpace::SearchSpace(const GroundTask& task)
-    : task_(task), words_(wordsFor(task.facts.size())) {
+    : task_(task), words_(wordsFor(task.facts.size())), axioms_(task) {
     const std::size_t n = task.actions.size();
     cost_.resize(n);
     hasClauses_.assign(n, 0);
@@ -206,7 +206,9 @@ bool SearchSpace::isGoal(const std::uint64_t* state) const {
 }
 
 std::vector<std::uint64_t> SearchSpace::initialState() const {
-    return packState(task_.init, task_.facts.size());
+    std::vector<std::uint64_t> s = packState(task_.init, task_.facts.size());
+    axioms_.evaluate(s.data());
+    return s;
 }
 
 SearchLimits::SearchLimits(const SearchOptions& options)

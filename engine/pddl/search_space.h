@@ -12,6 +12,7 @@
 
 #include "core/cancel.h"
 #include "core/progress.h"
+#include "pddl/axioms.h"
 #include "pddl/search.h"
 #include "pddl/task.h"
 
@@ -28,19 +29,21 @@ public:
     /// Applicable actions of `state`, in an order fixed by the task (deterministic).
     void applicable(const std::uint64_t* state, std::vector<ActionId>& out) const;
     [[nodiscard]] bool isApplicable(const std::uint64_t* state, ActionId a) const;
-    /// Writes the successor of `state` under `a` into `out` (words() words).
+    /// Writes the successor of `state` under `a` into `out` (words() words), its derived
+    /// facts evaluated (axioms.h).
     void apply(const std::uint64_t* state, ActionId a, std::uint64_t* out) const {
         const auto ai = std::size_t(a);
         if (conditional_[ai]) {
             applyConditional(state, a, out);
-            return;
+        } else {
+            std::memcpy(out, state, words_ * 8);
+            const FactId* facts = effectFacts_.data();
+            for (std::int32_t k = effectBegin_[ai]; k < delEnd_[ai]; ++k)
+                out[std::size_t(facts[k]) >> 6] &= ~(1ull << (facts[k] & 63));
+            for (std::int32_t k = delEnd_[ai]; k < effectBegin_[ai + 1]; ++k)
+                out[std::size_t(facts[k]) >> 6] |= 1ull << (facts[k] & 63);
         }
-        std::memcpy(out, state, words_ * 8);
-        const FactId* facts = effectFacts_.data();
-        for (std::int32_t k = effectBegin_[ai]; k < delEnd_[ai]; ++k)
-            out[std::size_t(facts[k]) >> 6] &= ~(1ull << (facts[k] & 63));
-        for (std::int32_t k = delEnd_[ai]; k < effectBegin_[ai + 1]; ++k)
-            out[std::size_t(facts[k]) >> 6] |= 1ull << (facts[k] & 63);
+        if (!axioms_.empty()) axioms_.evaluate(out);
     }
     [[nodiscard]] bool isGoal(const std::uint64_t* state) const;
     [[nodiscard]] std::vector<std::uint64_t> initialState() const;
@@ -84,6 +87,7 @@ private:
     std::vector<FactId> effectFacts_;
     std::vector<char> conditional_;
     std::vector<std::uint64_t> goalMask_;
+    AxiomEvaluator axioms_;
 };
 
 /// The stop conditions: deadline, cancel token, memory limit, and progress reports.

@@ -24,12 +24,16 @@ GroundTask splitDisjunctions(const GroundTask& task) {
     out.facts = task.facts;
     out.init = task.init;
     out.goal = task.goal;
-    out.unitCost = task.unitCost && task.goalClauses.empty();
+    // Axioms become actions of cost 0 (task.h), after the task's own.
+    const std::vector<GroundAction> axioms = axiomActions(task);
+    out.unitCost = task.unitCost && task.goalClauses.empty() && axioms.empty();
     out.stats = task.stats;
-    out.actions.reserve(task.actions.size());
+    out.actions.reserve(task.actions.size() + axioms.size());
 
-    for (const GroundAction& action : task.actions) {
-        std::int64_t cost = task.unitCost ? 1 : action.cost;
+    for (std::size_t k = 0; k < task.actions.size() + axioms.size(); ++k) {
+        const bool isAxiom = k >= task.actions.size();
+        const GroundAction& action = isAxiom ? axioms[k - task.actions.size()] : task.actions[k];
+        std::int64_t cost = isAxiom ? 0 : (task.unitCost ? 1 : action.cost);
         // Clauses already satisfied by the conjunctive precondition go away.
         std::vector<std::vector<FactId>> clauses;
         bool impossible = false;

@@ -19,6 +19,16 @@
 //   before the action), then remove the deletes of the action and of the triggered
 //   effects, then insert the adds (add after delete, as in PDDL and Fast Downward).
 // - cost >= 0. With unitCost true every action costs 1 and plan cost is plan length.
+// - Derived predicates (axioms, as in Fast Downward): the facts of `derivedFacts` are not
+//   changed by actions but computed from the others after every transition and in the
+//   initial state (AxiomEvaluator, axioms.h): all false, then layer by layer every axiom
+//   whose body holds makes its head true, to a fixpoint; after its layer, the negation fact
+//   of each derived fact of that layer (NegatedDerived) is set to its complement. An axiom's
+//   body uses derived facts of its own or lower layers and negations of lower layers only.
+//   States always hold the result, so preconditions, goals and effect conditions read
+//   derived facts like any other. Relaxed heuristics treat an axiom as an action of cost 0
+//   and a negated derived fact as reachable at cost 0 (an over-approximation, so h_max and
+//   LM-cut stay admissible).
 
 #include <cstdint>
 #include <string>
@@ -57,6 +67,20 @@ struct GroundAction {
     std::vector<FreeParameter> freeParameters; ///< empty unless compiled
 };
 
+/// head :- body (a conjunction), in `layer`.
+struct GroundAxiom {
+    std::vector<FactId> body; ///< sorted, unique
+    FactId head = -1;
+    std::int32_t layer = 0;
+};
+
+/// "(not (d ...))": the complement of derived fact `of`, set after `of`'s layer.
+struct NegatedDerived {
+    FactId fact = -1;
+    FactId of = -1;
+    std::int32_t layer = 0;
+};
+
 struct GroundingStats {
     std::size_t actions = 0;
     std::size_t facts = 0;
@@ -70,6 +94,9 @@ struct GroundTask {
     std::vector<FactId> goal;                     ///< conjunction, sorted (goal clauses below)
     std::vector<std::vector<FactId>> goalClauses; ///< disjunctive goal parts
     bool unitCost = true;                         ///< no :action-costs metric: every action costs 1
+    std::vector<GroundAxiom> axioms;              ///< sorted by layer; empty without :derived
+    std::vector<FactId> derivedFacts;             ///< every fact set by axioms, sorted
+    std::vector<NegatedDerived> negatedDerived;   ///< sorted by layer
     GroundingStats stats;
 };
 
@@ -78,6 +105,13 @@ struct GroundTask {
 /// clauses by auxiliary goal-achieving actions of cost 0. Needed by LM-cut, which is
 /// defined for STRIPS only. Exponential in the number of clauses per action in the worst
 /// case; the grounder keeps clause counts small by pruning static facts.
+/// Axioms become actions of cost 0 (and an action without precondition achieves each
+/// negated derived fact): the relaxation heuristics use.
 [[nodiscard]] GroundTask splitDisjunctions(const GroundTask& task);
+
+/// The relaxed view of the axioms: one action of cost 0 per axiom (body → head) and one
+/// without precondition per negated derived fact, named "(axiom ...)". Ids of these actions
+/// in a relaxed task start after task.actions.
+[[nodiscard]] std::vector<GroundAction> axiomActions(const GroundTask& task);
 
 } // namespace ts::pddl

@@ -24,13 +24,49 @@ public:
             addObject(o);
         for (const auto& nf : p.numericInit)
             numeric_[key(nf.function, {})] = nf.value;
+        if (!d.axioms.empty()) {
+            auto strata = stratify(d);
+            if (strata) strata_ = std::move(*strata); // the parser has rejected the others
+            for (const auto& [name, layer] : strata_)
+                layers_ = std::max(layers_, layer + 1);
+        }
     }
 
-    State initialState() const {
+    State initialState() {
         State s;
         for (const auto& a : p_.init)
             s.insert(key(a, {}));
+        derive(s);
         return s;
+    }
+
+    /// Recomputes the derived atoms of s from its other atoms: none, then stratum by stratum
+    /// every rule applied until nothing changes (PDDL 2.2 semantics).
+    void derive(State& s) {
+        if (layers_ == 0) return;
+        std::erase_if(s, [&](const std::string& atom) {
+            return strata_.contains(atom.substr(0, atom.find(' ')));
+        });
+        for (int layer = 0; layer < layers_; ++layer) {
+            for (bool changed = true; changed;) {
+                changed = false;
+                for (const auto& ax : d_.axioms) {
+                    if (strata_.at(ax.predicate) != layer) continue;
+                    Env env;
+                    Atom head{ax.predicate, {}, ax.pos};
+                    for (const auto& v : ax.params)
+                        head.args.push_back(Term{v.name, v.pos});
+                    quantify(ax.params, 0, env, [&] {
+                        std::string k = key(head, env);
+                        if (!s.contains(k) && holds(ax.body, s, env)) {
+                            s.insert(std::move(k));
+                            changed = true;
+                        }
+                        return true;
+                    });
+                }
+            }
+        }
     }
 
     const std::vector<std::string>& objectsOf(const std::vector<std::string>& types) {
@@ -213,6 +249,7 @@ public:
             s.erase(x);
         for (const auto& x : adds)
             s.insert(x);
+        derive(s);
         return cost;
     }
 
@@ -224,6 +261,8 @@ private:
     std::vector<std::string> objectOrder_;
     std::unordered_map<std::string, std::vector<std::string>> domainCache_;
     std::unordered_map<std::string, std::int64_t> numeric_;
+    std::map<std::string, int> strata_; ///< derived predicate -> stratum
+    int layers_ = 0;
 
     void addObject(const TypedName& o) {
         if (objects_.emplace(o.name, o.types).second) objectOrder_.push_back(o.name);

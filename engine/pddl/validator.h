@@ -3,7 +3,8 @@
 
 // An independent plan validator: simulates the plan on the LIFTED domain and problem with
 // its own implementation of the ADL semantics (quantifiers over typed objects, conditional
-// effects evaluated in the state before the action, deletes before adds), sharing nothing
+// effects evaluated in the state before the action, deletes before adds, derived predicates
+// recomputed after every step by applying their rules stratum by stratum), sharing nothing
 // with the grounder but the syntax tree, so it cross-checks the grounder and the searches.
 
 #include <cstdint>

@@ -177,6 +177,13 @@ std::string writeDomain(const Domain& d) {
         }
         out << ")\n";
     }
+    for (const auto& ax : d.axioms) {
+        out << "  (:derived (" << ax.predicate;
+        if (!ax.params.empty()) out << " " << typedList(ax.params);
+        out << ")\n    ";
+        condition(out, ax.body, 4);
+        out << ")\n";
+    }
     for (const auto& a : d.actions) {
         out << "  (:action " << a.name << "\n    :parameters (" << typedList(a.params) << ")";
         if (a.hasPrecondition) {

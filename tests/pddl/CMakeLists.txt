@@ -23,3 +23,7 @@ ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp test_s
 
 # Landmarks and the LAMA-style lazy search (the FF-style fallback).
 ts_add_gtest(test_pddl_landmarks SOURCES test_landmarks.cpp test_lazy_search.cpp DEPS ts::pddl)
+
+# The ADL fragment FF and Fast Downward accept, construct by construct, and derived
+# predicates, solved end to end and validated.
+ts_add_gtest(test_pddl_compat SOURCES test_compat.cpp test_derived.cpp DEPS ts::pddl)

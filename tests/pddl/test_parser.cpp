@@ -78,11 +78,39 @@ TEST(PddlLexer, RejectsStrayCharactersWithPosition) {
 TEST(PddlLexer, UnbalancedParenthesesReportTheOpeningList) {
     auto e = readSExpr("(define (domain x)\n  (:predicates (p)", "f.pddl");
     ASSERT_FALSE(e.has_value());
-    EXPECT_NE(e.error().message.find("missing ')' for the list opened at 2:3"), std::string::npos)
+    EXPECT_NE(e.error().message.find("missing ')' for the list '(:predicates' opened at 2:3"),
+              std::string::npos)
         << e.error().message;
+    expectAt(e.error(), 2, 3);
     auto extra = readSExpr("(a))", "f.pddl");
     ASSERT_FALSE(extra.has_value());
     expectAt(extra.error(), 1, 4);
+}
+
+TEST(PddlLexer, UnclosedListClosedByALaterParenthesisIsNamed) {
+    // Issue 19 item 10: "(and" on line 6 lacks its ')'; the ')' meant for the action closes
+    // it, and only "(define" is open at the end. The message names the "(and".
+    const char* text = "(define (domain d)\n"
+                       "  (:requirements :strips)\n"
+                       "  (:predicates (p) (q))\n"
+                       "  (:action a\n"
+                       "    :parameters ()\n"
+                       "    :precondition (and (p)\n"
+                       "    :effect (q)))\n";
+    auto e = readSExpr(text, "f.pddl");
+    ASSERT_FALSE(e.has_value());
+    EXPECT_EQ(e.error().message,
+              "unexpected end of file at 8:1: missing ')' for the list '(and' opened at 6:19 (it "
+              "goes on at 7:5 with ':effect', indented no deeper than the line that opened it)");
+    expectAt(e.error(), 6, 19);
+    // Lists that span lines in the usual styles are not suspected: a flat file without
+    // indentation, and children indented under their opening line.
+    const char* flat = "(define (domain d)\n(:predicates (p))\n(:action a\n:parameters ()\n"
+                       ":precondition (and\n  (p))\n:effect (p))\n";
+    auto f = readSExpr(flat, "f.pddl");
+    ASSERT_FALSE(f.has_value());
+    EXPECT_NE(f.error().message.find("'(define' opened at 1:1"), std::string::npos)
+        << f.error().message;
 }
 
 TEST(PddlLexer, DeepNestingIsRejectedNotOverflowed) {
@@ -192,8 +220,11 @@ TEST(PddlParser, DuplicateDefinitions) {
     EXPECT_TRUE(m.value->warnings.empty());
     auto c = domainError("(define (domain d) (:constants k k))");
     EXPECT_EQ(c.message, "duplicate constant 'k' (first declared at 1:32)");
-    auto p = domainError("(define (domain d) (:predicates (p ?x ?x)))");
-    EXPECT_EQ(p.message, "duplicate parameter '?x' (first at 1:36)");
+    // A repeated variable in a declaration only counts arguments: a warning (test_compat).
+    auto p = parseDomainAll("(define (domain d) (:predicates (p ?x ?x)))", "d.pddl");
+    ASSERT_TRUE(p.ok()) << formatAll(p.diagnostics);
+    ASSERT_EQ(p.value->warnings.size(), 1u);
+    EXPECT_EQ(p.value->warnings[0].location->column, 39);
 }
 
 TEST(PddlParser, CyclicTypes) {
@@ -210,8 +241,6 @@ TEST(PddlParser, UnsupportedRequirementsAndConstructsAreNamed) {
     EXPECT_EQ(u.message, "unknown requirement ':magic'");
     auto da = domainError("(define (domain d) (:durative-action a))");
     EXPECT_EQ(da.message, "durative actions (:durative-actions) are not supported");
-    auto dp = domainError("(define (domain d) (:predicates (p)) (:derived (p) (p)))");
-    EXPECT_EQ(dp.message, "derived predicates (:derived-predicates) are not supported");
     auto nf = domainError(R"((define (domain d) (:predicates (p)) (:functions (fuel) - number)
   (:action a :parameters () :precondition (> (fuel) 1) :effect (p))))");
     EXPECT_EQ(nf.message, "numeric comparison '>' (:numeric-fluents) is not supported");
@@ -247,9 +276,10 @@ TEST(PddlParser, ProblemErrors) {
     auto d =
         problemError("(define (problem p) (:domain mini) (:objects b1 b1 - block) (:goal (and)))");
     EXPECT_EQ(d.message, "duplicate object 'b1' (first declared at 1:46)");
+    // With the constant's type it is accepted with a warning (test_compat); not with another.
     auto c =
-        problemError("(define (problem p) (:domain mini) (:objects t1 - table) (:goal (and)))");
-    EXPECT_EQ(c.message, "duplicate object 't1' (a constant of the domain)");
+        problemError("(define (problem p) (:domain mini) (:objects t1 - block) (:goal (and)))");
+    EXPECT_EQ(c.message, "duplicate object 't1' (a constant of the domain of type 'table')");
 
     auto til = problemError("(define (problem p) (:domain mini) (:objects b1 - block)\n"
                             "  (:init (at 10 (clear b1))) (:goal (and)))");

@@ -131,9 +131,11 @@ TEST_P(PlannerContract, ProvesRelaxedSolvableTaskUnsolvable) {
 }
 
 TEST_P(PlannerContract, ConditionalEffectsAndClauses) {
-    // A briefcase: moving it carries what is inside (conditional effects); leaving the
-    // house needs the door open or the window open (a clause); the goal wants the keys or
-    // the phone at work (a goal clause) and the wallet at work.
+    // A briefcase: moving it carries what is inside (conditional effects: the only way a
+    // thing gets to work); leaving the house needs the door open or the window open (a
+    // clause); the goal wants the keys or the phone at work (a goal clause) and the wallet
+    // at work. A search that ignored the effects' conditions would find "open-window, go"
+    // (cost 5, rejected by simulate); one that ignored the effects finds nothing.
     testing::TaskBuilder b;
     FactId home = b.fact("(case-at home)"), work = b.fact("(case-at work)");
     FactId door = b.fact("(open door)"), window = b.fact("(open window)");
@@ -145,14 +147,13 @@ TEST_P(PlannerContract, ConditionalEffectsAndClauses) {
         atWork.push_back(b.fact(std::string("(at ") + t + " work)"));
     }
     for (std::size_t i = 0; i < 3; ++i) {
-        b.action(std::string("(put-in ") + things[i] + ")", {atHome[i], home}, {in[i]},
-                 {atHome[i]});
-        b.action(std::string("(take-out ") + things[i] + ")", {in[i], work}, {atWork[i]}, {in[i]});
+        b.action(std::string("(put-in ") + things[i] + ")", {atHome[i], home}, {in[i]}, {});
+        b.action(std::string("(take-out ") + things[i] + ")", {in[i]}, {}, {in[i]});
     }
     GroundAction& go = b.action("(go-to-work)", {home}, {work}, {home}, 3);
     go.clauses.push_back({door, window});
     for (std::size_t i = 0; i < 3; ++i)
-        go.effects.push_back({{in[i]}, {}, {}});
+        go.effects.push_back({{in[i]}, {atWork[i]}, {atHome[i]}});
     b.action("(open-window)", {}, {window}, {}, 2);
     b.init(home);
     for (FactId f : atHome)
@@ -165,9 +166,10 @@ TEST_P(PlannerContract, ConditionalEffectsAndClauses) {
     ASSERT_EQ(r.status, SearchStatus::Solved);
     std::int64_t cost = 0;
     EXPECT_EQ(simulate(task, r.plan, &cost), "") << toString(GetParam().planner);
-    // put-in wallet, put-in keys, open-window, go, take-out wallet, take-out keys.
+    EXPECT_GE(cost, 1 + 1 + 2 + 3);
+    // put-in wallet, put-in keys (or phone), open-window, go.
     if (GetParam().optimal) {
-        EXPECT_EQ(r.cost, 1 + 1 + 2 + 3 + 1 + 1);
+        EXPECT_EQ(r.cost, 1 + 1 + 2 + 3);
     }
 }
 
