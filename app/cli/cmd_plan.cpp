@@ -95,6 +95,8 @@ std::optional<Inputs> loadInputs(const std::string& command, const std::string& 
         }
         return std::nullopt;
     }
+    for (const auto& w : problem.value->warnings)
+        std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     return Inputs{std::move(*domain.value), std::move(*problem.value)};
 }
 
@@ -269,6 +271,7 @@ int runPlan(const ParsedArgs& args) {
 
     pddl::GroundOptions groundOptions;
     groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
+    groundOptions.memoryLimitMB = s.search.memoryLimitMB; // --memory covers grounding too
     auto task =
         pddl::ground(inputs->domain, inputs->problem,
                      core::Deadline(s.search.timeoutSeconds, interruptToken()), groundOptions);

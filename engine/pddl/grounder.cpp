@@ -63,7 +63,8 @@ bool contains(const std::vector<std::int32_t>& sorted, std::int32_t x) {
 
 class Grounder {
 public:
-    Grounder(const LTask& t, const core::Deadline& deadline) : t_(t), deadline_(deadline) {}
+    Grounder(const LTask& t, const core::Deadline& deadline, std::size_t memoryLimitMB)
+        : t_(t), deadline_(deadline), memoryLimit_(memoryLimitMB << 20) {}
 
     core::Result<GroundTask> run() {
         for (const auto& [k, v] : t_.numericInit)
@@ -100,6 +101,11 @@ private:
     const core::Deadline& deadline_;
     std::size_t polls_ = 0;
     bool stopped_ = false;
+    std::size_t memoryLimit_ = 0; ///< bytes, 0: none
+    /// An estimate of the grounder's own memory (atoms, bindings, ground actions), kept up
+    /// to date where they are added.
+    std::size_t bytes_ = 0;
+    bool outOfMemory_ = false;
     bool tooLarge_ = false;
     std::size_t cnfLiterals_ = 0;
 
@@ -123,8 +129,12 @@ private:
     // Per action: slot membership tables, join triggers, found bindings.
     std::vector<std::vector<std::vector<char>>> slotMember_;
     std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> triggers_; ///< by pred
-    std::vector<std::unordered_set<std::string>> seenBindings_;
-    std::vector<std::vector<std::int32_t>> bindings_; ///< flat, paramSlots.size() per entry
+    /// Per action: the bindings found, flat (paramSlots.size() per entry), their number, and
+    /// an open-addressing set over them (entry index + 1, 0 empty). Plain integers, so that
+    /// a stopped grounding of millions of bindings frees its memory at once.
+    std::vector<std::vector<std::int32_t>> bindings_;
+    std::vector<std::size_t> bindingCount_;
+    std::vector<std::vector<std::uint32_t>> bindingSet_;
     const std::vector<std::vector<char>>* member_ = nullptr;
 
     std::vector<BaseAction> actions_;
@@ -150,6 +160,7 @@ private:
         if (!inserted) return it->second;
         const auto id = std::int32_t(atomPred_.size());
         it->second = id;
+        bytes_ += 96 + 12 * n; // hash node and key, per-atom arrays, position index
         atomPred_.push_back(pred);
         atomArgStart_.push_back(std::int32_t(atomArgs_.size()));
         atomArgs_.insert(atomArgs_.end(), args, args + n);
@@ -192,13 +203,30 @@ private:
         return *best;
     }
 
+    /// The deadline and cancel token every 256 calls, the memory estimate every call: the
+    /// inner loops (joins, enumerations, one instantiation, one built action) call it.
     bool poll() {
-        if ((++polls_ & 1023u) == 0 && deadline_.stop()) stopped_ = true;
+        if ((++polls_ & 255u) == 0 && deadline_.stop()) stopped_ = true;
+        if (memoryLimit_ > 0 && bytes_ > memoryLimit_) {
+            stopped_ = true;
+            outOfMemory_ = true;
+        }
         return !stopped_;
     }
     core::Error stopError() const {
         if (deadline_.cancelled()) return {core::ErrorCode::Cancelled, "grounding cancelled"};
+        if (outOfMemory_)
+            return {core::ErrorCode::Limit,
+                    "memory limit of " + std::to_string(memoryLimit_ >> 20) +
+                        " MB reached while grounding (" + std::to_string(bindingTotal()) +
+                        " action instantiations so far)"};
         return {core::ErrorCode::Limit, "time limit reached while grounding"};
+    }
+    std::size_t bindingTotal() const {
+        std::size_t n = 0;
+        for (auto c : bindingCount_)
+            n += c;
+        return n;
     }
 
     bool isDerived(std::int32_t atom) const {
@@ -401,7 +429,8 @@ private:
         const auto nA = t_.actions.size();
         slotMember_.resize(nA);
         triggers_.assign(t_.predicates.size(), {});
-        seenBindings_.resize(nA);
+        bindingCount_.assign(nA, 0);
+        bindingSet_.resize(nA);
         bindings_.resize(nA);
         for (std::size_t ai = 0; ai < nA; ++ai) {
             const LAction& a = t_.actions[ai];
@@ -486,6 +515,52 @@ private:
         used[std::size_t(best)] = 0;
     }
 
+    /// Records the binding of a's parameter slots in b; false when it was known.
+    bool insertBinding(std::int32_t ai, const std::vector<std::int32_t>& b) {
+        const LAction& a = t_.actions[std::size_t(ai)];
+        const std::size_t width = a.paramSlots.size();
+        auto& flat = bindings_[std::size_t(ai)];
+        auto& set = bindingSet_[std::size_t(ai)];
+        auto& count = bindingCount_[std::size_t(ai)];
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        for (auto slot : a.paramSlots)
+            h = (h ^ std::uint64_t(std::uint32_t(b[std::size_t(slot)]))) * 0xff51afd7ed558ccdull;
+        h ^= h >> 29;
+        if ((count + 1) * 2 > set.size()) {
+            // Grow (load at most 1/2) and rehash from the flat entries.
+            std::vector<std::uint32_t> bigger(std::max<std::size_t>(16, set.size() * 2), 0);
+            const std::size_t mask = bigger.size() - 1;
+            for (std::size_t e = 0; e < count; ++e) {
+                std::uint64_t g = 0x9e3779b97f4a7c15ull;
+                for (std::size_t k = 0; k < width; ++k)
+                    g = (g ^ std::uint64_t(std::uint32_t(flat[e * width + k]))) *
+                        0xff51afd7ed558ccdull;
+                g ^= g >> 29;
+                std::size_t i = g & mask;
+                while (bigger[i] != 0)
+                    i = (i + 1) & mask;
+                bigger[i] = std::uint32_t(e + 1);
+            }
+            bytes_ += (bigger.size() - set.size()) * 4;
+            set = std::move(bigger);
+        }
+        const std::size_t mask = set.size() - 1;
+        std::size_t i = h & mask;
+        for (; set[i] != 0; i = (i + 1) & mask) {
+            const std::size_t e = set[i] - 1;
+            bool same = true;
+            for (std::size_t k = 0; same && k < width; ++k)
+                same = flat[e * width + k] == b[std::size_t(a.paramSlots[k])];
+            if (same) return false;
+        }
+        set[i] = std::uint32_t(count + 1);
+        ++count;
+        for (auto slot : a.paramSlots)
+            flat.push_back(b[std::size_t(slot)]);
+        bytes_ += width * 4;
+        return true;
+    }
+
     void onBinding(std::int32_t ai, std::vector<std::int32_t>& b) {
         const LAction& a = t_.actions[std::size_t(ai)];
         for (const auto& c : a.checks) {
@@ -493,15 +568,7 @@ private:
             if (evalLit(c, b) == kLitFalse) return;
         }
         if (!a.freeParameters.empty() && !freeParametersHold(a, b)) return;
-        std::string k;
-        k.reserve(a.paramSlots.size() * 4);
-        for (auto s : a.paramSlots) {
-            const std::int32_t v = b[std::size_t(s)];
-            k.append(reinterpret_cast<const char*>(&v), sizeof v);
-        }
-        if (!seenBindings_[std::size_t(ai)].insert(std::move(k)).second) return;
-        for (auto s : a.paramSlots)
-            bindings_[std::size_t(ai)].push_back(b[std::size_t(s)]);
+        if (!insertBinding(ai, b)) return;
         // Relaxed effects: every add whose condition is not statically false.
         for (const auto& e : a.effects) {
             if (e.adds.empty()) continue;
@@ -815,8 +882,9 @@ private:
             member_ = &slotMember_[ai];
             const std::size_t width = a.paramSlots.size();
             const auto& flat = bindings_[ai];
-            const std::size_t count = width == 0 ? seenBindings_[ai].size() : flat.size() / width;
+            const std::size_t count = bindingCount_[ai];
             for (std::size_t bi = 0; bi < count; ++bi) {
+                if (!poll()) return core::fail(stopError());
                 std::vector<std::int32_t> b(a.slotDomain.size(), -1);
                 for (std::size_t k = 0; k < width; ++k)
                     b[std::size_t(a.paramSlots[k])] = flat[bi * width + k];
@@ -962,6 +1030,9 @@ private:
             return std::binary_search(g.pre.begin(), g.pre.end(), x * 2 + 1);
         });
         if (g.add.empty() && g.del.empty() && g.effects.empty()) return {};
+        bytes_ += sizeof(BaseAction) + g.name.capacity() +
+                  4 * (g.pre.size() + g.add.size() + g.del.size()) +
+                  g.clauses.size() * 40 + g.effects.size() * (sizeof(BaseEffect) + 16);
         actions_.push_back(std::move(g));
         return {};
     }
@@ -1011,6 +1082,7 @@ private:
         // Which actions touch which atom.
         std::unordered_map<std::int32_t, std::vector<std::int32_t>> touching;
         for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
+            if (!poll()) return core::fail(stopError());
             const auto& g = actions_[ai];
             if (g.axiomLayer >= 0) continue;
             auto mark = [&](std::int32_t x) {
@@ -1029,7 +1101,7 @@ private:
             }
         }
         while (!work.empty()) {
-            if (deadline_.stop()) return core::fail(stopError());
+            if (!poll()) return core::fail(stopError());
             const std::int32_t x = work.back();
             work.pop_back();
             if (isDerived(x)) continue; // set by the axiom evaluator
@@ -1037,6 +1109,7 @@ private:
             if (it == touching.end()) continue;
             const Lit notX = x * 2 + 1;
             for (auto ai : it->second) {
+                if (!poll()) return core::fail(stopError());
                 BaseAction& g = actions_[std::size_t(ai)];
                 std::vector<std::vector<Lit>> addConds;
                 std::vector<std::vector<Lit>> delConds;
@@ -1119,6 +1192,7 @@ private:
         task.actions.reserve(actions_.size());
         bool anyCost = false;
         for (auto& g : actions_) {
+            if (!poll()) return core::fail(stopError());
             if (g.axiomLayer >= 0) {
                 // A rule's body in disjunctive form: one axiom per term.
                 std::vector<std::vector<Lit>> terms;
@@ -1281,7 +1355,7 @@ core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
     normaliseOptions.compileFreeParameters = options.compileFreeParameters;
     auto lifted = normalise(domain, problem, normaliseOptions);
     if (!lifted) return core::fail(lifted.error());
-    auto task = Grounder(*lifted, deadline).run();
+    auto task = Grounder(*lifted, deadline, options.memoryLimitMB).run();
     if (task) task->stats.seconds = watch.seconds();
     return task;
 }

@@ -15,8 +15,10 @@
 // conditional effects.
 //
 // Failures: BadInput (a cost function without a value), Unsolvable (the goal is false by
-// relaxed reachability), Limit (deadline, or a precondition whose clause form explodes),
-// Cancelled.
+// relaxed reachability), Limit (deadline, memory limit, or a precondition whose clause form
+// explodes), Cancelled. The deadline, cancel token and memory estimate are polled in the inner
+// loops of every phase (every join step, enumeration step, instantiation and built action),
+// so grounding stops within milliseconds of either.
 
 #include <string>
 
@@ -31,6 +33,9 @@ struct GroundOptions {
     /// See NormaliseOptions::compileFreeParameters (normalise.h). Plans must then be turned
     /// into PDDL steps with planSteps() / SearchResult::steps instead of the action names.
     bool compileFreeParameters = false;
+    /// Stops grounding (ErrorCode::Limit) when the grounder's own data (atoms, action
+    /// instantiations, ground actions; an estimate) exceeds this many MB; 0: no limit.
+    std::size_t memoryLimitMB = 0;
 };
 
 [[nodiscard]] core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -226,6 +228,47 @@ TEST(PddlGrounder, DeadlineStopsGrounding) {
     core::CancelSource cancel;
     cancel.cancel();
     auto t = ground(*d, *p, core::Deadline(0, cancel.token()));
+    ASSERT_FALSE(t.has_value());
+    EXPECT_EQ(t.error().code, core::ErrorCode::Cancelled);
+}
+
+// One action with eight parameters and no precondition: objects^8 instantiations (issue 19
+// item 9: it grew to 2.7 GB in 45 s, past --memory and past a cancel).
+std::pair<Domain, Problem> crossProduct(int objects) {
+    auto d = parseDomain(R"((define (domain cross) (:predicates (done ?x))
+  (:action big :parameters (?a ?b ?c ?d ?e ?f ?g ?h) :effect (done ?a))))",
+                         "cross.pddl");
+    EXPECT_TRUE(d.has_value());
+    std::string text = "(define (problem p) (:domain cross) (:objects";
+    for (int i = 0; i < objects; ++i)
+        text += " o" + std::to_string(i);
+    text += ") (:init) (:goal (done o0)))";
+    auto p = parseProblem(text, "p.pddl", *d);
+    EXPECT_TRUE(p.has_value());
+    return {d ? *d : Domain{}, p ? *p : Problem{}};
+}
+
+TEST(PddlGrounder, MemoryLimitCoversGrounding) {
+    auto [d, p] = crossProduct(12);
+    GroundOptions o;
+    o.memoryLimitMB = 16;
+    auto t = ground(d, p, core::Deadline(300.0), o); // the deadline is a hang guard only
+    ASSERT_FALSE(t.has_value());
+    EXPECT_EQ(t.error().code, core::ErrorCode::Limit);
+    EXPECT_NE(t.error().message.find("memory limit of 16 MB reached while grounding"),
+              std::string::npos)
+        << t.error().message;
+}
+
+TEST(PddlGrounder, CancelFromAnotherThreadStopsGrounding) {
+    auto [d, p] = crossProduct(12);
+    core::CancelSource cancel;
+    std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        cancel.cancel();
+    });
+    auto t = ground(d, p, core::Deadline(300.0, cancel.token()));
+    canceller.join();
     ASSERT_FALSE(t.has_value());
     EXPECT_EQ(t.error().code, core::ErrorCode::Cancelled);
 }
