@@ -265,6 +265,8 @@ int runPlan(const ParsedArgs& args) {
     auto settings = readSettings(args);
     if (!settings) return kExitBadInput;
     const PlanSettings& s = *settings;
+    // --timeout counts from here: reading and parsing the files are part of it.
+    const core::Deadline deadline(s.search.timeoutSeconds, interruptToken());
     int code = kExitOk;
     auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
     if (!inputs) return code;
@@ -272,9 +274,7 @@ int runPlan(const ParsedArgs& args) {
     pddl::GroundOptions groundOptions;
     groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
     groundOptions.memoryLimitMB = s.search.memoryLimitMB; // --memory covers grounding too
-    auto task =
-        pddl::ground(inputs->domain, inputs->problem,
-                     core::Deadline(s.search.timeoutSeconds, interruptToken()), groundOptions);
+    auto task = pddl::ground(inputs->domain, inputs->problem, deadline, groundOptions);
     if (!task) {
         const core::Error& e = task.error();
         if (e.code == core::ErrorCode::Unsolvable) {
@@ -293,8 +293,8 @@ int runPlan(const ParsedArgs& args) {
 
     pddl::SearchOptions options = s.search;
     if (options.timeoutSeconds > 0) {
-        // The grounding time counts against the same budget.
-        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - task->stats.seconds);
+        // Parsing and grounding count against the same budget.
+        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - deadline.elapsed());
     }
     const pddl::SearchResult r = pddl::search(*task, options);
 

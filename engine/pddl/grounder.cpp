@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <memory>
+#include <thread>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
@@ -526,6 +528,18 @@ private:
         for (auto slot : a.paramSlots)
             h = (h ^ std::uint64_t(std::uint32_t(b[std::size_t(slot)]))) * 0xff51afd7ed558ccdull;
         h ^= h >> 29;
+        // Growing an array holds the old and the new one at once: refuse a growth that
+        // would pass the memory limit.
+        auto mayGrow = [&](std::size_t newBytes) {
+            if (memoryLimit_ == 0 || bytes_ + newBytes <= memoryLimit_) return true;
+            stopped_ = outOfMemory_ = true;
+            return false;
+        };
+        if (flat.size() + width > flat.capacity() &&
+            !mayGrow(std::max(flat.capacity() * 2, flat.size() + width) * 4))
+            return false;
+        if ((count + 1) * 2 > set.size() && !mayGrow(std::max<std::size_t>(16, set.size() * 2) * 4))
+            return false;
         if ((count + 1) * 2 > set.size()) {
             // Grow (load at most 1/2) and rehash from the flat entries.
             std::vector<std::uint32_t> bigger(std::max<std::size_t>(16, set.size() * 2), 0);
@@ -555,9 +569,10 @@ private:
         }
         set[i] = std::uint32_t(count + 1);
         ++count;
+        const std::size_t capacity = flat.capacity();
         for (auto slot : a.paramSlots)
             flat.push_back(b[std::size_t(slot)]);
-        bytes_ += width * 4;
+        bytes_ += (flat.capacity() - capacity) * 4; // what the vector really holds
         return true;
     }
 
@@ -1355,8 +1370,21 @@ core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
     normaliseOptions.compileFreeParameters = options.compileFreeParameters;
     auto lifted = normalise(domain, problem, normaliseOptions);
     if (!lifted) return core::fail(lifted.error());
-    auto task = Grounder(*lifted, deadline, options.memoryLimitMB).run();
-    if (task) task->stats.seconds = watch.seconds();
+    auto lt = std::make_unique<LTask>(std::move(*lifted));
+    auto grounder = std::make_unique<Grounder>(*lt, deadline, options.memoryLimitMB);
+    auto task = grounder->run();
+    if (task) {
+        task->stats.seconds = watch.seconds();
+    } else if (task.error().code == core::ErrorCode::Limit ||
+               task.error().code == core::ErrorCode::Cancelled) {
+        // A stopped grounding may hold millions of small allocations: freeing them takes
+        // tenths of a second, which the caller's limit should not pay. They go on another
+        // thread (grounder first: it refers to the lifted task).
+        std::thread([g = std::move(grounder), l = std::move(lt)]() mutable {
+            g.reset();
+            l.reset();
+        }).detach();
+    }
     return task;
 }
 
