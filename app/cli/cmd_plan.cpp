@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "core/cancel.h"
+#include "core/json.h"
 #include "core/text_file.h"
 #include "pddl/diagnostics.h"
 #include "pddl/grounder.h"
@@ -24,76 +25,67 @@ namespace {
 /// The parser's documented file size limit.
 constexpr std::size_t kMaxPddlBytes = 64u << 20;
 
-std::string jsonString(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        switch (c) {
-        case '"': o += "\\\""; break;
-        case '\\': o += "\\\\"; break;
-        case '\n': o += "\\n"; break;
-        case '\r': o += "\\r"; break;
-        case '\t': o += "\\t"; break;
-        case '\b': o += "\\b"; break;
-        case '\f': o += "\\f"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-                o += buf;
-            } else {
-                o += c;
-            }
-        }
-    }
-    return o + "\"";
-}
-
-const char* jsonBool(bool b) {
-    return b ? "true" : "false";
-}
-
 struct Inputs {
     pddl::Domain domain;
     pddl::Problem problem;
 };
 
+/// With --json, bad input still prints one JSON object on standard output (the human
+/// message goes to stderr as always).
+void printBadInputJson(bool json, const std::string& message, const char* status = "bad-input") {
+    if (json)
+        std::printf("%s\n", core::dumpJson({{"status", status}, {"message", message}}).c_str());
+}
+
+/// The same for an engine error, its status from the error code.
+void printErrorJson(bool json, const core::Error& e) {
+    const char* status = "error";
+    switch (e.code) {
+    case core::ErrorCode::BadInput:
+    case core::ErrorCode::NotFound:
+    case core::ErrorCode::Io: status = "bad-input"; break;
+    case core::ErrorCode::Limit: status = "timeout"; break;
+    case core::ErrorCode::Cancelled: status = "cancelled"; break;
+    case core::ErrorCode::Unsolvable: status = "unsolvable"; break;
+    case core::ErrorCode::Internal: status = "internal-error"; break;
+    }
+    printBadInputJson(json, e.format(), status);
+}
+
 /// Reads and parses both files. On failure prints every diagnostic (or the read error)
-/// and returns the exit code in `exitCode`.
+/// and returns the exit code in `exitCode` (and, with `json`, a bad-input object).
 std::optional<Inputs> loadInputs(const std::string& command, const std::string& domainPath,
-                                 const std::string& problemPath, int& exitCode) {
+                                 const std::string& problemPath, int& exitCode, bool json = false) {
+    auto fail = [&](const core::Error& e) {
+        exitCode = reportError(command, e);
+        printErrorJson(json, e);
+        return std::nullopt;
+    };
+    auto diagnostics = [&](const auto& list) {
+        std::fputs(pddl::formatAll(list).c_str(), stderr);
+        exitCode = kExitBadInput;
+        std::string first = list.front().format();
+        if (list.size() > 1) first += " (and " + std::to_string(list.size() - 1) + " more)";
+        printBadInputJson(json, first);
+        return std::nullopt;
+    };
     auto domainText = core::readTextFile(domainPath, kMaxPddlBytes);
-    if (!domainText) {
-        exitCode = reportError(command, domainText.error());
-        return std::nullopt;
-    }
+    if (!domainText) return fail(domainText.error());
     auto problemText = core::readTextFile(problemPath, kMaxPddlBytes);
-    if (!problemText) {
-        exitCode = reportError(command, problemText.error());
-        return std::nullopt;
-    }
+    if (!problemText) return fail(problemText.error());
     auto domain = pddl::parseDomainAll(*domainText, domainPath);
     if (!domain.ok()) {
         if (domain.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the domain parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(domain.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the domain parser gave no result and no diagnostic"));
+        return diagnostics(domain.diagnostics);
     }
     for (const auto& w : domain.value->warnings)
         std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     auto problem = pddl::parseProblemAll(*problemText, problemPath, *domain.value);
     if (!problem.ok()) {
         if (problem.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the problem parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(problem.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the problem parser gave no result and no diagnostic"));
+        return diagnostics(problem.diagnostics);
     }
     for (const auto& w : problem.value->warnings)
         std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
@@ -171,13 +163,8 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
         return std::nullopt;
     }
     s.search.heuristic = *heuristic;
-    auto timeout = args.number("timeout", 0.0);
+    auto timeout = args.seconds("timeout", 0.0);
     if (!timeout) return std::nullopt;
-    if (!(*timeout >= 0.0)) {
-        reportError("plan", core::badInput("--timeout must be a non-negative number of seconds "
-                                           "(0: no limit)"));
-        return std::nullopt;
-    }
     s.search.timeoutSeconds = *timeout;
     auto memory = args.integer("memory", 0);
     if (!memory) return std::nullopt;
@@ -228,47 +215,47 @@ std::string statsComments(const PlanSettings& s, const pddl::GroundTask& task,
 std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
                      const pddl::SearchResult& r, const std::vector<pddl::PlanStep>& steps,
                      const std::optional<pddl::ValidationReport>& report) {
-    std::string o = "{\"status\": " + jsonString(pddl::toString(r.status));
-    o += ", \"plan\": [";
-    for (std::size_t i = 0; i < steps.size(); ++i)
-        o += (i ? ", " : "") + jsonString(steps[i].toString());
-    o += "]";
     const bool solved = r.status == pddl::SearchStatus::Solved;
-    o += ", \"cost\": " + (solved ? std::to_string(r.cost) : std::string("null"));
-    o += std::string(", \"unit_cost\": ") + jsonBool(task.unitCost);
-    o += std::string(", \"proved_optimal\": ") + jsonBool(solved && r.provedOptimal);
-    o += ", \"plan_length\": " + std::to_string(steps.size());
+    core::Json o;
+    o["status"] = pddl::toString(r.status);
+    core::Json& plan = o["plan"] = core::Json::array();
+    for (const auto& step : steps)
+        plan.push_back(step.toString());
+    o["cost"] = solved ? core::Json(r.cost) : core::Json();
+    o["unit_cost"] = task.unitCost;
+    o["proved_optimal"] = solved && r.provedOptimal;
+    o["plan_length"] = steps.size();
     if (report) {
-        o += std::string(", \"validated\": ") + jsonBool(report->valid);
-        o += ", \"validation\": " + jsonString(report->summary());
+        o["validated"] = report->valid;
+        o["validation"] = report->summary();
     }
-    o += ", \"planner\": " + jsonString(pddl::toString(s.search.planner));
-    o += ", \"heuristic\": " + jsonString(pddl::toString(s.search.heuristic));
-    o += ", \"optimal_requested\": " + std::string(jsonBool(s.search.optimal));
-    o += ", \"engine\": " + jsonString(r.stats.engine);
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  ", \"grounding\": {\"actions\": %zu, \"facts\": %zu, \"seconds\": %.6f}"
-                  ", \"search\": {\"seconds\": %.6f, \"expanded\": %llu, \"evaluated\": %llu, "
-                  "\"generated\": %llu, \"memory_bytes\": %zu}",
-                  task.stats.actions, task.stats.facts, task.stats.seconds, r.stats.seconds,
-                  static_cast<unsigned long long>(r.stats.expanded),
-                  static_cast<unsigned long long>(r.stats.evaluated),
-                  static_cast<unsigned long long>(r.stats.generated), r.stats.memoryBytes);
-    o += buf;
-    if (s.out) o += ", \"out\": " + jsonString(*s.out);
-    o += "}\n";
-    return o;
+    o["planner"] = pddl::toString(s.search.planner);
+    o["heuristic"] = pddl::toString(s.search.heuristic);
+    o["optimal_requested"] = s.search.optimal;
+    o["engine"] = r.stats.engine;
+    o["grounding"] = {{"actions", task.stats.actions},
+                      {"facts", task.stats.facts},
+                      {"seconds", task.stats.seconds}};
+    o["search"] = {{"seconds", r.stats.seconds},
+                   {"expanded", r.stats.expanded},
+                   {"evaluated", r.stats.evaluated},
+                   {"generated", r.stats.generated},
+                   {"memory_bytes", r.stats.memoryBytes}};
+    if (s.out) o["out"] = *s.out;
+    return core::dumpJson(o) + "\n";
 }
 
 int runPlan(const ParsedArgs& args) {
     auto settings = readSettings(args);
-    if (!settings) return kExitBadInput;
+    if (!settings) {
+        printBadInputJson(args.has("json"), "invalid options (see the message on stderr)");
+        return kExitBadInput;
+    }
     const PlanSettings& s = *settings;
     // --timeout counts from here: reading and parsing the files are part of it.
     const core::Deadline deadline(s.search.timeoutSeconds, interruptToken());
     int code = kExitOk;
-    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code, s.json);
     if (!inputs) return code;
 
     pddl::GroundOptions groundOptions;
@@ -283,11 +270,14 @@ int runPlan(const ParsedArgs& args) {
                          "effects (relaxed reachability): %s\n",
                          e.format().c_str());
             if (s.json)
-                std::printf("{\"status\": \"unsolvable\", \"plan\": [], \"cost\": null, "
-                            "\"reason\": %s}\n",
-                            jsonString(e.message).c_str());
+                std::printf("%s\n", core::dumpJson({{"status", "unsolvable"},
+                                                    {"plan", core::Json::array()},
+                                                    {"cost", nullptr},
+                                                    {"reason", e.message}})
+                                        .c_str());
             return kExitUnsolvable;
         }
+        printErrorJson(s.json, e);
         return reportError("plan", e);
     }
 
@@ -333,8 +323,10 @@ int runPlan(const ParsedArgs& args) {
     if (r.status == pddl::SearchStatus::Solved) {
         planText = pddl::writePlan(steps, r.cost, task->unitCost);
         if (s.out)
-            if (auto w = core::writeFileAtomic(*s.out, planText); !w)
+            if (auto w = core::writeFileAtomic(*s.out, planText); !w) {
+                printErrorJson(s.json, w.error());
                 return reportError("plan", w.error());
+            }
     }
 
     if (s.json) {
@@ -359,11 +351,14 @@ int runPlan(const ParsedArgs& args) {
 int runValidate(const ParsedArgs& args) {
     const bool json = args.has("json");
     int code = kExitOk;
-    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code, json);
     if (!inputs) return code;
     const std::string& planPath = args.positional[2];
     auto plan = pddl::readPlanFile(planPath);
-    if (!plan) return reportError("validate", plan.error());
+    if (!plan) {
+        printErrorJson(json, plan.error());
+        return reportError("validate", plan.error());
+    }
 
     const pddl::ValidationReport report =
         pddl::validatePlan(inputs->domain, inputs->problem, *plan);
@@ -372,22 +367,21 @@ int runValidate(const ParsedArgs& args) {
         line = (*plan)[static_cast<std::size_t>(report.failedStep)].line;
 
     if (json) {
-        std::string o = std::string("{\"valid\": ") + jsonBool(report.valid);
-        o += ", \"steps\": " + std::to_string(plan->size());
-        o += ", \"steps_applied\": " + std::to_string(report.stepsApplied);
-        o += ", \"cost\": " + std::to_string(report.cost);
-        o += std::string(", \"unit_cost\": ") + jsonBool(report.unitCost);
-        o += std::string(", \"goal_satisfied\": ") + jsonBool(report.goalSatisfied);
+        core::Json o{{"valid", report.valid},
+                     {"steps", plan->size()},
+                     {"steps_applied", report.stepsApplied},
+                     {"cost", report.cost},
+                     {"unit_cost", report.unitCost},
+                     {"goal_satisfied", report.goalSatisfied}};
         if (!report.valid) {
-            o += ", \"failed_step\": " + (report.failedStep >= 0
-                                              ? std::to_string(report.failedStep + 1)
-                                              : std::string("null"));
-            o += ", \"failed_action\": " + jsonString(report.failedAction);
-            o += ", \"line\": " + (line > 0 ? std::to_string(line) : std::string("null"));
-            o += ", \"reason\": " + jsonString(report.reason);
+            o["failed_step"] =
+                report.failedStep >= 0 ? core::Json(report.failedStep + 1) : core::Json();
+            o["failed_action"] = report.failedAction;
+            o["line"] = line > 0 ? core::Json(line) : core::Json();
+            o["reason"] = report.reason;
         }
-        o += ", \"summary\": " + jsonString(report.summary()) + "}\n";
-        std::fputs(o.c_str(), stdout);
+        o["summary"] = report.summary();
+        std::printf("%s\n", core::dumpJson(o).c_str());
     }
     if (report.valid) {
         if (!json)
