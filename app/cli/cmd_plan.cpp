@@ -87,6 +87,8 @@ std::optional<Inputs> loadInputs(const std::string& command, const std::string& 
             return fail(core::internalError("the problem parser gave no result and no diagnostic"));
         return diagnostics(problem.diagnostics);
     }
+    for (const auto& w : problem.value->warnings)
+        std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     return Inputs{std::move(*domain.value), std::move(*problem.value)};
 }
 
@@ -250,15 +252,16 @@ int runPlan(const ParsedArgs& args) {
         return kExitBadInput;
     }
     const PlanSettings& s = *settings;
+    // --timeout counts from here: reading and parsing the files are part of it.
+    const core::Deadline deadline(s.search.timeoutSeconds, interruptToken());
     int code = kExitOk;
     auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code, s.json);
     if (!inputs) return code;
 
     pddl::GroundOptions groundOptions;
     groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
-    auto task =
-        pddl::ground(inputs->domain, inputs->problem,
-                     core::Deadline(s.search.timeoutSeconds, interruptToken()), groundOptions);
+    groundOptions.memoryLimitMB = s.search.memoryLimitMB; // --memory covers grounding too
+    auto task = pddl::ground(inputs->domain, inputs->problem, deadline, groundOptions);
     if (!task) {
         const core::Error& e = task.error();
         if (e.code == core::ErrorCode::Unsolvable) {
@@ -280,8 +283,8 @@ int runPlan(const ParsedArgs& args) {
 
     pddl::SearchOptions options = s.search;
     if (options.timeoutSeconds > 0) {
-        // The grounding time counts against the same budget.
-        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - task->stats.seconds);
+        // Parsing and grounding count against the same budget.
+        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - deadline.elapsed());
     }
     const pddl::SearchResult r = pddl::search(*task, options);
 
