@@ -22,5 +22,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "An editor and planner for the PAL Robotics TIAGo mobile manipulator.\n Build tabletop and shelf worlds, set goals by clicking, and solve them with\n a task-and-motion loop: a PDDL planner, collision-aware IK, RRT arm paths and\n base navigation, with inference that learns from geometric failures.")
+# The binaries are built with debug info (RelWithDebInfo); the package installs them
+# stripped and ships the symbols the Debian way: a tamp-studio-dbgsym .ddeb with split debug
+# files under /usr/lib/debug/.build-id/ (gdb and debuginfod find them by build id).
+set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
 set(CPACK_GENERATOR "DEB")
 include(CPack)

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_startup.h"
 #include "cli.h"
 #include "core/cancel.h"
 #include "core/text_file.h"
@@ -64,6 +65,9 @@ struct RunResult {
     double seconds = 0, groundSeconds = 0, searchSeconds = 0;
     double cpuSeconds = 0; ///< parse + ground + search on this thread's CPU clock
     std::string engine, note;
+    std::int64_t firstCost = -1; ///< planner anytime: the first plan's cost and length
+    std::size_t firstLength = 0;
+    std::size_t plans = 0; ///< planner anytime: plans found (the first and each cheaper one)
 };
 
 std::vector<ProblemSpec> discover(const std::string& suite, const std::vector<std::string>& only) {
@@ -264,6 +268,9 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
         o.optimal = true;
     } else if (planner == "lama") {
         o.planner = pddl::PlannerKind::Lama;
+    } else if (planner == "anytime") {
+        o.planner = pddl::PlannerKind::FF;
+        o.anytime = true;
     } else if (planner == "ff-gbfs") {
         o.planner = pddl::PlannerKind::FF;
         o.lamaFallback = false;
@@ -281,6 +288,11 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
     r.expanded = s.stats.expanded;
     r.evaluated = s.stats.evaluated;
     r.engine = s.stats.engine;
+    if (!s.improvements.empty()) {
+        r.firstCost = s.improvements.front().cost;
+        r.firstLength = s.improvements.front().length;
+        r.plans = s.improvements.size();
+    }
     if (s.status == pddl::SearchStatus::Solved) {
         r.cost = s.cost;
         r.length = s.plan.size();
@@ -434,7 +446,11 @@ CommandSpec benchPddlCommand() {
         {"memory", "MB", "memory limit of the search per problem (default 4096)"},
         {"planner", "NAME",
          "ff (default), astar (LM-cut), auto (FF then A*), lama (lazy search with h_FF and "
-         "landmarks, no EHC), ff-gbfs (FF with the h_FF greedy fallback), astar-blind, all"},
+         "landmarks, no EHC), ff-gbfs (FF with the h_FF greedy fallback), astar-blind, anytime "
+         "(ff, then cheaper plans until the timeout: first and best cost), all"},
+        {"startup", "N",
+         "spawn tamp --version / --help / plan / validate on a tiny problem N times: median "
+         "wall and peak memory (default 10; 0: skip)"},
         {"domain", "NAME", "only this domain folder", true},
         {"thesis-library", "N", "generated library problem with N cubes", true},
         {"thesis-hampered", "", "the generated 25-cube hampered problem"},
@@ -447,13 +463,15 @@ CommandSpec benchPddlCommand() {
         std::string suite = args.valueOr("suite", std::string(TS_SHARED_DIR) + "/benchmarks");
         auto timeout = args.number("timeout", 10.0);
         auto memory = args.integer("memory", 4096);
-        if (!timeout || !memory) return int(kExitBadInput);
+        auto startupRuns = args.integer("startup", 10);
+        if (!timeout || !memory || !startupRuns) return int(kExitBadInput);
         std::string plannerArg = args.valueOr("planner", "ff");
         std::vector<std::string> planners;
         if (plannerArg == "all")
             planners = {"ff", "astar"};
         else if (plannerArg == "ff" || plannerArg == "astar" || plannerArg == "auto" ||
-                 plannerArg == "astar-blind" || plannerArg == "lama" || plannerArg == "ff-gbfs")
+                 plannerArg == "astar-blind" || plannerArg == "lama" || plannerArg == "ff-gbfs" ||
+                 plannerArg == "anytime")
             planners = {plannerArg};
         else {
             std::fprintf(stderr, "tamp bench pddl: unknown planner '%s'\n", plannerArg.c_str());
@@ -608,21 +626,42 @@ CommandSpec benchPddlCommand() {
             }
         }
 
+        const std::vector<StartupCase> startup = measureStartup(int(*startupRuns));
+        // Planner anytime: the first plans' total cost against the best plans' over the
+        // problems solved.
+        std::int64_t firstTotal = 0, bestTotal = 0;
+        int anytimeSolved = 0, anytimeImproved = 0;
+        for (const auto& r : results)
+            if (r.planner == "anytime" && r.solved && r.firstCost >= 0) {
+                ++anytimeSolved;
+                firstTotal += r.firstCost;
+                bestTotal += r.cost;
+                anytimeImproved += r.cost < r.firstCost;
+            }
+
         if (json) {
-            std::printf("{\"suite\":\"%s\",\"timeout\":%g,\"results\":[", jsonEscape(suite).c_str(),
-                        *timeout);
+            std::printf("{\"suite\":\"%s\",\"timeout\":%g,\"startup\":%s,", jsonEscape(suite).c_str(),
+                        *timeout, startupJson(startup).c_str());
+            if (anytimeSolved > 0)
+                std::printf("\"anytime\":{\"solved\":%d,\"improved\":%d,\"first_cost_total\":%lld,"
+                            "\"best_cost_total\":%lld},",
+                            anytimeSolved, anytimeImproved, static_cast<long long>(firstTotal),
+                            static_cast<long long>(bestTotal));
+            std::printf("\"results\":[");
             for (std::size_t i = 0; i < results.size(); ++i) {
                 const auto& r = results[i];
                 std::printf("%s{\"domain\":\"%s\",\"problem\":\"%s\",\"planner\":\"%s\","
                             "\"status\":\"%s\",\"solved\":%s,\"cost\":%lld,\"length\":%zu,"
                             "\"expanded\":%llu,\"evaluated\":%llu,\"seconds\":%.4f,"
-                            "\"ground_seconds\":%.4f,\"cpu_seconds\":%.4f,\"engine\":\"%s\"}",
+                            "\"ground_seconds\":%.4f,\"cpu_seconds\":%.4f,\"engine\":\"%s\","
+                            "\"first_cost\":%lld,\"first_length\":%zu,\"plans\":%zu}",
                             i ? "," : "", jsonEscape(r.domain).c_str(),
                             jsonEscape(r.problem).c_str(), r.planner.c_str(), r.status.c_str(),
                             r.solved ? "true" : "false", static_cast<long long>(r.cost), r.length,
                             static_cast<unsigned long long>(r.expanded),
                             static_cast<unsigned long long>(r.evaluated), r.seconds,
-                            r.groundSeconds, r.cpuSeconds, r.engine.c_str());
+                            r.groundSeconds, r.cpuSeconds, r.engine.c_str(),
+                            static_cast<long long>(r.firstCost), r.firstLength, r.plans);
             }
             std::printf("],\"summary\":[");
             bool first = true;
@@ -672,6 +711,20 @@ CommandSpec benchPddlCommand() {
                 std::printf("%-10s solves %d of the %d problems FF solves\n", planner.c_str(), ofFF,
                             refFF);
             }
+        }
+        if (anytimeSolved > 0)
+            std::printf("\nanytime: %d solved, %d improved; total cost %lld (first plans) -> %lld "
+                        "(best, %.1f %% lower)\n",
+                        anytimeSolved, anytimeImproved, static_cast<long long>(firstTotal),
+                        static_cast<long long>(bestTotal),
+                        firstTotal > 0 ? 100.0 * double(firstTotal - bestTotal) / double(firstTotal)
+                                       : 0.0);
+        if (!startup.empty()) {
+            std::printf("\n%-24s %6s %10s %10s %12s %12s\n", "start-up", "runs", "median ms",
+                        "max ms", "median RSS MB", "max RSS MB");
+            for (const auto& c : startup)
+                std::printf("%-24s %6d %10.2f %10.2f %12.1f %12.1f\n", c.name.c_str(), c.runs,
+                            c.medianMs, c.maxMs, c.medianRssMB, c.maxRssMB);
         }
         if (args.has("speed")) {
             std::printf("\nh_FF evaluations per CPU second (library-n11-k11): %.0f\n",

@@ -96,5 +96,7 @@ int reportError(const std::string& command, const core::Error& error);
 [[nodiscard]] CommandSpec benchTampCommand();      // bench_tamp.cpp
 [[nodiscard]] CommandSpec benchRenderCommand();    // bench_render.cpp
 [[nodiscard]] const std::vector<CommandSpec>& benchCommands();
+/// `tamp bench`: runs one of benchCommands() (bench_command.cpp).
+[[nodiscard]] CommandSpec benchCommand();
 
 } // namespace ts::cli

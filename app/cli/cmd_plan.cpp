@@ -147,6 +147,33 @@ struct PlanSettings {
     bool json = false;
 };
 
+/// With --anytime and no --timeout: the improvement loop's time limit.
+constexpr double kAnytimeDefaultSeconds = 10.0;
+
+/// --anytime: every plan found, validated, written to OUT.1, OUT.2, ... with --out and
+/// printed on standard output (without --json) as it comes.
+struct AnytimeOutput {
+    std::vector<std::string> files;
+    std::optional<int> failure; ///< an exit code: a plan failed validation or writing
+};
+
+std::string anytimeJson(const pddl::SearchResult& r, const AnytimeOutput& output) {
+    std::string o = ", \"anytime\": [";
+    char buf[160];
+    for (std::size_t i = 0; i < r.improvements.size(); ++i) {
+        const auto& m = r.improvements[i];
+        std::snprintf(buf, sizeof buf,
+                      "%s{\"cost\": %lld, \"length\": %zu, \"seconds\": %.6f, \"weight\": %g",
+                      i ? ", " : "", static_cast<long long>(m.cost), m.length, m.seconds,
+                      m.weight);
+        o += buf;
+        if (i < output.files.size() && !output.files[i].empty())
+            o += ", \"file\": " + jsonString(output.files[i]);
+        o += "}";
+    }
+    return o + "]";
+}
+
 /// Reads the options; on a bad value prints one line and returns nullopt.
 std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
     PlanSettings s;
@@ -177,6 +204,8 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
         return std::nullopt;
     }
     s.search.timeoutSeconds = *timeout;
+    s.search.anytime = args.has("anytime");
+    if (s.search.anytime && !args.has("timeout")) s.search.timeoutSeconds = kAnytimeDefaultSeconds;
     auto memory = args.integer("memory", 0);
     if (!memory) return std::nullopt;
     if (*memory < 0) {
@@ -225,7 +254,8 @@ std::string statsComments(const PlanSettings& s, const pddl::GroundTask& task,
 
 std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
                      const pddl::SearchResult& r, const std::vector<pddl::PlanStep>& steps,
-                     const std::optional<pddl::ValidationReport>& report) {
+                     const std::optional<pddl::ValidationReport>& report,
+                     const AnytimeOutput* anytime = nullptr) {
     std::string o = "{\"status\": " + jsonString(pddl::toString(r.status));
     o += ", \"plan\": [";
     for (std::size_t i = 0; i < steps.size(); ++i)
@@ -255,8 +285,74 @@ std::string planJson(const PlanSettings& s, const pddl::GroundTask& task,
                   static_cast<unsigned long long>(r.stats.generated), r.stats.memoryBytes);
     o += buf;
     if (s.out) o += ", \"out\": " + jsonString(*s.out);
+    if (anytime) o += anytimeJson(r, *anytime);
     o += "}\n";
     return o;
+}
+
+/// The search result's steps as plan steps, checked by the validator on the lifted domain.
+/// On failure prints the error and returns the exit code.
+std::optional<int> resolveSteps(const pddl::GroundTask& task, const pddl::SearchResult& r,
+                                std::vector<pddl::PlanStep>& steps) {
+    steps.clear();
+    steps.reserve(r.plan.size());
+    for (std::size_t i = 0; i < r.plan.size(); ++i) {
+        const pddl::ActionId id = r.plan[i];
+        if (id < 0 || static_cast<std::size_t>(id) >= task.actions.size() || i >= r.steps.size())
+            return reportError("plan", core::internalError("the search returned action index " +
+                                                           std::to_string(id) +
+                                                           ", outside the ground task"));
+        auto step = pddl::parseStep(r.steps[i]);
+        if (!step) {
+            core::Error e = step.error();
+            e.code = core::ErrorCode::Internal;
+            e.within("reading ground action " + r.steps[i]);
+            return reportError("plan", e);
+        }
+        steps.push_back(std::move(*step));
+    }
+    return std::nullopt;
+}
+
+pddl::SearchOptions withAnytimeOutput(const PlanSettings& s, const Inputs& inputs,
+                                      const pddl::GroundTask& task, AnytimeOutput& output) {
+    pddl::SearchOptions options = s.search;
+    options.onPlan = [&s, &inputs, &task, &output](const pddl::SearchResult& r) {
+        if (output.failure) return;
+        std::vector<pddl::PlanStep> steps;
+        if ((output.failure = resolveSteps(task, r, steps))) return;
+        const pddl::ValidationReport report =
+            pddl::validatePlan(inputs.domain, inputs.problem, steps);
+        if (!report.valid) {
+            std::fprintf(stderr,
+                         "tamp plan: internal error: an improved plan fails validation on the "
+                         "lifted domain: %s\n",
+                         report.summary().c_str());
+            output.failure = kExitInternal;
+            return;
+        }
+        const std::size_t k = output.files.size() + 1;
+        const std::string text = pddl::writePlan(steps, r.cost, task.unitCost);
+        if (s.out) {
+            output.files.push_back(*s.out + "." + std::to_string(k));
+            if (auto w = core::writeFileAtomic(output.files.back(), text); !w) {
+                output.failure = reportError("plan", w.error());
+                return;
+            }
+        } else {
+            output.files.emplace_back();
+        }
+        if (s.json) return;
+        std::printf("; plan %zu: cost %lld, %zu steps, after %.3f s\n", k,
+                    static_cast<long long>(r.cost), steps.size(),
+                    r.improvements.empty() ? 0.0 : r.improvements.back().seconds);
+        if (s.out)
+            std::printf("; plan %zu written to %s\n", k, output.files.back().c_str());
+        else
+            std::fputs(text.c_str(), stdout);
+        std::fflush(stdout);
+    };
+    return options;
 }
 
 int runPlan(const ParsedArgs& args) {
@@ -288,33 +384,20 @@ int runPlan(const ParsedArgs& args) {
         return reportError("plan", e);
     }
 
-    pddl::SearchOptions options = s.search;
+    AnytimeOutput anytime;
+    pddl::SearchOptions options =
+        s.search.anytime ? withAnytimeOutput(s, *inputs, *task, anytime) : s.search;
     if (options.timeoutSeconds > 0) {
         // The grounding time counts against the same budget.
         options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - task->stats.seconds);
     }
     const pddl::SearchResult r = pddl::search(*task, options);
+    if (anytime.failure) return *anytime.failure;
 
     std::vector<pddl::PlanStep> steps;
     std::optional<pddl::ValidationReport> report;
     if (r.status == pddl::SearchStatus::Solved) {
-        steps.reserve(r.plan.size());
-        for (std::size_t i = 0; i < r.plan.size(); ++i) {
-            const pddl::ActionId id = r.plan[i];
-            if (id < 0 || static_cast<std::size_t>(id) >= task->actions.size() ||
-                i >= r.steps.size())
-                return reportError("plan", core::internalError("the search returned action index " +
-                                                               std::to_string(id) +
-                                                               ", outside the ground task"));
-            auto step = pddl::parseStep(r.steps[i]);
-            if (!step) {
-                core::Error e = step.error();
-                e.code = core::ErrorCode::Internal;
-                e.within("reading ground action " + r.steps[i]);
-                return reportError("plan", e);
-            }
-            steps.push_back(std::move(*step));
-        }
+        if (auto failed = resolveSteps(*task, r, steps)) return *failed;
         report = pddl::validatePlan(inputs->domain, inputs->problem, steps);
         if (!report->valid) {
             if (s.json) std::fputs(planJson(s, *task, r, steps, report).c_str(), stdout);
@@ -335,12 +418,16 @@ int runPlan(const ParsedArgs& args) {
     }
 
     if (s.json) {
-        std::fputs(planJson(s, *task, r, steps, report).c_str(), stdout);
+        std::fputs(planJson(s, *task, r, steps, report, s.search.anytime ? &anytime : nullptr).c_str(),
+                   stdout);
     } else {
         if (r.status == pddl::SearchStatus::Solved) {
+            if (s.search.anytime)
+                std::printf("; best: plan %zu of %zu%s\n", r.improvements.size(),
+                            r.improvements.size(), r.provedOptimal ? " (no cheaper plan exists)" : "");
             if (s.out)
                 std::printf("; plan written to %s\n", s.out->c_str());
-            else
+            else if (!s.search.anytime)
                 std::fputs(planText.c_str(), stdout);
             std::printf("; validated: %s\n", report->summary().c_str());
         }
@@ -427,6 +514,9 @@ CommandSpec planCommand() {
         {"timeout", "S", "time limit in seconds for grounding and search (default: none)"},
         {"memory", "MB", "memory limit of the search's state storage (default: none)"},
         {"out", "FILE", "write the plan to FILE (atomically) instead of standard output"},
+        {"anytime", "",
+         "after the first plan, search for cheaper ones until --timeout (default 10 s): "
+         "each is printed, or written to FILE.1, FILE.2, ... with --out; FILE gets the best"},
         {"json", "", "print one JSON object: status, plan, cost and statistics"},
     };
     spec.run = runPlan;

@@ -12,7 +12,13 @@ std::vector<std::string> dataDirs() {
     if (const char* env = std::getenv("TS_DATA_DIR"); env && *env) dirs.emplace_back(env);
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "tamp-studio").string());
+    if (!ec) {
+        dirs.push_back((exe.parent_path().parent_path() / "share" / "tamp-studio").string());
+        // tamp-engine in ${prefix}/libexec/tamp-studio (app/cli/CMakeLists.txt).
+        if (exe.parent_path().filename() == "tamp-studio")
+            dirs.push_back(
+                (exe.parent_path().parent_path().parent_path() / "share" / "tamp-studio").string());
+    }
 #ifdef TS_SOURCE_DIR
     dirs.emplace_back(TS_SOURCE_DIR);
 #endif

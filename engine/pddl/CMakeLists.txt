@@ -17,5 +17,6 @@ set(TS_PDDL_SOURCES
   heuristics.cpp
   split_disjunctions.cpp
   landmarks.cpp
-  lazy_search.cpp)
+  lazy_search.cpp
+  anytime_search.cpp)
 ts_add_module(pddl SOURCES ${TS_PDDL_SOURCES} DEPS ts::core)

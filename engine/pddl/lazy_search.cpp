@@ -2,6 +2,7 @@
 #include "pddl/lazy_search.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -60,8 +61,10 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
         const double remaining = options.timeoutSeconds > 0
                                      ? std::max(1e-3, options.timeoutSeconds - limits.elapsed())
                                      : 0.0;
-        LandmarkGraph graph = findLandmarks(task, core::Deadline(remaining, options.cancel),
-                                            config.landmarkBudgetSeconds);
+        LandmarkGraph graph = config.graph ? *config.graph
+                                           : findLandmarks(task,
+                                                           core::Deadline(remaining, options.cancel),
+                                                           config.landmarkBudgetSeconds);
         if (options.cancel.cancelled()) return {SearchStatus::Cancelled, {}};
         if (graph.unreachableGoal) return {SearchStatus::Unsolvable, {}};
         lmCount = std::make_unique<LandmarkCount>(task, std::move(graph), costType);
@@ -95,6 +98,28 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
         for (const auto& q : queues)
             n += q.size();
         return n;
+    };
+
+    // Weighted A*: keys are g + weight * h in tenths (weights such as 1.5 stay exact).
+    const std::int64_t weightTenths = std::llround(config.weight * 10.0);
+    auto push = [&](BucketQueue& queue, StateId id, std::int64_t h,
+                    const std::vector<ActionId>& actions) {
+        if (actions.empty()) return;
+        if (weightTenths <= 0) {
+            auto& bucket = queue.bucket(h);
+            for (ActionId a : actions)
+                bucket.push_back({id, a});
+        } else {
+            std::vector<Entry>* bucket = nullptr;
+            std::int64_t last = -1;
+            for (ActionId a : actions) {
+                const std::int64_t key = 10 * (g[id] + space.cost(a)) + weightTenths * h;
+                if (!bucket || key != last) bucket = &queue.bucket(key);
+                last = key;
+                bucket->push_back({id, a});
+            }
+        }
+        queue.pushed(actions.size());
     };
 
     // Evaluates a freshly registered state and queues its successors (unless a dead end).
@@ -140,15 +165,8 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
         for (ActionId a : applicable)
             if (prefStamp[std::size_t(a)] == stamp) preferred.push_back(a);
         for (std::size_t k = 0; k < heuristics; ++k) {
-            auto& all = queues[2 * k].bucket(h[k]);
-            for (ActionId a : applicable)
-                all.push_back({id, a});
-            queues[2 * k].pushed(applicable.size());
-            if (preferred.empty()) continue;
-            auto& pref = queues[2 * k + 1].bucket(h[k]);
-            for (ActionId a : preferred)
-                pref.push_back({id, a});
-            queues[2 * k + 1].pushed(preferred.size());
+            push(queues[2 * k], id, h[k], applicable);
+            push(queues[2 * k + 1], id, h[k], preferred);
         }
     };
 
@@ -161,7 +179,8 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
         if (!fresh) {
             // A state pruned by the cost bound is taken up again when reached more cheaply
             // (the only reopening: otherwise the bound could hide a plan).
-            if (g[sid] < options.costBound || gs >= g[sid]) return Reached::Known;
+            if (gs >= g[sid] || (!config.reopen && g[sid] < options.costBound))
+                return Reached::Known;
             parent[sid] = p;
             via[sid] = a;
             g[sid] = gs;

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "pddl/landmarks.h"
 #include "pddl/search.h"
 #include "pddl/search_space.h"
 
@@ -29,6 +30,15 @@ struct LazySearchConfig {
     int boost = 1000; ///< turns given to the preferred lists on progress
     /// Landmark generation's time budget (it then keeps the goal landmarks only); <= 0: none.
     double landmarkBudgetSeconds = 1.0;
+    /// > 0: lazy weighted A* (LAMA's later iterations): the lists are ordered by
+    /// g + weight * h, g of the successor and h of its parent; 0: greedy (h alone).
+    double weight = 0.0;
+    /// A state reached again with a lower g is taken up again (reopened) and re-expanded.
+    /// With it and only sound pruning, exhausting the lists proves that no plan cheaper than
+    /// options.costBound exists.
+    bool reopen = false;
+    /// Landmarks computed before (copied instead of generated again); null: generate them.
+    const LandmarkGraph* graph = nullptr;
 };
 
 struct LazySearchResult {

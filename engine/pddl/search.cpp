@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "pddl/anytime_search.h"
 #include "pddl/heuristics.h"
 #include "pddl/lazy_search.h"
 #include "pddl/search_space.h"
@@ -750,6 +751,7 @@ std::vector<std::string> planSteps(const GroundTask& task, const std::vector<Act
 }
 
 SearchResult search(const GroundTask& task, const SearchOptions& options) {
+    if (options.anytime) return anytimeSearch(task, options);
     SearchResult result;
     SearchLimits limits(options);
     limits.expandedCounter = &result.stats.expanded;

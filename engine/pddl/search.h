@@ -15,6 +15,7 @@
 // the memory limit, and breaks ties deterministically.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ enum class HeuristicKind { LmCut, HMax, Blind };
 [[nodiscard]] const char* toString(SearchStatus status);
 [[nodiscard]] const char* toString(PlannerKind kind);
 [[nodiscard]] const char* toString(HeuristicKind kind);
+
+struct SearchResult;
 
 struct SearchOptions {
     PlannerKind planner = PlannerKind::FF;
@@ -51,6 +54,15 @@ struct SearchOptions {
     /// FF-style: when enforced hill-climbing fails, the complete search is LAMA-style lazy
     /// search (h_FF and h_LM, lazy_search.h) instead of greedy best-first search with h_FF.
     bool lamaFallback = true;
+    /// After the first plan, keep improving it until the time limit: restarting lazy
+    /// weighted A* with the best cost as a bound, as LAMA does (anytime_search.h). The
+    /// result is the cheapest plan found; reaching the limit after a plan is not a failure.
+    bool anytime = false;
+    /// With anytime: called with the first plan and with every cheaper one after it.
+    std::function<void(const SearchResult&)> onPlan;
+    /// With anytime, > 0: the improvement stops this many seconds after the first plan (and
+    /// at timeoutSeconds at the latest); <= 0: at timeoutSeconds.
+    double anytimeSeconds = 0.0;
 };
 
 struct SearchStats {
@@ -73,6 +85,14 @@ struct SearchResult {
     std::int64_t cost = 0; ///< sum of action costs (plan length with unit costs)
     bool provedOptimal = false;
     SearchStats stats;
+    /// With SearchOptions::anytime: every plan found, the first one first, each cheaper.
+    struct Improvement {
+        std::int64_t cost = 0;
+        std::size_t length = 0;
+        double seconds = 0.0; ///< since the search started
+        double weight = 0.0;  ///< of the weighted A* iteration; 0 for the first plan
+    };
+    std::vector<Improvement> improvements;
 };
 
 [[nodiscard]] SearchResult search(const GroundTask& task, const SearchOptions& options);

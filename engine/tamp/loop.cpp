@@ -542,6 +542,8 @@ private:
 
             PlanOptions po;
             po.optimal = options_.optimal;
+            po.anytime = options_.anytime;
+            po.anytimeSeconds = options_.anytimeSeconds;
             // One call is capped: a search that cannot find a plan explores the whole
             // (large) state space, while a new pose or forgotten block fact usually opens
             // a quick plan. A capped call counts as "no plan".

@@ -41,6 +41,9 @@ struct SolveOptions {
     int maxNoPlanRounds = 6; ///< consecutive "no plan" rounds before giving up
     /// > 0: stop right after the task planner ran in this iteration (for PDDL export).
     int stopAfterIteration = 0;
+    /// The task planner improves its first plan for up to anytimeSeconds (PlanOptions).
+    bool anytime = false;
+    double anytimeSeconds = 0.5;
     std::string worldName; ///< stored in the record
 };
 

@@ -60,12 +60,15 @@ public:
                                 ? std::max(0.01, options.timeoutSeconds - sw.seconds())
                                 : 0.0;
         so.cancel = options.cancel;
+        so.anytime = options.anytime && !options.optimal;
+        so.anytimeSeconds = options.anytimeSeconds;
         pddl::SearchResult r = pddl::search(*task, so);
         out.seconds = sw.seconds();
         out.evaluated = r.stats.evaluated;
         out.generated = r.stats.generated;
         out.provedOptimal = r.provedOptimal;
         if (options.optimal && r.stats.engine == "astar") out.solver = "FF+A*";
+        if (so.anytime && r.improvements.size() > 1) out.solver = "FF+anytime";
         switch (r.status) {
         case pddl::SearchStatus::Solved: out.status = PlanStatus::Solved; break;
         case pddl::SearchStatus::Unsolvable: out.status = PlanStatus::NoPlan; return out;

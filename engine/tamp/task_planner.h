@@ -23,6 +23,11 @@ struct PlanOptions {
     bool optimal = false;      ///< FF first, then A* for a proved-optimal plan
     double timeoutSeconds = 0; ///< <= 0: none
     core::CancelToken cancel;
+    /// After the first plan, look for cheaper ones (pddl anytime search, restarting weighted
+    /// A* under the best cost) for at most anytimeSeconds, within timeoutSeconds. Uses the
+    /// domain's action costs when it has them.
+    bool anytime = false;
+    double anytimeSeconds = 0.5;
 };
 
 struct PlanOutcome {

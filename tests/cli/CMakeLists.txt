@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
 ts_add_gtest(test_cli SOURCES test_cli.cpp DEPS ts::core)
-target_compile_definitions(test_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+target_compile_definitions(test_cli PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>"
+                                           TS_ENGINE_EXE="$<TARGET_FILE:tamp-engine>")
 add_dependencies(test_cli tamp)

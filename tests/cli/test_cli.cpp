@@ -199,4 +199,41 @@ TEST(Cli, SolveOfAPinInsideAnObjectIsBadInputWithTheLine) {
     std::filesystem::remove_all(dir);
 }
 
+// Issue 16 section 2: the light `tamp` links the PDDL library only; the geometric commands
+// run in tamp-engine. `ldd` lists every shared library the executable maps at start.
+TEST(Cli, FrontEndLoadsNoGeometryOrGlLibraries) {
+    FILE* pipe = ::popen(("ldd " + std::string(TS_TAMP_EXE) + " 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string libs;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe))
+        libs += buf.data();
+    ASSERT_EQ(::pclose(pipe), 0) << libs;
+    ASSERT_NE(libs.find("libc.so"), std::string::npos) << libs;
+    for (const char* heavy : {"OSMesa", "LLVM", "libompl", "assimp", "Bullet", "boost", "Qt6",
+                              "libGL", "urdfdom", "nlopt"})
+        EXPECT_EQ(libs.find(heavy), std::string::npos) << heavy << " in\n" << libs;
+}
+
+// The front end's command list (commands_light.cpp) is the engine's.
+TEST(Cli, FrontEndHelpIsTheEngineHelp) {
+    const CliRun light = tamp("--help");
+    FILE* pipe = ::popen((std::string(TS_ENGINE_EXE) + " --help 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string engine;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe))
+        engine += buf.data();
+    EXPECT_EQ(::pclose(pipe), 0);
+    EXPECT_EQ(light.code, 0);
+    EXPECT_EQ(light.out, engine);
+}
+
+TEST(Cli, BenchListIsAnsweredByTheEngine) {
+    const CliRun r = tamp("bench --help");
+    EXPECT_EQ(r.code, 0);
+    for (const char* b : {"pddl:", "collision:", "ik:", "motion:", "tamp:", "render:"})
+        EXPECT_NE(r.out.find(b), std::string::npos) << b << "\n" << r.out;
+}
+
 } // namespace

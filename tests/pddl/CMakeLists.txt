@@ -23,3 +23,6 @@ ts_add_gtest(test_pddl_search SOURCES test_search.cpp test_heuristics.cpp test_s
 
 # Landmarks and the LAMA-style lazy search (the FF-style fallback).
 ts_add_gtest(test_pddl_landmarks SOURCES test_landmarks.cpp test_lazy_search.cpp DEPS ts::pddl)
+
+# The anytime loop: restarting weighted A* under the best cost (anytime_search.h).
+ts_add_gtest(test_pddl_anytime SOURCES test_anytime.cpp DEPS ts::pddl)

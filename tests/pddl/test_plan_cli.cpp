@@ -111,4 +111,58 @@ TEST(TampPlanCli, InvalidPlanNamesTheStep) {
     std::filesystem::remove_all(dir);
 }
 
+// --anytime on the roads problem: FF's first plan takes a direct road or flies (cost 10 or
+// 20); the loop finds the cost-7 detour. Every plan goes to roads.plan.K and validates, costs
+// fall, and roads.plan holds the last (best) one.
+TEST(TampPlanCli, AnytimeWritesNumberedImprovingPlansAndTheBest) {
+    const auto dir = std::filesystem::temp_directory_path() / "tamp-plan-cli-anytime";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string out = (dir / "roads.plan").string();
+    const std::string files = data("costs-domain.pddl") + " " + data("costs-problem.pddl");
+    auto r = tamp("plan " + files + " --anytime --out " + out);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("; plan 1: cost "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("; plan 1 written to " + out + ".1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(no cheaper plan exists)"), std::string::npos) << r.out;
+    long long last = -1;
+    int k = 1;
+    for (; std::filesystem::exists(out + "." + std::to_string(k)); ++k) {
+        const std::string plan = out + "." + std::to_string(k);
+        auto v = tamp("validate " + files + " " + plan);
+        ASSERT_EQ(v.code, 0) << plan << ": " << v.out;
+        const auto at = v.out.find("cost ");
+        ASSERT_NE(at, std::string::npos) << v.out;
+        const long long cost = std::stoll(v.out.substr(at + 5));
+        if (last >= 0) EXPECT_LT(cost, last) << plan;
+        last = cost;
+    }
+    EXPECT_GE(k - 1, 2) << "the first plan is not optimal, so at least one improvement";
+    EXPECT_EQ(last, 7);
+    auto best = ts::core::readTextFile(out, 1 << 20);
+    auto lastFile = ts::core::readTextFile(out + "." + std::to_string(k - 1), 1 << 20);
+    ASSERT_TRUE(best && lastFile);
+    EXPECT_EQ(*best, *lastFile);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(TampPlanCli, AnytimePrintsEveryPlanAndReportsThemInJson) {
+    const std::string files = data("costs-domain.pddl") + " " + data("costs-problem.pddl");
+    auto r = tamp("plan " + files + " --anytime");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto first = r.out.find("; plan 1: cost ");
+    const auto second = r.out.find("; plan 2: cost ");
+    ASSERT_NE(first, std::string::npos) << r.out;
+    ASSERT_NE(second, std::string::npos) << r.out;
+    EXPECT_LT(first, second);
+    EXPECT_NE(r.out.find("; cost = 7 (general cost)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("; validated: plan valid, cost 7"), std::string::npos) << r.out;
+    auto j = tamp("plan " + files + " --anytime --json");
+    ASSERT_EQ(j.code, 0) << j.out;
+    EXPECT_NE(j.out.find("\"cost\": 7,"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"anytime\": [{\"cost\": "), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"weight\": 5"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"proved_optimal\": true"), std::string::npos) << j.out;
+}
+
 } // namespace
