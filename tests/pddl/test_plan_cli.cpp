@@ -134,7 +134,9 @@ TEST(TampPlanCli, AnytimeWritesNumberedImprovingPlansAndTheBest) {
         const auto at = v.out.find("cost ");
         ASSERT_NE(at, std::string::npos) << v.out;
         const long long cost = std::stoll(v.out.substr(at + 5));
-        if (last >= 0) EXPECT_LT(cost, last) << plan;
+        if (last >= 0) {
+            EXPECT_LT(cost, last) << plan;
+        }
         last = cost;
     }
     EXPECT_GE(k - 1, 2) << "the first plan is not optimal, so at least one improvement";

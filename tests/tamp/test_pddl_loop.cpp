@@ -2,6 +2,7 @@
 // The loop with the real engine/pddl planner over the bundled domain, and mock executors.
 #include <gtest/gtest.h>
 
+#include "core/text_file.h"
 #include "mock_backend.h"
 #include "tamp/loop.h"
 
@@ -60,6 +61,30 @@ TEST_F(PddlLoop, LibraryOfElevenCubesNeedsOneRoundOfSampling) {
     ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
     EXPECT_EQ(r.record.iterations.size(), 2u); // the thesis needed 11
     EXPECT_EQ(r.record.iterations.back().plan.size(), 22u);
+}
+
+// PlanOptions::anytime (the loop's SolveOptions::anytime): the planner improves FF's first
+// plan with the domain's action costs. Roads: FF flies or takes the direct road (cost 20 or
+// 10), the cheapest plan is the cost-7 detour.
+TEST_F(PddlLoop, AnytimePlanningUsesTheActionCosts) {
+    const std::string dir = std::string(TS_SOURCE_DIR) + "/tests/pddl/data/";
+    auto domain = core::readTextFile(dir + "costs-domain.pddl", 1 << 20);
+    auto problem = core::readTextFile(dir + "costs-problem.pddl", 1 << 20);
+    ASSERT_TRUE(domain && problem);
+    PlanOptions po;
+    po.timeoutSeconds = 30;
+    const PlanOutcome first = planner_->plan(*domain, *problem, po);
+    ASSERT_EQ(first.status, PlanStatus::Solved);
+    ASSERT_EQ(first.plan.size(), 1u) << "the premise: FF's plan is one expensive step";
+    po.anytime = true;
+    const PlanOutcome better = planner_->plan(*domain, *problem, po);
+    ASSERT_EQ(better.status, PlanStatus::Solved);
+    ASSERT_EQ(better.plan.size(), 2u);
+    EXPECT_EQ(better.plan[0].name, "drive");
+    EXPECT_EQ(better.plan[1].name, "drive");
+    EXPECT_EQ(better.solver, "FF+anytime");
+    EXPECT_TRUE(better.provedOptimal);
+    EXPECT_FALSE(SolveOptions{}.anytime) << "off by default";
 }
 
 } // namespace
