@@ -17,7 +17,10 @@ target_compile_definitions(ts_cli_base PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_D
                                                TS_SHARED_DIR="${TS_SHARED_DIR}"
                                                TS_LIBEXEC_SUBDIR="${CMAKE_INSTALL_LIBEXECDIR}/tamp-studio")
 
-add_library(ts_cli STATIC
+# An object library: whoever links it (tamp-engine, test_render_record) gets every object,
+# the engine's command table (commands.cpp) included, whatever the static link order.
+add_library(ts_cli OBJECT
+  commands.cpp
   cmd_check.cpp cmd_solve.cpp cmd_render.cpp
   bench_collision.cpp bench_ik.cpp bench_motion.cpp bench_tamp.cpp bench_render.cpp)
 target_link_libraries(ts_cli PUBLIC ts_cli_base)
@@ -27,8 +30,7 @@ target_compile_definitions(ts_cli PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
 target_link_libraries(ts_cli PUBLIC ts::geometry ts::world ts::collision ts::robot
                                      ts::ik ts::motion ts::nav ts::tamp ts::render)
 
-# Each executable has its own command table (commands.cpp, commands_light.cpp).
-add_executable(tamp-engine main.cpp commands.cpp)
+add_executable(tamp-engine main.cpp)
 target_link_libraries(tamp-engine PRIVATE ts_cli)
 install(TARGETS tamp-engine RUNTIME DESTINATION "${CMAKE_INSTALL_LIBEXECDIR}/tamp-studio")
 

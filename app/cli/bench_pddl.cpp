@@ -437,7 +437,10 @@ CommandSpec benchPddlCommand() {
         "(GroundOptions::compileFreeParameters); plans are validated as resolved steps. "
         "--thesis-library N and --thesis-hampered run generated thesis problems instead; "
         "--speed measures h_FF evaluations per second, blind A* expansions per second and "
-        "LM-cut evaluations per second.";
+        "LM-cut evaluations per second. Every run also reports the start-up figures: the light "
+        "tamp and tamp-engine spawned --startup N times on --version and a tiny plan (median "
+        "wall and CPU milliseconds, peak memory). --planner anytime reports the first and the "
+        "best plan's cost per problem and their totals.";
     spec.minPositional = 0;
     spec.maxPositional = 0;
     spec.options = {
@@ -720,11 +723,11 @@ CommandSpec benchPddlCommand() {
                         firstTotal > 0 ? 100.0 * double(firstTotal - bestTotal) / double(firstTotal)
                                        : 0.0);
         if (!startup.empty()) {
-            std::printf("\n%-24s %6s %10s %10s %12s %12s\n", "start-up", "runs", "median ms",
-                        "max ms", "median RSS MB", "max RSS MB");
+            std::printf("\n%-24s %5s %10s %9s %8s %14s %11s\n", "start-up", "runs", "median ms",
+                        "max ms", "cpu ms", "median RSS MB", "max RSS MB");
             for (const auto& c : startup)
-                std::printf("%-24s %6d %10.2f %10.2f %12.1f %12.1f\n", c.name.c_str(), c.runs,
-                            c.medianMs, c.maxMs, c.medianRssMB, c.maxRssMB);
+                std::printf("%-24s %5d %10.2f %9.2f %8.2f %14.1f %11.1f\n", c.name.c_str(), c.runs,
+                            c.medianMs, c.maxMs, c.medianCpuMs, c.medianRssMB, c.maxRssMB);
         }
         if (args.has("speed")) {
             std::printf("\nh_FF evaluations per CPU second (library-n11-k11): %.0f\n",

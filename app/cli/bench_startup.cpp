@@ -45,6 +45,7 @@ constexpr const char* kTinyPlan = "(pick ball1 a)\n(move a b)\n(drop ball1 b)\n"
 
 struct Sample {
     double ms = 0;
+    double cpuMs = 0;
     double rssMB = 0;
     bool ok = false;
 };
@@ -71,6 +72,8 @@ Sample spawnOnce(const std::string& exe, const std::vector<std::string>& args) {
     s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                .count();
     s.rssMB = double(usage.ru_maxrss) / 1024.0; // kilobytes on Linux
+    auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
+    s.cpuMs = ms(usage.ru_utime) + ms(usage.ru_stime);
     s.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     return s;
 }
@@ -118,17 +121,19 @@ std::vector<StartupCase> measureStartup(int runs) {
         StartupCase r;
         r.name = c.name;
         r.exe = c.exe;
-        std::vector<double> ms, rss;
+        std::vector<double> ms, cpu, rss;
         for (int i = 0; i < runs; ++i) {
             const Sample s = spawnOnce(c.exe, c.args);
             if (!s.ok) continue;
             ms.push_back(s.ms);
+            cpu.push_back(s.cpuMs);
             rss.push_back(s.rssMB);
         }
         r.runs = int(ms.size());
         if (!ms.empty()) {
             r.medianMs = medianOf(ms);
             r.maxMs = *std::max_element(ms.begin(), ms.end());
+            r.medianCpuMs = medianOf(cpu);
             r.medianRssMB = medianOf(rss);
             r.maxRssMB = *std::max_element(rss.begin(), rss.end());
         }
@@ -145,9 +150,9 @@ std::string startupJson(const std::vector<StartupCase>& cases) {
         const auto& c = cases[i];
         std::snprintf(buf, sizeof buf,
                       "%s{\"case\":\"%s\",\"runs\":%d,\"median_ms\":%.2f,\"max_ms\":%.2f,"
-                      "\"median_rss_mb\":%.1f,\"max_rss_mb\":%.1f}",
-                      i ? "," : "", c.name.c_str(), c.runs, c.medianMs, c.maxMs, c.medianRssMB,
-                      c.maxRssMB);
+                      "\"median_cpu_ms\":%.2f,\"median_rss_mb\":%.1f,\"max_rss_mb\":%.1f}",
+                      i ? "," : "", c.name.c_str(), c.runs, c.medianMs, c.maxMs, c.medianCpuMs,
+                      c.medianRssMB, c.maxRssMB);
         o += buf;
     }
     return o + "]";

@@ -3,7 +3,7 @@
 
 // The start-up figure of `tamp bench pddl` (issue 16 section 2): the light `tamp` and
 // tamp-engine spawned repeatedly on --version and on a tiny plan / validate, each run's wall
-// time and peak resident memory (wait4's rusage), medians and maxima over the runs.
+// time, CPU time and peak resident memory (wait4's rusage), medians and maxima over the runs.
 
 #include <string>
 #include <vector>
@@ -16,6 +16,7 @@ struct StartupCase {
     int runs = 0;      ///< successful runs (exit 0)
     double medianMs = -1;
     double maxMs = -1;
+    double medianCpuMs = -1; ///< user + system time: what the run costs on an idle machine
     double medianRssMB = -1;
     double maxRssMB = -1;
 };
