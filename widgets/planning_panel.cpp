@@ -15,10 +15,14 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
+#include <QTabWidget>
+#include <QToolButton>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "commands.h"
+#include "render/scene_draw.h"
 #include "tamp/symbolic_state.h"
 #include "viewport.h"
 #include "world_draw.h"
@@ -54,6 +58,44 @@ QString phaseOf(const tamp::Event& ev) {
 }
 } // namespace
 
+// ---- iteration outcomes --------------------------------------------------------------
+
+IterationOutcome iterationOutcome(const tamp::IterationRecord& it) {
+    using Kind = IterationOutcome::Kind;
+    if (!it.failedAction.empty()) {
+        const QString why = it.failure.empty() ? qs(it.failedAction) : qs(it.failure);
+        return {Kind::Failed, QObject::tr("failed: %1").arg(why)};
+    }
+    if (!it.plan.empty()) return {Kind::Executed, QObject::tr("executed")};
+    if (it.planStatus == tamp::PlanStatus::Solved)
+        return {Kind::NothingToDo, QObject::tr("nothing to do: the goal holds")};
+    // No task plan from what is known so far: the loop samples more positions and retries.
+    QString text;
+    switch (it.planStatus) {
+    case tamp::PlanStatus::Timeout:
+        text = QObject::tr("no plan: the task planner timed out");
+        break;
+    case tamp::PlanStatus::Cancelled: text = QObject::tr("no plan: cancelled"); break;
+    case tamp::PlanStatus::Failed: text = QObject::tr("no plan: the task planner failed"); break;
+    default: text = QObject::tr("no plan yet"); break;
+    }
+    if (!it.sampled.empty())
+        text += it.sampled.size() == 1
+                    ? QObject::tr(" — sampled 1 position")
+                    : QObject::tr(" — sampled %1 positions").arg(it.sampled.size());
+    return {Kind::NoPlan, text};
+}
+
+QColor outcomeColour(IterationOutcome::Kind kind) {
+    switch (kind) {
+    case IterationOutcome::Kind::Executed: return {0x2e, 0x8b, 0x3a};    // green: it ran
+    case IterationOutcome::Kind::Failed: return {0xc0, 0x39, 0x2b};      // red: geometry said no
+    case IterationOutcome::Kind::NothingToDo: return {0x2e, 0x8b, 0x3a}; // green
+    case IterationOutcome::Kind::NoPlan: break;
+    }
+    return {0x8a, 0x8f, 0x98}; // grey: only the task search ran, nothing was tried
+}
+
 // ---- SolverChart ---------------------------------------------------------------------
 
 SolverChart::SolverChart(QWidget* parent) : QWidget(parent) {
@@ -61,9 +103,10 @@ SolverChart::SolverChart(QWidget* parent) : QWidget(parent) {
     setMinimumHeight(90);
 }
 
-void SolverChart::setData(const std::vector<double>& seconds, const std::vector<bool>& failed) {
+void SolverChart::setData(const std::vector<double>& seconds,
+                          const std::vector<IterationOutcome::Kind>& outcomes) {
     seconds_ = seconds;
-    failed_ = failed;
+    outcomes_ = outcomes;
     update();
 }
 
@@ -110,8 +153,8 @@ void SolverChart::paintEvent(QPaintEvent*) {
     for (int i = 0; i < n; ++i) {
         const double h = area.height() * seconds_[std::size_t(i)] / top;
         const QRectF bar(area.left() + i * slot + slot * 0.15, area.bottom() - h, slot * 0.7, h);
-        QColor c = (i < int(failed_.size()) && failed_[std::size_t(i)]) ? QColor(0xd9, 0x6b, 0x2b)
-                                                                        : QColor(0x3b, 0x7d, 0xd8);
+        QColor c = i < int(outcomes_.size()) ? outcomeColour(outcomes_[std::size_t(i)])
+                                             : QColor(0x3b, 0x7d, 0xd8);
         if (i == highlighted_) c = c.darker(140);
         p.fillRect(bar, c);
         if (slot > 14)
@@ -139,23 +182,33 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     applyButton_->setObjectName(QStringLiteral("applyButton"));
     applyButton_->setEnabled(false);
     applyButton_->setToolTip(tr("Move the items to their final poses (one undoable step)"));
-    buttons->addWidget(planButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addStretch(1);
-    buttons->addWidget(applyButton_);
-    v->addLayout(buttons);
-    status_ = new QLabel(tr("Set goals, then press Plan."));
-    status_->setObjectName(QStringLiteral("planStatus"));
-    status_->setWordWrap(true);
-    v->addWidget(status_);
     budget_ = new QProgressBar;
     budget_->setRange(0, 1000);
     budget_->setValue(0);
     budget_->setFormat(tr("elapsed"));
-    v->addWidget(budget_);
+    collapse_ = new QToolButton;
+    collapse_->setObjectName(QStringLiteral("collapseButton"));
+    collapse_->setCheckable(true);
+    collapse_->setAutoRaise(true);
+    collapse_->setArrowType(Qt::DownArrow);
+    collapse_->setToolTip(tr("Hide the timeline and the live plan (the dock shrinks to its "
+                             "buttons, the 3-D view grows)"));
+    connect(collapse_, &QToolButton::toggled, this, &PlanningPanel::setCollapsed);
+    // One row for the run: the buttons, the budget between them, the collapse arrow.
+    buttons->addWidget(planButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(budget_, 1);
+    buttons->addWidget(applyButton_);
+    buttons->addWidget(collapse_);
+    v->addLayout(buttons);
+    status_ = new QLabel(tr("Set goals, then press Plan."));
+    status_->setObjectName(QStringLiteral("planStatus"));
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    v->addWidget(status_);
 
     // The animation controls sit under the status, so they stay visible however small the
-    // dock is; below them the live plan and facts, then the timeline beside its chart.
+    // dock is; below them two tabs: the timeline beside its chart, and the live plan and facts.
     auto* anim = new QHBoxLayout;
     playButton_ = new QPushButton(tr("Play"));
     playButton_->setObjectName(QStringLiteral("playButton"));
@@ -176,7 +229,6 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     anim->addWidget(timeLabel_);
     v->addLayout(anim);
 
-    auto* split = new QSplitter(Qt::Vertical);
     auto* live = new QWidget;
     auto* lg = new QGridLayout(live);
     lg->setContentsMargins(0, 0, 0, 0);
@@ -188,14 +240,13 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     facts_->setObjectName(QStringLiteral("learnedFacts"));
     lg->addWidget(plan_, 1, 0);
     lg->addWidget(facts_, 1, 1);
-    split->addWidget(live);
 
     timeline_ = new QTreeWidget;
     timeline_->setObjectName(QStringLiteral("timeline"));
     timeline_->setRootIsDecorated(false);
     timeline_->setColumnCount(6);
     timeline_->setHeaderLabels(
-        {tr("#"), tr("Plan"), tr("Solver"), tr("Failed action"), tr("Learned"), tr("Sampled")});
+        {tr("#"), tr("Outcome"), tr("Solver"), tr("Failed action"), tr("Learned"), tr("Sampled")});
     timeline_->header()->setSectionResizeMode(QHeaderView::Interactive);
     connect(timeline_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
         showTimelineRow(item ? timeline_->indexOfTopLevelItem(item) : -1);
@@ -206,16 +257,18 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     history->addWidget(chart_);
     history->setStretchFactor(0, 3);
     history->setStretchFactor(1, 2);
-    split->addWidget(history);
-    split->setStretchFactor(0, 2);
-    split->setStretchFactor(1, 3);
+    tabs_ = new QTabWidget;
+    tabs_->setObjectName(QStringLiteral("planningTabs"));
+    tabs_->setDocumentMode(true);
+    tabs_->addTab(history, tr("Timeline"));
+    tabs_->addTab(live, tr("Live plan and facts"));
     // The panes share the height by their stretch, not by the lists' tall size hints.
     for (QWidget* w : {static_cast<QWidget*>(plan_), static_cast<QWidget*>(facts_),
                        static_cast<QWidget*>(timeline_), static_cast<QWidget*>(chart_)}) {
-        w->setMinimumHeight(40);
+        w->setMinimumHeight(60);
         w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
     }
-    v->addWidget(split, 1);
+    v->addWidget(tabs_, 1);
     for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
                        static_cast<QWidget*>(slider_)})
         w->setEnabled(false);
@@ -232,7 +285,7 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     connect(stepButton_, &QPushButton::clicked, this, &PlanningPanel::stepToNextAction);
     connect(slider_, &QSlider::sliderMoved, this, [this](int pos) {
         pause();
-        setTime(animation_.duration() * pos / kSliderSteps);
+        setTime(duration() * pos / kSliderSteps);
     });
     connect(&controller_, &PlanningController::progress, this, &PlanningPanel::onProgress);
     connect(&controller_, &PlanningController::finished, this, &PlanningPanel::onFinished);
@@ -245,20 +298,13 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     });
     playTimer_.setInterval(33);
     connect(&playTimer_, &QTimer::timeout, this, &PlanningPanel::tick);
-    // A different world invalidates the result shown.
+    // A result belongs to the world and the edit state it was computed for: another world
+    // (open, new, revert, recover: the undo history starts over) forgets it, an edit marks it
+    // out of date, undoing back to that state makes it current again.
     connect(doc_, &Document::worldReset, this, [this] {
-        if (controller_.running()) return;
-        if (result_ && !doc_->undoStack()->count()) {
-            result_.reset();
-            record_.reset();
-            animation_.clear();
-            timeline_->clear();
-            chart_->setData({}, {});
-            applyButton_->setEnabled(false);
-            emit resultAvailable(false);
-            if (viewport_) viewport_->refresh();
-        }
+        if (doc_->undoStack()->count() == 0) clearResult();
     });
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, &PlanningPanel::updateStale);
     viewport_->setHooks([this](WorldDrawOptions& o) { options(o); },
                         [this](render::DrawData& d) { overlay(d); });
 }
@@ -273,17 +319,16 @@ bool PlanningPanel::plan() {
     QString why;
     before_ = doc_->snapshot();
     const QString name = doc_->filePath().isEmpty() ? doc_->displayName() : doc_->filePath();
-    livePlan_.clear();
-    liveAction_ = -1;
-    culprits_.clear();
-    plan_->clear();
-    facts_->clear();
+    // A new run replaces the old result at once: nothing of it stays applicable.
+    clearResult();
     if (!controller_.start(before_, name, &why)) {
         status_->setText(tr("Cannot plan: %1").arg(why));
         emit message(tr("Cannot plan: %1").arg(why), true);
         return false;
     }
-    pause();
+    resultIndex_ = doc_->undoStack()->index();
+    discardRun_ = false;
+    tabs_->setCurrentIndex(1); // watch the live plan while it runs
     planButton_->setEnabled(false);
     cancelButton_->setEnabled(true);
     status_->setText(tr("Planning…"));
@@ -293,6 +338,80 @@ bool PlanningPanel::plan() {
                      .arg(before_.planner.seed),
                  false);
     return true;
+}
+
+void PlanningPanel::setCollapsed(bool collapsed) {
+    if (collapse_->isChecked() != collapsed) {
+        collapse_->setChecked(collapsed); // comes back here through toggled()
+        return;
+    }
+    tabs_->setVisible(!collapsed);
+    collapse_->setArrowType(collapsed ? Qt::RightArrow : Qt::DownArrow);
+    emit collapsedChanged(collapsed);
+}
+
+bool PlanningPanel::collapsed() const {
+    return collapse_->isChecked();
+}
+
+void PlanningPanel::clearResult() {
+    if (controller_.running()) {
+        discardRun_ = true;
+        controller_.cancel();
+    }
+    pause();
+    const bool had = result_ != nullptr;
+    result_.reset();
+    record_.reset();
+    clearReplay();
+    stale_ = false;
+    resultText_.clear();
+    livePlan_.clear();
+    liveAction_ = -1;
+    culprits_.clear();
+    selectedIteration_ = -1;
+    plan_->clear();
+    facts_->clear();
+    timeline_->clear();
+    chart_->setData({}, {});
+    chart_->setHighlighted(-1);
+    budget_->setValue(0);
+    budget_->setFormat(tr("elapsed"));
+    time_ = 0.0;
+    updateTimeLabel();
+    {
+        const QSignalBlocker block(slider_);
+        slider_->setValue(0);
+    }
+    if (!controller_.running()) status_->setText(tr("Set goals, then press Plan."));
+    enableResultControls();
+    if (had) emit resultAvailable(false);
+    if (viewport_) viewport_->refresh();
+}
+
+void PlanningPanel::updateStale() {
+    if (!result_) return;
+    const bool stale = doc_->undoStack()->index() != resultIndex_;
+    if (stale == stale_) return;
+    stale_ = stale;
+    if (stale_) pause();
+    status_->setText(stale_ ? tr("Out of date: the world was edited after this plan was made. "
+                                 "Plan again (or undo the edits to see it).\n%1")
+                                  .arg(resultText_)
+                            : resultText_);
+    enableResultControls();
+    if (viewport_) viewport_->refresh();
+}
+
+void PlanningPanel::enableResultControls() {
+    const bool current = result_ && !stale_;
+    const bool animatable = current && duration() > 0;
+    for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
+                       static_cast<QWidget*>(slider_)})
+        w->setEnabled(animatable);
+    // Apply only what changes the world: a solved run with at least one action.
+    applyButton_->setEnabled(current && result_->status == tamp::SolveStatus::Solved &&
+                             !result_->record.executedPlan.empty() && replay_);
 }
 
 void PlanningPanel::cancel() {
@@ -346,6 +465,12 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     planButton_->setEnabled(true);
     cancelButton_->setEnabled(false);
     emit runningChanged(false);
+    if (discardRun_) {
+        // The run was for a world that is no longer open.
+        discardRun_ = false;
+        status_->setText(tr("Set goals, then press Plan."));
+        return;
+    }
     if (!result) {
         status_->setText(tr("Planning could not run: %1").arg(error));
         emit message(tr("Planning could not run: %1").arg(error), true);
@@ -353,16 +478,20 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     }
     result_ = result;
     record_ = std::shared_ptr<const tamp::ExecutionRecord>(result_, &result_->record);
-    animation_.setRecord(record_, before_.scene, before_.robot,
-                         viewport_ ? viewport_->robotDrawer() : nullptr);
+    replay_.emplace(record_, before_.scene, before_.robot,
+                    viewport_ ? viewport_->robotModel() : robot::RobotModelPtr{});
+    frame_.reset();
     const bool solved = result_->status == tamp::SolveStatus::Solved;
+    const bool nothingToDo = solved && result_->record.executedPlan.empty();
     QString text;
     switch (result_->status) {
     case tamp::SolveStatus::Solved:
-        text = tr("Solved in %1 s: %n action(s), %2 iteration(s).", nullptr,
-                  int(result_->record.executedPlan.size()))
-                   .arg(result_->record.totals.wall, 0, 'f', 2)
-                   .arg(result_->record.totals.iterations);
+        text = nothingToDo ? tr("The goal already holds: nothing to do (checked in %1 s).")
+                                 .arg(result_->record.totals.wall, 0, 'f', 2)
+                           : tr("Solved in %1 s: %n action(s), %2 iteration(s).", nullptr,
+                                int(result_->record.executedPlan.size()))
+                                 .arg(result_->record.totals.wall, 0, 'f', 2)
+                                 .arg(result_->record.totals.iterations);
         break;
     case tamp::SolveStatus::Cancelled:
         text = tr("Cancelled: the loop stopped %1 ms after Cancel.")
@@ -375,47 +504,53 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
     }
     // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
-    if (solved && animation_.valid()) {
-        const auto end = animation_.at(animation_.duration());
+    if (solved && !nothingToDo && replay_) {
+        const tamp::ReplayState end = replay_->at(replay_->duration());
         for (const auto& [id, pin] : doc_->pins()) {
             const auto target = doc_->pinnedWorldPose(id);
             const auto* e = doc_->scene().find(toEntityId(id));
-            const auto it = end.items.find(id);
-            if (!target || !e || it == end.items.end()) continue;
-            const double d = (it->second.position - target->position).head<2>().norm();
+            if (!target || !e || std::ranges::find(end.moved, toEntityId(id)) == end.moved.end())
+                continue;
+            const double d =
+                (end.scene.globalPose(toEntityId(id)).position - target->position).head<2>().norm();
             text +=
                 QLatin1Char('\n') +
                 tr("%1 ended %2 m from its pinned placement.").arg(qs(e->name)).arg(d, 0, 'f', 3);
         }
     }
+    resultText_ = text;
+    stale_ = false;
+    tabs_->setCurrentIndex(0);
     status_->setText(text);
     emit message(text, !solved);
     fillTimeline();
-    const bool animatable = animation_.duration() > 0;
-    for (QWidget* w : {static_cast<QWidget*>(playButton_), static_cast<QWidget*>(stepButton_),
-                       static_cast<QWidget*>(slider_)})
-        w->setEnabled(animatable);
-    applyButton_->setEnabled(solved);
+    enableResultControls();
     emit resultAvailable(true);
-    setTime(animation_.duration());
+    setTime(duration());
+    // Edits made while the worker ran: the result is already out of date.
+    updateStale();
 }
 
 void PlanningPanel::fillTimeline() {
     timeline_->clear();
     std::vector<double> seconds;
-    std::vector<bool> failed;
-    if (!result_) return;
+    std::vector<IterationOutcome::Kind> outcomes;
+    if (!result_) {
+        chart_->setData({}, {});
+        return;
+    }
     for (const auto& it : result_->record.iterations) {
         auto* row = new QTreeWidgetItem(timeline_);
         row->setText(0, QString::number(it.index));
         QStringList plan;
         for (const auto& a : it.plan)
             plan << qs(a);
-        row->setText(1,
-                     it.plan.empty()
-                         ? tr("(no plan: %1)").arg(QString::fromUtf8(tamp::toString(it.planStatus)))
-                         : tr("%n step(s)", nullptr, int(it.plan.size())));
-        row->setToolTip(1, plan.join(QLatin1Char('\n')));
+        const IterationOutcome outcome = iterationOutcome(it);
+        row->setText(1, outcome.text);
+        row->setForeground(1, outcomeColour(outcome.kind));
+        row->setToolTip(1, plan.isEmpty() ? outcome.text
+                                          : tr("%n step(s):", nullptr, int(plan.size())) +
+                                                QLatin1Char('\n') + plan.join(QLatin1Char('\n')));
         row->setText(2, tr("%1 %2 s").arg(qs(it.solver)).arg(it.seconds, 0, 'f', 3));
         row->setText(3, it.failedAction.empty() ? tr("—") : qs(it.failedAction));
         row->setToolTip(3, qs(it.failure));
@@ -429,9 +564,9 @@ void PlanningPanel::fillTimeline() {
             sampled << qs(s);
         row->setText(5, sampled.join(QStringLiteral(" ")));
         seconds.push_back(it.seconds);
-        failed.push_back(!it.failedAction.empty() || it.plan.empty());
+        outcomes.push_back(outcome.kind);
     }
-    chart_->setData(seconds, failed);
+    chart_->setData(seconds, outcomes);
     for (int c = 0; c < timeline_->columnCount(); ++c)
         timeline_->resizeColumnToContents(c);
 }
@@ -441,16 +576,14 @@ void PlanningPanel::showTimelineRow(int row) {
     chart_->setHighlighted(row);
     if (result_ && row >= 0 && row < int(result_->record.iterations.size())) {
         const auto& it = result_->record.iterations[std::size_t(row)];
-        status_->setText(tr("Iteration %1: %2")
-                             .arg(it.index)
-                             .arg(it.failure.empty() ? tr("plan ran through") : qs(it.failure)));
+        status_->setText(tr("Iteration %1: %2").arg(it.index).arg(iterationOutcome(it).text));
     }
     if (viewport_) viewport_->refresh();
 }
 
 void PlanningPanel::play() {
-    if (!animation_.valid() || animation_.duration() <= 0) return;
-    if (time_ >= animation_.duration() - 1e-6) setTime(0.0);
+    if (duration() <= 0) return;
+    if (time_ >= duration() - 1e-6) setTime(0.0);
     playStart_ = time_;
     playClock_.start();
     playTimer_.start();
@@ -465,8 +598,8 @@ void PlanningPanel::pause() {
 void PlanningPanel::tick() {
     const double speed = speed_->currentData().toDouble();
     const double t = playStart_ + speed * playClock_.elapsed() / 1000.0;
-    if (t >= animation_.duration()) {
-        setTime(animation_.duration());
+    if (t >= duration()) {
+        setTime(duration());
         pause();
         return;
     }
@@ -475,61 +608,70 @@ void PlanningPanel::tick() {
 
 void PlanningPanel::stepToNextAction() {
     pause();
-    for (double s : animation_.actionStarts()) {
-        if (s > time_ + 1e-6) {
-            setTime(s);
-            return;
+    if (replay_)
+        for (double s : replay_->actionStarts()) {
+            if (s > time_ + 1e-6) {
+                setTime(s);
+                return;
+            }
         }
-    }
-    setTime(animation_.duration());
+    setTime(duration());
 }
 
 void PlanningPanel::setTime(double t) {
-    time_ = std::clamp(t, 0.0, std::max(0.0, animation_.duration()));
+    time_ = std::clamp(t, 0.0, std::max(0.0, duration()));
     const QSignalBlocker block(slider_);
-    slider_->setValue(animation_.duration() > 0 ? int(kSliderSteps * time_ / animation_.duration())
-                                                : 0);
+    slider_->setValue(duration() > 0 ? int(kSliderSteps * time_ / duration()) : 0);
     updateTimeLabel();
     if (viewport_) viewport_->refresh();
 }
 
+const tamp::ReplayState& PlanningPanel::frame() const {
+    if (!frame_ || frame_->first != time_) frame_.emplace(time_, replay_->at(time_));
+    return frame_->second;
+}
+
+void PlanningPanel::clearReplay() {
+    replay_.reset();
+    frame_.reset();
+}
+
 void PlanningPanel::updateTimeLabel() {
-    const auto f = animation_.at(time_);
     QString action;
-    if (const auto* r = animation_.record();
-        r && f.action >= 0 && f.action < int(r->trajectories.size()))
-        action = QStringLiteral("  ") + qs(r->trajectories[std::size_t(f.action)].action);
+    if (replay_) {
+        const int a = frame().action;
+        if (a >= 0 && a < int(replay_->record().trajectories.size()))
+            action =
+                QStringLiteral("  ") + qs(replay_->record().trajectories[std::size_t(a)].action);
+    }
     timeLabel_->setText(
-        QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 1).arg(animation_.duration(), 0, 'f', 1));
+        QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 1).arg(duration(), 0, 'f', 1));
     timeLabel_->setToolTip(action);
 }
 
 void PlanningPanel::options(WorldDrawOptions& o) const {
-    if (!animation_.valid()) {
+    if (stale_) return;
+    if (!replay_) {
+        const auto names = tamp::recordNames(doc_->scene());
         for (const auto& c : culprits_)
-            if (const auto id = animation_.entityOf(c)) o.selected.insert(id);
+            if (const auto it = names.find(c); it != names.end())
+                o.selected.insert(toId(it->second));
         return;
     }
-    const auto f = animation_.at(time_);
-    for (const auto& [id, pose] : f.items)
-        o.hidden.insert(id);
+    for (const world::EntityId id : frame().moved)
+        o.hidden.insert(toId(id));
     o.hidden.insert(kRobotId);
 }
 
 void PlanningPanel::overlay(render::DrawData& out) {
-    if (!animation_.valid()) return;
-    const auto f = animation_.at(time_);
-    for (const auto& [id, pose] : f.items)
-        if (const auto* e = doc_->scene().find(toEntityId(id)))
-            viewport_->builder().appendEntity(doc_->scene(), *e, 0, out, &pose);
-    if (RobotDrawer* r = viewport_->robotDrawer()) r->append(f.q, 0, render::kNoPick, out);
+    if (!replay_ || stale_) return;
+    const tamp::ReplayState& f = frame();
+    for (const world::EntityId id : f.moved)
+        if (const auto* e = f.scene.find(id))
+            render::addEntityAt(out, *e, f.scene.globalPose(id), 0, render::pickId(id));
+    appendRobot(viewport_ ? viewport_->robotModel().get() : nullptr, f.q, 0, render::kNoPick, out);
     // Base path of the whole execution.
-    render::Polyline path;
-    path.color = {0.1f, 0.45f, 0.9f, 0.9f};
-    for (const auto& a : animation_.record()->trajectories)
-        for (const auto& b : a.base.poses)
-            path.points.emplace_back(b.x, b.y, 0.01);
-    if (path.points.size() > 1) out.polylines.push_back(std::move(path));
+    render::addBasePath(out, tamp::recordBasePath(replay_->record()), {0.1f, 0.45f, 0.9f, 0.9f});
     // The selected iteration's learned facts as arrows between the items they name.
     if (result_ && selectedIteration_ >= 0 &&
         selectedIteration_ < int(result_->record.iterations.size())) {
@@ -537,11 +679,11 @@ void PlanningPanel::overlay(render::DrawData& out) {
              result_->record.iterations[std::size_t(selectedIteration_)].learned) {
             auto atom = tamp::parseAtom(fact);
             if (!atom || atom->args.size() < 2) continue;
-            const Id a = animation_.entityOf(atom->args[0]), b = animation_.entityOf(atom->args[1]);
-            if (a == 0 || b == 0) continue;
+            const auto a = replay_->entityOf(atom->args[0]), b = replay_->entityOf(atom->args[1]);
+            if (!a || !b) continue;
             render::Arrow arrow;
-            arrow.from = before_.scene.worldAabb(toEntityId(b)).centre();
-            arrow.to = before_.scene.worldAabb(toEntityId(a)).centre();
+            arrow.from = before_.scene.worldAabb(*b).centre();
+            arrow.to = before_.scene.worldAabb(*a).centre();
             arrow.label = atom->predicate;
             out.arrows.push_back(arrow);
         }
@@ -549,42 +691,30 @@ void PlanningPanel::overlay(render::DrawData& out) {
 }
 
 bool PlanningPanel::applyResult() {
-    if (!result_ || result_->status != tamp::SolveStatus::Solved || !animation_.valid())
+    if (!result_ || stale_ || result_->status != tamp::SolveStatus::Solved ||
+        result_->record.executedPlan.empty() || !replay_)
         return false;
-    const auto f = animation_.at(animation_.duration());
+    // The recorded end state: every item the run moved gets its final pose and support.
+    const tamp::ReplayState end = replay_->at(replay_->duration());
     world::WorldDocument after = doc_->snapshot();
-    const auto supports = animation_.finalSupports();
-    for (const auto& [id, pose] : f.items) {
-        const auto eid = toEntityId(id);
-        if (!after.scene.contains(eid)) continue;
-        if (auto it = supports.find(id);
-            it != supports.end() && after.scene.contains(toEntityId(it->second))) {
-            const auto* owner = after.scene.find(toEntityId(it->second));
-            std::string surface =
-                owner->surfaces.empty() ? std::string() : owner->surfaces.front().name;
-            double best = 1e9;
-            for (const auto& s : owner->surfaces) {
-                const auto sp = after.scene.surfacePose(owner->id, s.name);
-                if (!sp) continue;
-                const Eigen::Vector3d l = sp->inverse() * pose.position;
-                const bool inside =
-                    std::abs(l.x()) <= s.sizeX / 2 && std::abs(l.y()) <= s.sizeY / 2;
-                const double d = inside ? std::abs(l.z()) : 1e3;
-                if (d < best) best = d, surface = s.name;
-            }
-            (void)after.scene.reparent(eid, owner->id, surface);
-        }
-        (void)after.scene.setGlobalPose(eid, pose);
+    for (const world::EntityId id : end.moved) {
+        const world::Entity* e = end.scene.find(id);
+        if (!e || !after.scene.contains(id) ||
+            (e->parent != world::kWorld && !after.scene.contains(e->parent)))
+            continue;
+        (void)after.scene.reparent(id, world::kWorld);
+        (void)after.scene.setGlobalPose(id, end.scene.globalPose(id));
+        (void)after.scene.reparent(id, e->parent, e->parentSurface);
     }
-    if (f.q.size() >= 3) {
-        after.robot.x = f.q[0];
-        after.robot.y = f.q[1];
-        after.robot.yaw = f.q[2];
+    if (end.q.size() >= 3) {
+        after.robot.x = end.q[0];
+        after.robot.y = end.q[1];
+        after.robot.yaw = end.q[2];
     }
     doc_->undoStack()->push(new SnapshotCommand(doc_, tr("Apply plan result"), doc_->snapshot(),
                                                 std::move(after), doc_->selection()));
     // The animation now starts from the applied state; keep showing the world itself.
-    animation_.clear();
+    clearReplay();
     if (viewport_) viewport_->refresh();
     emit message(tr("Applied the plan's final poses (Undo restores the world before planning)."),
                  false);

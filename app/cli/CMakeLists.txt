@@ -13,6 +13,7 @@ add_library(ts_cli_base STATIC cli.cpp cmd_plan.cpp bench_pddl.cpp bench_command
                         engine_exec.cpp)
 target_include_directories(ts_cli_base PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ts_cli_base PUBLIC ts::options ts::core ts::pddl)
+target_link_libraries(ts_cli_base PRIVATE CLI11::CLI11)
 target_compile_definitions(ts_cli_base PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                TS_SHARED_DIR="${TS_SHARED_DIR}"
                                                TS_LIBEXEC_SUBDIR="${CMAKE_INSTALL_LIBEXECDIR}/tamp-studio")
@@ -24,6 +25,7 @@ add_library(ts_cli OBJECT
   cmd_check.cpp cmd_solve.cpp cmd_render.cpp
   bench_collision.cpp bench_ik.cpp bench_motion.cpp bench_tamp.cpp bench_render.cpp)
 target_link_libraries(ts_cli PUBLIC ts_cli_base)
+target_link_libraries(ts_cli PRIVATE CLI11::CLI11)
 target_compile_definitions(ts_cli PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           TS_SHARED_DIR="${TS_SHARED_DIR}")
 # Engine modules the subcommands use; linked when present.

@@ -143,19 +143,17 @@ std::vector<StartupCase> measureStartup(int runs) {
     return out;
 }
 
-std::string startupJson(const std::vector<StartupCase>& cases) {
-    std::string o = "[";
-    char buf[512];
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        const auto& c = cases[i];
-        std::snprintf(buf, sizeof buf,
-                      "%s{\"case\":\"%s\",\"runs\":%d,\"median_ms\":%.2f,\"max_ms\":%.2f,"
-                      "\"median_cpu_ms\":%.2f,\"median_rss_mb\":%.1f,\"max_rss_mb\":%.1f}",
-                      i ? "," : "", c.name.c_str(), c.runs, c.medianMs, c.maxMs, c.medianCpuMs,
-                      c.medianRssMB, c.maxRssMB);
-        o += buf;
-    }
-    return o + "]";
+core::Json startupJson(const std::vector<StartupCase>& cases) {
+    core::Json list = core::Json::array();
+    for (const auto& c : cases)
+        list.push_back({{"case", c.name},
+                        {"runs", c.runs},
+                        {"median_ms", c.medianMs},
+                        {"max_ms", c.maxMs},
+                        {"median_cpu_ms", c.medianCpuMs},
+                        {"median_rss_mb", c.medianRssMB},
+                        {"max_rss_mb", c.maxRssMB}});
+    return list;
 }
 
 } // namespace ts::cli

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/json.h"
+
 namespace ts::cli {
 
 struct StartupCase {
@@ -26,6 +28,6 @@ struct StartupCase {
 [[nodiscard]] std::vector<StartupCase> measureStartup(int runs);
 
 /// The figures as a JSON array.
-[[nodiscard]] std::string startupJson(const std::vector<StartupCase>& cases);
+[[nodiscard]] core::Json startupJson(const std::vector<StartupCase>& cases);
 
 } // namespace ts::cli
