@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_startup.h"
 #include "cli.h"
 #include "core/cancel.h"
 #include "core/json.h"
@@ -65,6 +66,9 @@ struct RunResult {
     double seconds = 0, groundSeconds = 0, searchSeconds = 0;
     double cpuSeconds = 0; ///< parse + ground + search on this thread's CPU clock
     std::string engine, note;
+    std::int64_t firstCost = -1; ///< planner anytime: the first plan's cost and length
+    std::size_t firstLength = 0;
+    std::size_t plans = 0; ///< planner anytime: plans found (the first and each cheaper one)
 };
 
 std::vector<ProblemSpec> discover(const std::string& suite, const std::vector<std::string>& only) {
@@ -265,6 +269,9 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
         o.optimal = true;
     } else if (planner == "lama") {
         o.planner = pddl::PlannerKind::Lama;
+    } else if (planner == "anytime") {
+        o.planner = pddl::PlannerKind::FF;
+        o.anytime = true;
     } else if (planner == "ff-gbfs") {
         o.planner = pddl::PlannerKind::FF;
         o.lamaFallback = false;
@@ -282,6 +289,11 @@ RunResult runOne(const ProblemSpec& spec, const std::string& planner, double tim
     r.expanded = s.stats.expanded;
     r.evaluated = s.stats.evaluated;
     r.engine = s.stats.engine;
+    if (!s.improvements.empty()) {
+        r.firstCost = s.improvements.front().cost;
+        r.firstLength = s.improvements.front().length;
+        r.plans = s.improvements.size();
+    }
     if (s.status == pddl::SearchStatus::Solved) {
         r.cost = s.cost;
         r.length = s.plan.size();
@@ -411,7 +423,10 @@ CommandSpec benchPddlCommand() {
         "(GroundOptions::compileFreeParameters); plans are validated as resolved steps. "
         "--thesis-library N and --thesis-hampered run generated thesis problems instead; "
         "--speed measures h_FF evaluations per second, blind A* expansions per second and "
-        "LM-cut evaluations per second.";
+        "LM-cut evaluations per second. Every run also reports the start-up figures: the light "
+        "tamp and tamp-engine spawned --startup N times on --version and a tiny plan (median "
+        "wall and CPU milliseconds, peak memory). --planner anytime reports the first and the "
+        "best plan's cost per problem and their totals.";
     spec.minPositional = 0;
     spec.maxPositional = 0;
     spec.options = {
@@ -420,7 +435,11 @@ CommandSpec benchPddlCommand() {
         {"memory", "MB", "memory limit of the search per problem (default 4096)"},
         {"planner", "NAME",
          "ff (default), astar (LM-cut), auto (FF then A*), lama (lazy search with h_FF and "
-         "landmarks, no EHC), ff-gbfs (FF with the h_FF greedy fallback), astar-blind, all"},
+         "landmarks, no EHC), ff-gbfs (FF with the h_FF greedy fallback), astar-blind, anytime "
+         "(ff, then cheaper plans until the timeout: first and best cost), all"},
+        {"startup", "N",
+         "spawn tamp --version / --help / plan / validate on a tiny problem N times: median "
+         "wall and peak memory (default 10; 0: skip)"},
         {"domain", "NAME", "only this domain folder", true},
         {"thesis-library", "N", "generated library problem with N cubes", true},
         {"thesis-hampered", "", "the generated 25-cube hampered problem"},
@@ -433,13 +452,15 @@ CommandSpec benchPddlCommand() {
         std::string suite = args.valueOr("suite", std::string(TS_SHARED_DIR) + "/benchmarks");
         auto timeout = args.seconds("timeout", 10.0);
         auto memory = args.integer("memory", 4096);
-        if (!timeout || !memory) return int(kExitBadInput);
+        auto startupRuns = args.integer("startup", 10);
+        if (!timeout || !memory || !startupRuns) return int(kExitBadInput);
         std::string plannerArg = args.valueOr("planner", "ff");
         std::vector<std::string> planners;
         if (plannerArg == "all")
             planners = {"ff", "astar"};
         else if (plannerArg == "ff" || plannerArg == "astar" || plannerArg == "auto" ||
-                 plannerArg == "astar-blind" || plannerArg == "lama" || plannerArg == "ff-gbfs")
+                 plannerArg == "astar-blind" || plannerArg == "lama" || plannerArg == "ff-gbfs" ||
+                 plannerArg == "anytime")
             planners = {plannerArg};
         else {
             std::fprintf(stderr, "tamp bench pddl: unknown planner '%s'\n", plannerArg.c_str());
@@ -594,8 +615,27 @@ CommandSpec benchPddlCommand() {
             }
         }
 
+        const std::vector<StartupCase> startup = measureStartup(int(*startupRuns));
+        // Planner anytime: the first plans' total cost against the best plans' over the
+        // problems solved.
+        std::int64_t firstTotal = 0, bestTotal = 0;
+        int anytimeSolved = 0, anytimeImproved = 0;
+        for (const auto& r : results)
+            if (r.planner == "anytime" && r.solved && r.firstCost >= 0) {
+                ++anytimeSolved;
+                firstTotal += r.firstCost;
+                bestTotal += r.cost;
+                anytimeImproved += r.cost < r.firstCost;
+            }
+
         if (json) {
             core::Json out{{"suite", suite}, {"timeout", *timeout}};
+            out["startup"] = startupJson(startup);
+            if (anytimeSolved > 0)
+                out["anytime"] = {{"solved", anytimeSolved},
+                                  {"improved", anytimeImproved},
+                                  {"first_cost_total", firstTotal},
+                                  {"best_cost_total", bestTotal}};
             core::Json& list = out["results"] = core::Json::array();
             for (const auto& r : results)
                 list.push_back({{"domain", r.domain},
@@ -610,7 +650,10 @@ CommandSpec benchPddlCommand() {
                                 {"seconds", r.seconds},
                                 {"ground_seconds", r.groundSeconds},
                                 {"cpu_seconds", r.cpuSeconds},
-                                {"engine", r.engine}});
+                                {"engine", r.engine},
+                                {"first_cost", r.firstCost},
+                                {"first_length", r.firstLength},
+                                {"plans", r.plans}});
             core::Json& summary = out["summary"] = core::Json::array();
             for (const auto& planner : planners)
                 for (const auto& d : domainOrder) {
@@ -660,6 +703,20 @@ CommandSpec benchPddlCommand() {
                 std::printf("%-10s solves %d of the %d problems FF solves\n", planner.c_str(), ofFF,
                             refFF);
             }
+        }
+        if (anytimeSolved > 0)
+            std::printf("\nanytime: %d solved, %d improved; total cost %lld (first plans) -> %lld "
+                        "(best, %.1f %% lower)\n",
+                        anytimeSolved, anytimeImproved, static_cast<long long>(firstTotal),
+                        static_cast<long long>(bestTotal),
+                        firstTotal > 0 ? 100.0 * double(firstTotal - bestTotal) / double(firstTotal)
+                                       : 0.0);
+        if (!startup.empty()) {
+            std::printf("\n%-24s %5s %10s %9s %8s %14s %11s\n", "start-up", "runs", "median ms",
+                        "max ms", "cpu ms", "median RSS MB", "max RSS MB");
+            for (const auto& c : startup)
+                std::printf("%-24s %5d %10.2f %9.2f %8.2f %14.1f %11.1f\n", c.name.c_str(), c.runs,
+                            c.medianMs, c.maxMs, c.medianCpuMs, c.medianRssMB, c.maxRssMB);
         }
         if (args.has("speed")) {
             std::printf("\nh_FF evaluations per CPU second (library-n11-k11): %.0f\n",

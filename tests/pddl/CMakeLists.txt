@@ -27,3 +27,6 @@ ts_add_gtest(test_pddl_landmarks SOURCES test_landmarks.cpp test_lazy_search.cpp
 # The ADL fragment FF and Fast Downward accept, construct by construct, and derived
 # predicates, solved end to end and validated.
 ts_add_gtest(test_pddl_compat SOURCES test_compat.cpp test_derived.cpp DEPS ts::pddl)
+
+# The anytime loop: restarting weighted A* under the best cost (anytime_search.h).
+ts_add_gtest(test_pddl_anytime SOURCES test_anytime.cpp DEPS ts::pddl)
