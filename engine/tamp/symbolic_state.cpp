@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "tamp/symbolic_state.h"
 
-#include "world/pddl_names.h"
+#include "world/pddl_safe_name.h"
 
 #include <algorithm>
 #include <cctype>

@@ -14,24 +14,10 @@
 #include <string>
 #include <string_view>
 
+#include "world/pddl_safe_name.h"
 #include "world/scene.h"
 
 namespace ts::world {
-
-/// The PDDL-safe spelling of `name` (before collisions are resolved). Inline: the loop's
-/// library (ts_tamp_core) uses it without linking the world module.
-[[nodiscard]] inline std::string pddlSafeName(std::string_view name) {
-    std::string out;
-    for (char c : name) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x80 && (std::isalnum(u) || c == '-' || c == '_'))
-            out += static_cast<char>(std::tolower(u));
-        else
-            out += '_';
-    }
-    if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "o" + out;
-    return out;
-}
 
 /// Symbols the domain or the loop use for themselves: the arm, its constants and keywords.
 [[nodiscard]] bool isReservedPddlName(std::string_view name);
