@@ -207,7 +207,7 @@ TEST(Cli, FrontEndHelpIsTheEngineHelp) {
 TEST(Cli, BenchListIsAnsweredByTheEngine) {
     const CliRun r = tamp("bench --help");
     EXPECT_EQ(r.code, 0);
-    for (const char* b : {"pddl:", "collision:", "ik:", "motion:", "tamp:", "render:"})
+    for (const char* b : {"  pddl ", "  collision ", "  ik ", "  motion ", "  tamp ", "  render "})
         EXPECT_NE(r.out.find(b), std::string::npos) << b << "\n" << r.out;
 }
 
