@@ -6,9 +6,8 @@
 
 #include "core/text_file.h"
 #include "planning.h"
-#include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
-#include "tamp/symbolic_state.h"
+#include "tamp/solve_request.h"
 #include "tamp/task_planner.h"
 
 namespace ts::widgets {
@@ -17,21 +16,14 @@ core::Result<PddlPair> currentStatePddl(const world::WorldDocument& world,
                                         const std::string& problemName) {
     auto domain = tamp::loadTiagoDomain();
     if (!domain) return core::fail(domain.error());
-    auto goal = tamp::parseGoal(world.goals);
-    if (!goal) return core::fail(goal.error());
+    // The one solve request and the loop's own start state: what Plan would send first.
+    auto options = tamp::solveOptions(world);
+    if (!options) return core::fail(options.error());
     auto backend = defaultBackendFactory()(world);
     if (!backend) return core::fail(backend.error());
-    const tamp::WorldSnapshot snap = (*backend)->snapshot();
-    auto state = tamp::buildSymbolicState(snap);
-    if (!state) return core::fail(state.error());
-    if (auto st = state->validateGoal(*goal); !st) return core::fail(st.error());
-    // Pinned goals as the loop adds them: a position object and its (obj_at item P) goal.
-    auto pins =
-        tamp::addPinnedPositions(*state, snap, tamp::pinnedGoals(world, *goal), **backend, *goal);
-    if (!pins) return core::fail(pins.error());
-    for (const auto& p : *pins)
-        goal->push_back({"obj_at", {p.item, p.position}});
-    return PddlPair{*domain, state->problemText(*goal, problemName)};
+    auto problem = tamp::initialProblem(**backend, *options, problemName);
+    if (!problem) return core::fail(problem.error());
+    return PddlPair{*domain, std::move(*problem)};
 }
 
 core::Result<PddlPair> iterationPddl(const tamp::ExecutionRecord& record, int index) {

@@ -437,9 +437,10 @@ void MainWindow::buildDocks() {
         const int w = width(), h = height();
         resizeDocks({treeDock, propDock},
                     {std::min(270, w * 21 / 100), std::min(300, w * 24 / 100)}, Qt::Horizontal);
-        const int chrome =
-            h - centralWidget()->height() - (planDock->isVisible() ? planDock->height() : 0);
-        const int room = h - chrome - h / 2 - 12; // what the view can give up and keep half
+        int chrome = menuBar()->sizeHint().height() + statusBar()->sizeHint().height();
+        if (auto* bar = findChild<QToolBar*>(QStringLiteral("toolbarMain")))
+            chrome += bar->sizeHint().height();
+        const int room = h - chrome - h / 2 - 16; // what the view can give up and keep half
         resizeDocks({planDock}, {std::clamp(h * 36 / 100, 120, std::max(120, room))}, Qt::Vertical);
         resizeDocks({treeDock, paletteDock}, {h / 2, 110}, Qt::Vertical);
     };
@@ -736,7 +737,7 @@ bool MainWindow::saveWorld(const QString& path) {
         return false;
     }
     QStringList unsaved;
-    (void)doc_->goalPins(&unsaved);
+    (void)doc_->plannableGoals(&unsaved);
     for (const QString& why : unsaved)
         log(tr("%1. Not written; the goal is saved without it.").arg(why), true);
     autosave_->removeFile();
@@ -1181,7 +1182,10 @@ void MainWindow::importMeshDialog() {
 void MainWindow::deleteSelection() {
     QString why;
     QUndoCommand* cmd = makeDeleteCommand(doc_, doc_->selection(), &why);
-    if (cmd) doc_->undoStack()->push(cmd);
+    if (!cmd) return;
+    const QString text = cmd->text(); // says which goals go with the entities
+    doc_->undoStack()->push(cmd);
+    statusBar()->showMessage(text, 5000);
 }
 
 void MainWindow::copySelection() {
@@ -1261,24 +1265,15 @@ void MainWindow::showUserGuide() {
     }
     // Shown in the application (Markdown with its screenshots), so it works offline and
     // without a desktop's file associations.
-    auto* dialog = new QDialog(this);
-    dialog->setObjectName(QStringLiteral("userGuideDialog"));
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setWindowTitle(tr("tamp-studio user guide"));
-    auto* v = new QVBoxLayout(dialog);
-    auto* browser = new QTextBrowser;
+    auto [dialog, browser, buttons] =
+        textDialog(QStringLiteral("userGuideDialog"), tr("tamp-studio user guide"), {860, 900});
     browser->setObjectName(QStringLiteral("userGuide"));
     browser->setOpenExternalLinks(true);
     browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
-    v->addWidget(browser);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     QPushButton* external =
         buttons->addButton(tr("Open in the desktop viewer"), QDialogButtonBox::ActionRole);
     connect(external, &QPushButton::clicked, dialog,
             [path] { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
-    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
-    v->addWidget(buttons);
-    dialog->resize(860, std::min(900, std::max(480, height() - 40)));
     dialog->show();
 }
 
@@ -1324,20 +1319,27 @@ QString MainWindow::shortcutSheet() const {
 }
 
 void MainWindow::showShortcuts() {
-    auto* dialog = new QDialog(this);
-    dialog->setObjectName(QStringLiteral("shortcutsDialog"));
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setWindowTitle(tr("Keyboard shortcuts"));
-    auto* v = new QVBoxLayout(dialog);
-    auto* text = new QTextBrowser;
+    auto [dialog, text, buttons] =
+        textDialog(QStringLiteral("shortcutsDialog"), tr("Keyboard shortcuts"), {560, 620});
     text->setObjectName(QStringLiteral("shortcutSheet"));
     text->setHtml(shortcutSheet());
+    dialog->show();
+}
+
+MainWindow::TextDialog MainWindow::textDialog(const QString& name, const QString& title,
+                                              QSize size) {
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(name);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(title);
+    auto* v = new QVBoxLayout(dialog);
+    auto* text = new QTextBrowser;
     v->addWidget(text);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
     connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
     v->addWidget(buttons);
-    dialog->resize(560, 620);
-    dialog->show();
+    dialog->resize(size.width(), std::min(size.height(), std::max(480, height() - 40)));
+    return {dialog, text, buttons};
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {

@@ -172,6 +172,9 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     : QWidget(parent), doc_(doc), viewport_(viewport) {
     setObjectName(QStringLiteral("planningPanel"));
     auto* v = new QVBoxLayout(this);
+    // Tight margins: at 1024×700 the dock has about 200 pixels for all of this.
+    v->setContentsMargins(6, 4, 6, 4);
+    v->setSpacing(4);
     auto* buttons = new QHBoxLayout;
     planButton_ = new QPushButton(tr("Plan"));
     planButton_->setObjectName(QStringLiteral("planButton"));
@@ -205,6 +208,15 @@ PlanningPanel::PlanningPanel(Document* doc, Viewport* viewport, QWidget* parent)
     status_->setObjectName(QStringLiteral("planStatus"));
     status_->setWordWrap(true);
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Word wrap makes the label height-for-width, and the dock's scroll area then sizes the
+    // panel to its preferred height (a scroll bar in a 200-pixel dock) instead of letting the
+    // timeline shrink. Two lines are always there; the full text is also in the log.
+    {
+        QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+        policy.setHeightForWidth(false);
+        status_->setSizePolicy(policy);
+        status_->setMinimumHeight(2 * status_->fontMetrics().lineSpacing() + 2);
+    }
     v->addWidget(status_);
 
     // The animation controls sit under the status, so they stay visible however small the
@@ -501,12 +513,17 @@ void PlanningPanel::onFinished(std::shared_ptr<const tamp::SolveResult> result,
     case tamp::SolveStatus::Unsolvable:
         text = tr("Unreachable goal: %1").arg(qs(result_->message));
         break;
+    case tamp::SolveStatus::GaveUp:
+        text = tr("Gave up (nothing proved): %1").arg(qs(result_->message));
+        break;
     default: text = tr("Failed: %1").arg(qs(result_->message)); break;
     }
     // The loop plans (attached_to ITEM OWNER); say how far each pinned item ended from its pin.
     if (solved && !nothingToDo && replay_) {
         const tamp::ReplayState end = replay_->at(replay_->duration());
-        for (const auto& [id, pin] : doc_->pins()) {
+        for (const auto& g : doc_->world().goals) {
+            if (!g.pin) continue;
+            const Id id = toId(g.item());
             const auto target = doc_->pinnedWorldPose(id);
             const auto* e = doc_->scene().find(toEntityId(id));
             if (!target || !e || std::ranges::find(end.moved, toEntityId(id)) == end.moved.end())

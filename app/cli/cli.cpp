@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli.h"
 
+#include <cerrno>
 #include <charconv>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <memory>
 
 #include <CLI/CLI.hpp>
 
+#include "core/parse.h"
 #include "core/version.h"
 
 namespace ts::cli {
@@ -31,7 +33,8 @@ const char* kExitCodeHelp =
     "  0   success\n"
     "  1   bad input (the message names the file, line and what was expected)\n"
     "  2   the problem was proved unsolvable / the goal is unreachable\n"
-    "  3   time or memory limit reached\n"
+    "  3   a limit was reached first: time, memory, or a sampling limit (gave up after\n"
+    "      N iterations or base poses; nothing is proved, the message names the option)\n"
     "  4   cancelled (SIGINT or SIGTERM)\n"
     "  70  internal error (a bug: please report it)\n";
 
@@ -277,35 +280,21 @@ std::vector<std::string> ParsedArgs::values(const std::string& name) const {
     return it == options.end() ? std::vector<std::string>{} : it->second;
 }
 
-std::optional<double> parseFiniteNumber(const std::string& text) {
-    double d = 0;
-    const char* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, d);
-    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(d)) return std::nullopt;
-    return d;
-}
-
-std::optional<double> parseSeconds(const std::string& text) {
-    auto d = parseFiniteNumber(text);
-    if (!d || *d < 0) return std::nullopt;
-    return d;
-}
-
 std::optional<double> ParsedArgs::number(const std::string& name, double fallback) const {
     auto v = value(name);
     if (!v) return fallback;
-    if (auto d = parseFiniteNumber(*v)) return d;
-    std::fprintf(stderr, "tamp: --%s expects a finite number, got '%s'\n", name.c_str(),
-                 v->c_str());
+    auto d = core::parseFiniteNumber(*v, "--" + name);
+    if (d) return *d;
+    std::fprintf(stderr, "tamp: %s\n", d.error().message.c_str());
     return std::nullopt;
 }
 
 std::optional<double> ParsedArgs::seconds(const std::string& name, double fallback) const {
     auto v = value(name);
     if (!v) return fallback;
-    if (auto d = parseSeconds(*v)) return d;
-    std::fprintf(stderr, "tamp: --%s expects a number of seconds >= 0, got '%s'\n", name.c_str(),
-                 v->c_str());
+    auto d = core::parseSeconds(*v, "--" + name);
+    if (d) return *d;
+    std::fprintf(stderr, "tamp: %s\n", d.error().message.c_str());
     return std::nullopt;
 }
 
@@ -329,9 +318,20 @@ core::CancelToken interruptToken() {
     return interruptSource().token();
 }
 
-int runCli(int argc, char** argv) {
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+namespace {
+
+/// Buffered output fails late (a full disk, /dev/full, a closed pipe): flush, check the
+/// stream's error flag, and turn a success into exit 1 when the output was lost.
+int checkStandardOutput(int code) {
+    const bool flushed = std::fflush(stdout) == 0;
+    const int err = errno;
+    if (flushed && !std::ferror(stdout)) return code;
+    std::fprintf(stderr, "tamp: cannot write to standard output%s%s\n", flushed ? "" : ": ",
+                 flushed ? "" : std::strerror(err));
+    return code == kExitOk ? int(kExitBadInput) : code;
+}
+
+int runCommand(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         std::fputs(topHelp().c_str(), stderr);
@@ -340,6 +340,22 @@ int runCli(int argc, char** argv) {
     if (args[0] == "help") args[0] = "--help";
     Parser parser;
     return parser.run(args);
+}
+
+} // namespace
+
+void installInterruptHandlers() {
+    (void)interruptSource(); // constructed here, never first inside the handler
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+}
+
+int runCli(int argc, char** argv) {
+    installInterruptHandlers();
+    return checkStandardOutput(runCommand(argc, argv));
 }
 
 } // namespace ts::cli

@@ -21,7 +21,7 @@ enum ExitCode : int {
     kExitOk = 0,
     kExitBadInput = 1,   ///< bad input: message names file, line and what was expected
     kExitUnsolvable = 2, ///< the problem was proved unsolvable / the goal unreachable
-    kExitLimit = 3,      ///< time or memory limit reached
+    kExitLimit = 3,      ///< time, memory or sampling limit reached (gave up: nothing proved)
     kExitCancelled = 4,  ///< cancelled (SIGINT / SIGTERM)
     kExitInternal = 70,  ///< internal error (a bug: please report it)
 };
@@ -53,10 +53,8 @@ public:
                                                    long long fallback) const;
 };
 
-/// The one strict number syntax of the CLI: a complete decimal number that is finite.
-[[nodiscard]] std::optional<double> parseFiniteNumber(const std::string& text);
-/// parseFiniteNumber() and >= 0: what every time limit accepts.
-[[nodiscard]] std::optional<double> parseSeconds(const std::string& text);
+// The one strict number syntax of the CLI is core::parseFiniteNumber / core::parseSeconds
+// (core/parse.h): number() and seconds() above use it.
 
 struct CommandSpec {
     std::string name;
@@ -74,7 +72,12 @@ struct CommandSpec {
 /// All subcommands, in the order `tamp --help` lists them.
 [[nodiscard]] const std::vector<CommandSpec>& commands();
 
-/// Runs the CLI; returns the process exit code. Never throws.
+/// SIGINT/SIGTERM cancel interruptToken() instead of killing the process. Idempotent; main()
+/// calls it before anything else, runCli() again.
+void installInterruptHandlers();
+
+/// Runs the CLI; returns the process exit code. Never throws. A command that succeeded but
+/// could not write its standard output exits 1 ("cannot write to standard output").
 int runCli(int argc, char** argv);
 
 /// Prints an engine error as one line on stderr and returns its exit code.

@@ -30,44 +30,65 @@ struct Inputs {
     pddl::Problem problem;
 };
 
+/// With --json, bad input still prints one JSON object on standard output (the human
+/// message goes to stderr as always).
+void printBadInputJson(bool json, const std::string& message, const char* status = "bad-input") {
+    if (json)
+        std::printf("%s\n", core::dumpJson({{"status", status}, {"message", message}}).c_str());
+}
+
+/// The same for an engine error, its status from the error code.
+void printErrorJson(bool json, const core::Error& e) {
+    const char* status = "error";
+    switch (e.code) {
+    case core::ErrorCode::BadInput:
+    case core::ErrorCode::NotFound:
+    case core::ErrorCode::Io: status = "bad-input"; break;
+    case core::ErrorCode::Limit: status = "timeout"; break;
+    case core::ErrorCode::Cancelled: status = "cancelled"; break;
+    case core::ErrorCode::Unsolvable: status = "unsolvable"; break;
+    case core::ErrorCode::Internal: status = "internal-error"; break;
+    }
+    printBadInputJson(json, e.format(), status);
+}
+
 /// Reads and parses both files. On failure prints every diagnostic (or the read error)
-/// and returns the exit code in `exitCode`.
+/// and returns the exit code in `exitCode` (and, with `json`, a bad-input object).
 std::optional<Inputs> loadInputs(const std::string& command, const std::string& domainPath,
-                                 const std::string& problemPath, int& exitCode) {
+                                 const std::string& problemPath, int& exitCode, bool json = false) {
+    auto fail = [&](const core::Error& e) {
+        exitCode = reportError(command, e);
+        printErrorJson(json, e);
+        return std::nullopt;
+    };
+    auto diagnostics = [&](const auto& list) {
+        std::fputs(pddl::formatAll(list).c_str(), stderr);
+        exitCode = kExitBadInput;
+        std::string first = list.front().format();
+        if (list.size() > 1) first += " (and " + std::to_string(list.size() - 1) + " more)";
+        printBadInputJson(json, first);
+        return std::nullopt;
+    };
     auto domainText = core::readTextFile(domainPath, kMaxPddlBytes);
-    if (!domainText) {
-        exitCode = reportError(command, domainText.error());
-        return std::nullopt;
-    }
+    if (!domainText) return fail(domainText.error());
     auto problemText = core::readTextFile(problemPath, kMaxPddlBytes);
-    if (!problemText) {
-        exitCode = reportError(command, problemText.error());
-        return std::nullopt;
-    }
+    if (!problemText) return fail(problemText.error());
     auto domain = pddl::parseDomainAll(*domainText, domainPath);
     if (!domain.ok()) {
         if (domain.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the domain parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(domain.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the domain parser gave no result and no diagnostic"));
+        return diagnostics(domain.diagnostics);
     }
     for (const auto& w : domain.value->warnings)
         std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     auto problem = pddl::parseProblemAll(*problemText, problemPath, *domain.value);
     if (!problem.ok()) {
         if (problem.diagnostics.empty())
-            exitCode = reportError(command, core::internalError("the problem parser gave no "
-                                                                "result and no diagnostic"));
-        else {
-            std::fputs(pddl::formatAll(problem.diagnostics).c_str(), stderr);
-            exitCode = kExitBadInput;
-        }
-        return std::nullopt;
+            return fail(core::internalError("the problem parser gave no result and no diagnostic"));
+        return diagnostics(problem.diagnostics);
     }
+    for (const auto& w : problem.value->warnings)
+        std::fprintf(stderr, "tamp %s: warning: %s\n", command.c_str(), w.format().c_str());
     return Inputs{std::move(*domain.value), std::move(*problem.value)};
 }
 
@@ -168,11 +189,6 @@ std::optional<PlanSettings> readSettings(const ParsedArgs& args) {
     s.search.heuristic = *heuristic;
     auto timeout = args.seconds("timeout", 0.0);
     if (!timeout) return std::nullopt;
-    if (!(*timeout >= 0.0)) {
-        reportError("plan", core::badInput("--timeout must be a non-negative number of seconds "
-                                           "(0: no limit)"));
-        return std::nullopt;
-    }
     s.search.timeoutSeconds = *timeout;
     s.search.anytime = args.has("anytime");
     if (s.search.anytime && !args.has("timeout")) s.search.timeoutSeconds = kAnytimeDefaultSeconds;
@@ -324,17 +340,21 @@ pddl::SearchOptions withAnytimeOutput(const PlanSettings& s, const Inputs& input
 
 int runPlan(const ParsedArgs& args) {
     auto settings = readSettings(args);
-    if (!settings) return kExitBadInput;
+    if (!settings) {
+        printBadInputJson(args.has("json"), "invalid options (see the message on stderr)");
+        return kExitBadInput;
+    }
     const PlanSettings& s = *settings;
+    // --timeout counts from here: reading and parsing the files are part of it.
+    const core::Deadline deadline(s.search.timeoutSeconds, interruptToken());
     int code = kExitOk;
-    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("plan", args.positional[0], args.positional[1], code, s.json);
     if (!inputs) return code;
 
     pddl::GroundOptions groundOptions;
     groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
-    auto task =
-        pddl::ground(inputs->domain, inputs->problem,
-                     core::Deadline(s.search.timeoutSeconds, interruptToken()), groundOptions);
+    groundOptions.memoryLimitMB = s.search.memoryLimitMB; // --memory covers grounding too
+    auto task = pddl::ground(inputs->domain, inputs->problem, deadline, groundOptions);
     if (!task) {
         const core::Error& e = task.error();
         if (e.code == core::ErrorCode::Unsolvable) {
@@ -350,6 +370,7 @@ int runPlan(const ParsedArgs& args) {
                                         .c_str());
             return kExitUnsolvable;
         }
+        printErrorJson(s.json, e);
         return reportError("plan", e);
     }
 
@@ -357,8 +378,8 @@ int runPlan(const ParsedArgs& args) {
     pddl::SearchOptions options =
         s.search.anytime ? withAnytimeOutput(s, *inputs, *task, anytime) : s.search;
     if (options.timeoutSeconds > 0) {
-        // The grounding time counts against the same budget.
-        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - task->stats.seconds);
+        // Parsing and grounding count against the same budget.
+        options.timeoutSeconds = std::max(1e-3, options.timeoutSeconds - deadline.elapsed());
     }
     const pddl::SearchResult r = pddl::search(*task, options);
     if (anytime.failure) return *anytime.failure;
@@ -382,8 +403,10 @@ int runPlan(const ParsedArgs& args) {
     if (r.status == pddl::SearchStatus::Solved) {
         planText = pddl::writePlan(steps, r.cost, task->unitCost);
         if (s.out)
-            if (auto w = core::writeFileAtomic(*s.out, planText); !w)
+            if (auto w = core::writeFileAtomic(*s.out, planText); !w) {
+                printErrorJson(s.json, w.error());
                 return reportError("plan", w.error());
+            }
     }
 
     if (s.json) {
@@ -412,11 +435,14 @@ int runPlan(const ParsedArgs& args) {
 int runValidate(const ParsedArgs& args) {
     const bool json = args.has("json");
     int code = kExitOk;
-    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code);
+    auto inputs = loadInputs("validate", args.positional[0], args.positional[1], code, json);
     if (!inputs) return code;
     const std::string& planPath = args.positional[2];
     auto plan = pddl::readPlanFile(planPath);
-    if (!plan) return reportError("validate", plan.error());
+    if (!plan) {
+        printErrorJson(json, plan.error());
+        return reportError("validate", plan.error());
+    }
 
     const pddl::ValidationReport report =
         pddl::validatePlan(inputs->domain, inputs->problem, *plan);

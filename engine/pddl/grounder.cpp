@@ -4,11 +4,15 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <memory>
+#include <thread>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/stopwatch.h"
+#include "pddl/axioms.h"
+#include "pddl/heuristics.h"
 #include "pddl/normalise.h"
 #include "pddl/parser.h"
 
@@ -47,6 +51,7 @@ struct BaseAction {
     std::int64_t cost = 1;
     /// Compiled free parameters: (argument, atoms that may hold with their objects).
     std::vector<std::pair<std::int32_t, std::vector<std::pair<std::int32_t, std::int32_t>>>> free;
+    std::int32_t axiomLayer = -1; ///< >= 0: a rule of a derived predicate (LAction)
 };
 
 void sortUnique(std::vector<std::int32_t>& v) {
@@ -60,7 +65,8 @@ bool contains(const std::vector<std::int32_t>& sorted, std::int32_t x) {
 
 class Grounder {
 public:
-    Grounder(const LTask& t, const core::Deadline& deadline) : t_(t), deadline_(deadline) {}
+    Grounder(const LTask& t, const core::Deadline& deadline, std::size_t memoryLimitMB)
+        : t_(t), deadline_(deadline), memoryLimit_(memoryLimitMB << 20) {}
 
     core::Result<GroundTask> run() {
         for (const auto& [k, v] : t_.numericInit)
@@ -97,6 +103,11 @@ private:
     const core::Deadline& deadline_;
     std::size_t polls_ = 0;
     bool stopped_ = false;
+    std::size_t memoryLimit_ = 0; ///< bytes, 0: none
+    /// An estimate of the grounder's own memory (atoms, bindings, ground actions), kept up
+    /// to date where they are added.
+    std::size_t bytes_ = 0;
+    bool outOfMemory_ = false;
     bool tooLarge_ = false;
     std::size_t cnfLiterals_ = 0;
 
@@ -120,8 +131,12 @@ private:
     // Per action: slot membership tables, join triggers, found bindings.
     std::vector<std::vector<std::vector<char>>> slotMember_;
     std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> triggers_; ///< by pred
-    std::vector<std::unordered_set<std::string>> seenBindings_;
-    std::vector<std::vector<std::int32_t>> bindings_; ///< flat, paramSlots.size() per entry
+    /// Per action: the bindings found, flat (paramSlots.size() per entry), their number, and
+    /// an open-addressing set over them (entry index + 1, 0 empty). Plain integers, so that
+    /// a stopped grounding of millions of bindings frees its memory at once.
+    std::vector<std::vector<std::int32_t>> bindings_;
+    std::vector<std::size_t> bindingCount_;
+    std::vector<std::vector<std::uint32_t>> bindingSet_;
     const std::vector<std::vector<char>>* member_ = nullptr;
 
     std::vector<BaseAction> actions_;
@@ -147,6 +162,7 @@ private:
         if (!inserted) return it->second;
         const auto id = std::int32_t(atomPred_.size());
         it->second = id;
+        bytes_ += 96 + 12 * n; // hash node and key, per-atom arrays, position index
         atomPred_.push_back(pred);
         atomArgStart_.push_back(std::int32_t(atomArgs_.size()));
         atomArgs_.insert(atomArgs_.end(), args, args + n);
@@ -189,13 +205,37 @@ private:
         return *best;
     }
 
+    /// The deadline and cancel token every 256 calls, the memory estimate every call: the
+    /// inner loops (joins, enumerations, one instantiation, one built action) call it.
     bool poll() {
-        if ((++polls_ & 1023u) == 0 && deadline_.stop()) stopped_ = true;
+        if ((++polls_ & 255u) == 0 && deadline_.stop()) stopped_ = true;
+        if (memoryLimit_ > 0 && bytes_ > memoryLimit_) {
+            stopped_ = true;
+            outOfMemory_ = true;
+        }
         return !stopped_;
     }
     core::Error stopError() const {
         if (deadline_.cancelled()) return {core::ErrorCode::Cancelled, "grounding cancelled"};
+        if (outOfMemory_)
+            return {core::ErrorCode::Limit,
+                    "memory limit of " + std::to_string(memoryLimit_ >> 20) +
+                        " MB reached while grounding (" + std::to_string(bindingTotal()) +
+                        " action instantiations so far)"};
         return {core::ErrorCode::Limit, "time limit reached while grounding"};
+    }
+    std::size_t bindingTotal() const {
+        std::size_t n = 0;
+        for (auto c : bindingCount_)
+            n += c;
+        return n;
+    }
+
+    bool isDerived(std::int32_t atom) const {
+        return t_.predicates[std::size_t(atomPred_[std::size_t(atom)])].derivedLayer >= 0;
+    }
+    std::int32_t layerOf(std::int32_t atom) const {
+        return t_.predicates[std::size_t(atomPred_[std::size_t(atom)])].derivedLayer;
     }
 
     std::string atomName(std::int32_t id) const {
@@ -391,7 +431,8 @@ private:
         const auto nA = t_.actions.size();
         slotMember_.resize(nA);
         triggers_.assign(t_.predicates.size(), {});
-        seenBindings_.resize(nA);
+        bindingCount_.assign(nA, 0);
+        bindingSet_.resize(nA);
         bindings_.resize(nA);
         for (std::size_t ai = 0; ai < nA; ++ai) {
             const LAction& a = t_.actions[ai];
@@ -476,6 +517,65 @@ private:
         used[std::size_t(best)] = 0;
     }
 
+    /// Records the binding of a's parameter slots in b; false when it was known.
+    bool insertBinding(std::int32_t ai, const std::vector<std::int32_t>& b) {
+        const LAction& a = t_.actions[std::size_t(ai)];
+        const std::size_t width = a.paramSlots.size();
+        auto& flat = bindings_[std::size_t(ai)];
+        auto& set = bindingSet_[std::size_t(ai)];
+        auto& count = bindingCount_[std::size_t(ai)];
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        for (auto slot : a.paramSlots)
+            h = (h ^ std::uint64_t(std::uint32_t(b[std::size_t(slot)]))) * 0xff51afd7ed558ccdull;
+        h ^= h >> 29;
+        // Growing an array holds the old and the new one at once: refuse a growth that
+        // would pass the memory limit.
+        auto mayGrow = [&](std::size_t newBytes) {
+            if (memoryLimit_ == 0 || bytes_ + newBytes <= memoryLimit_) return true;
+            stopped_ = outOfMemory_ = true;
+            return false;
+        };
+        if (flat.size() + width > flat.capacity() &&
+            !mayGrow(std::max(flat.capacity() * 2, flat.size() + width) * 4))
+            return false;
+        if ((count + 1) * 2 > set.size() && !mayGrow(std::max<std::size_t>(16, set.size() * 2) * 4))
+            return false;
+        if ((count + 1) * 2 > set.size()) {
+            // Grow (load at most 1/2) and rehash from the flat entries.
+            std::vector<std::uint32_t> bigger(std::max<std::size_t>(16, set.size() * 2), 0);
+            const std::size_t mask = bigger.size() - 1;
+            for (std::size_t e = 0; e < count; ++e) {
+                std::uint64_t g = 0x9e3779b97f4a7c15ull;
+                for (std::size_t k = 0; k < width; ++k)
+                    g = (g ^ std::uint64_t(std::uint32_t(flat[e * width + k]))) *
+                        0xff51afd7ed558ccdull;
+                g ^= g >> 29;
+                std::size_t i = g & mask;
+                while (bigger[i] != 0)
+                    i = (i + 1) & mask;
+                bigger[i] = std::uint32_t(e + 1);
+            }
+            bytes_ += (bigger.size() - set.size()) * 4;
+            set = std::move(bigger);
+        }
+        const std::size_t mask = set.size() - 1;
+        std::size_t i = h & mask;
+        for (; set[i] != 0; i = (i + 1) & mask) {
+            const std::size_t e = set[i] - 1;
+            bool same = true;
+            for (std::size_t k = 0; same && k < width; ++k)
+                same = flat[e * width + k] == b[std::size_t(a.paramSlots[k])];
+            if (same) return false;
+        }
+        set[i] = std::uint32_t(count + 1);
+        ++count;
+        const std::size_t capacity = flat.capacity();
+        for (auto slot : a.paramSlots)
+            flat.push_back(b[std::size_t(slot)]);
+        bytes_ += (flat.capacity() - capacity) * 4; // what the vector really holds
+        return true;
+    }
+
     void onBinding(std::int32_t ai, std::vector<std::int32_t>& b) {
         const LAction& a = t_.actions[std::size_t(ai)];
         for (const auto& c : a.checks) {
@@ -483,15 +583,7 @@ private:
             if (evalLit(c, b) == kLitFalse) return;
         }
         if (!a.freeParameters.empty() && !freeParametersHold(a, b)) return;
-        std::string k;
-        k.reserve(a.paramSlots.size() * 4);
-        for (auto s : a.paramSlots) {
-            const std::int32_t v = b[std::size_t(s)];
-            k.append(reinterpret_cast<const char*>(&v), sizeof v);
-        }
-        if (!seenBindings_[std::size_t(ai)].insert(std::move(k)).second) return;
-        for (auto s : a.paramSlots)
-            bindings_[std::size_t(ai)].push_back(b[std::size_t(s)]);
+        if (!insertBinding(ai, b)) return;
         // Relaxed effects: every add whose condition is not statically false.
         for (const auto& e : a.effects) {
             if (e.adds.empty()) continue;
@@ -805,8 +897,9 @@ private:
             member_ = &slotMember_[ai];
             const std::size_t width = a.paramSlots.size();
             const auto& flat = bindings_[ai];
-            const std::size_t count = width == 0 ? seenBindings_[ai].size() : flat.size() / width;
+            const std::size_t count = bindingCount_[ai];
             for (std::size_t bi = 0; bi < count; ++bi) {
+                if (!poll()) return core::fail(stopError());
                 std::vector<std::int32_t> b(a.slotDomain.size(), -1);
                 for (std::size_t k = 0; k < width; ++k)
                     b[std::size_t(a.paramSlots[k])] = flat[bi * width + k];
@@ -824,6 +917,7 @@ private:
 
     core::Status instantiateOne(const LAction& a, std::vector<std::int32_t>& b) {
         BaseAction g;
+        g.axiomLayer = a.axiomLayer;
         if (!addCnf(a.pre, b, a.slotDomain, g.pre, g.clauses) || tooLarge_ || stopped_) return {};
         if (!simplifyUnits(g.pre, g.clauses)) return {};
         g.name = "(" + a.name;
@@ -846,7 +940,9 @@ private:
             });
             g.free.emplace_back(fp.slot, std::move(choices));
         }
-        if (t_.metric) {
+        if (a.axiomLayer >= 0) {
+            g.cost = 0;
+        } else if (t_.metric) {
             g.cost = a.costConstant;
             for (const auto& term : a.costTerms) {
                 std::vector<std::int32_t> k{term.function};
@@ -949,6 +1045,9 @@ private:
             return std::binary_search(g.pre.begin(), g.pre.end(), x * 2 + 1);
         });
         if (g.add.empty() && g.del.empty() && g.effects.empty()) return {};
+        bytes_ += sizeof(BaseAction) + g.name.capacity() +
+                  4 * (g.pre.size() + g.add.size() + g.del.size()) +
+                  g.clauses.size() * 40 + g.effects.size() * (sizeof(BaseEffect) + 16);
         actions_.push_back(std::move(g));
         return {};
     }
@@ -998,7 +1097,9 @@ private:
         // Which actions touch which atom.
         std::unordered_map<std::int32_t, std::vector<std::int32_t>> touching;
         for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
+            if (!poll()) return core::fail(stopError());
             const auto& g = actions_[ai];
+            if (g.axiomLayer >= 0) continue;
             auto mark = [&](std::int32_t x) {
                 auto& v = touching[x];
                 if (v.empty() || v.back() != std::int32_t(ai)) v.push_back(std::int32_t(ai));
@@ -1015,13 +1116,15 @@ private:
             }
         }
         while (!work.empty()) {
-            if (deadline_.stop()) return core::fail(stopError());
+            if (!poll()) return core::fail(stopError());
             const std::int32_t x = work.back();
             work.pop_back();
+            if (isDerived(x)) continue; // set by the axiom evaluator
             auto it = touching.find(x);
             if (it == touching.end()) continue;
             const Lit notX = x * 2 + 1;
             for (auto ai : it->second) {
+                if (!poll()) return core::fail(stopError());
                 BaseAction& g = actions_[std::size_t(ai)];
                 std::vector<std::vector<Lit>> addConds;
                 std::vector<std::vector<Lit>> delConds;
@@ -1104,6 +1207,27 @@ private:
         task.actions.reserve(actions_.size());
         bool anyCost = false;
         for (auto& g : actions_) {
+            if (!poll()) return core::fail(stopError());
+            if (g.axiomLayer >= 0) {
+                // A rule's body in disjunctive form: one axiom per term.
+                std::vector<std::vector<Lit>> terms;
+                if (!toDnf(g.pre, g.clauses, terms))
+                    return core::fail(core::Error{core::ErrorCode::Limit,
+                                                  "the condition of derived predicate rule " +
+                                                      g.name + " is too large"});
+                for (const auto& x : g.add)
+                    for (const auto& term : terms) {
+                        GroundAxiom ax;
+                        for (Lit l : term)
+                            ax.body.push_back(fact(l));
+                        sortInPlace(ax.body);
+                        ax.head = fact(x * 2);
+                        ax.layer = g.axiomLayer;
+                        task.axioms.push_back(std::move(ax));
+                    }
+                g = BaseAction{};
+                continue;
+            }
             GroundAction a;
             a.name = std::move(g.name);
             for (Lit l : g.pre)
@@ -1191,10 +1315,37 @@ private:
         }
         for (std::size_t l = 0; l < factOf.size(); ++l) {
             if (factOf[l] < 0) continue;
+            const auto atom = std::int32_t(l / 2);
+            if (isDerived(atom)) {
+                if (l & 1)
+                    task.negatedDerived.push_back({factOf[l], fact(Lit(l) - 1), layerOf(atom)});
+                else
+                    task.derivedFacts.push_back(factOf[l]);
+                continue;
+            }
             const bool trueInit = inInit_[l / 2] != 0;
             if ((l & 1) ? !trueInit : trueInit) task.init.push_back(factOf[l]);
         }
         sortInPlace(task.init);
+        if (!task.axioms.empty() || !task.negatedDerived.empty()) {
+            // A negation's fact may have been created just above.
+            for (const auto& n : task.negatedDerived)
+                if (std::find(task.derivedFacts.begin(), task.derivedFacts.end(), n.of) ==
+                    task.derivedFacts.end())
+                    task.derivedFacts.push_back(n.of);
+            sortInPlace(task.derivedFacts);
+            std::stable_sort(task.axioms.begin(), task.axioms.end(),
+                             [](const auto& x, const auto& y) { return x.layer < y.layer; });
+            std::stable_sort(
+                task.negatedDerived.begin(), task.negatedDerived.end(),
+                [](const auto& x, const auto& y) { return x.layer < y.layer; });
+            // The initial state holds the axioms' fixpoint, as every state does.
+            std::vector<std::uint64_t> packed = packState(task.init, task.facts.size());
+            AxiomEvaluator(task).evaluate(packed.data());
+            task.init.clear();
+            for (std::size_t f = 0; f < task.facts.size(); ++f)
+                if ((packed[f >> 6] >> (f & 63)) & 1u) task.init.push_back(FactId(f));
+        }
         task.unitCost = !t_.metric || !anyCost;
         if (task.unitCost)
             for (auto& a : task.actions)
@@ -1219,8 +1370,21 @@ core::Result<GroundTask> ground(const Domain& domain, const Problem& problem,
     normaliseOptions.compileFreeParameters = options.compileFreeParameters;
     auto lifted = normalise(domain, problem, normaliseOptions);
     if (!lifted) return core::fail(lifted.error());
-    auto task = Grounder(*lifted, deadline).run();
-    if (task) task->stats.seconds = watch.seconds();
+    auto lt = std::make_unique<LTask>(std::move(*lifted));
+    auto grounder = std::make_unique<Grounder>(*lt, deadline, options.memoryLimitMB);
+    auto task = grounder->run();
+    if (task) {
+        task->stats.seconds = watch.seconds();
+    } else if (task.error().code == core::ErrorCode::Limit ||
+               task.error().code == core::ErrorCode::Cancelled) {
+        // A stopped grounding may hold millions of small allocations: freeing them takes
+        // tenths of a second, which the caller's limit should not pay. They go on another
+        // thread (grounder first: it refers to the lifted task).
+        std::thread([g = std::move(grounder), l = std::move(lt)]() mutable {
+            g.reset();
+            l.reset();
+        }).detach();
+    }
     return task;
 }
 
@@ -1256,6 +1420,9 @@ std::string describe(const GroundTask& task) {
             out << "  when " << list(e.condition) << ": add " << list(e.add) << " del "
                 << list(e.del) << "\n";
     }
+    for (const auto& ax : task.axioms)
+        out << "axiom layer " << ax.layer << ": " << task.facts[std::size_t(ax.head)] << " :- "
+            << list(ax.body) << "\n";
     return out.str();
 }
 

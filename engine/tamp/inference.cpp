@@ -24,6 +24,7 @@ const char* toString(Verdict verdict) {
     case Verdict::Replan: return "replan";
     case Verdict::RetryPlace: return "retry place";
     case Verdict::Unsolvable: return "unsolvable";
+    case Verdict::GaveUp: return "gave up";
     }
     return "?";
 }
@@ -34,6 +35,16 @@ Inference unsolvable(std::string reason) {
     Inference inf;
     inf.verdict = Verdict::Unsolvable;
     inf.reason = std::move(reason);
+    return inf;
+}
+
+/// A base-pose limit ran out: the message says how many were tried and how to raise it.
+Inference gaveUp(std::string what, int tried) {
+    Inference inf;
+    inf.verdict = Verdict::GaveUp;
+    inf.reason = "gave up after " + std::to_string(tried) + " base poses: " + std::move(what) +
+                 "; the limit is " + std::to_string(tried) +
+                 " base poses per item, raise it with --max-base-poses";
     return inf;
 }
 
@@ -97,9 +108,9 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         }
         auto it = memory.armPathBases.find(obj);
         int tried = it == memory.armPathBases.end() ? 0 : it->second;
-        if (tried + 1 >= kMaxArmPathBases)
-            return unsolvable("no arm path for " + call.toString() + " from " +
-                              std::to_string(tried + 1) + " base poses (" + failure.reason + ")");
+        if (tried + 1 >= memory.baseLimit(kMaxArmPathBases))
+            return gaveUp("no arm path for " + call.toString() + " (" + failure.reason + ")",
+                          tried + 1);
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string("no arm path to ") + (pick ? "pick " : "place ") + obj +
@@ -126,11 +137,11 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         if (failure.kind == FailureKind::IkCollidesWithReference) {
             auto it = memory.referenceBases.find(obj);
             int tried = it == memory.referenceBases.end() ? 0 : it->second;
-            if (tried + 1 >= kMaxReferenceBases)
-                return unsolvable(std::string("every IK solution to ") +
-                                  (pick ? "grasp " : "place ") + obj + (pick ? " on " : " onto ") +
-                                  ref + spot + " collides with " + ref + " (from " +
-                                  std::to_string(tried + 1) + " base poses)");
+            if (tried + 1 >= memory.baseLimit(kMaxReferenceBases))
+                return gaveUp(std::string("every IK solution to ") + (pick ? "grasp " : "place ") +
+                                  obj + (pick ? " on " : " onto ") + ref + spot +
+                                  " collides with " + ref,
+                              tried + 1);
         }
         Inference inf;
         moveBaseAway(inf, ref, base);
@@ -150,10 +161,11 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         }
         auto it = memory.noIkBases.find(obj);
         int tried = it == memory.noIkBases.end() ? 0 : it->second;
-        if (tried + 1 >= kMaxNoIkBases)
-            return unsolvable(std::string("no IK solution to ") + (pick ? "grasp " : "place ") +
-                              obj + (pick ? " on " : " onto ") + ref + spot + " from " +
-                              std::to_string(tried + 1) + " base poses: " + failure.reason);
+        if (tried + 1 >= memory.baseLimit(kMaxNoIkBases))
+            return gaveUp(std::string("no IK solution to ") + (pick ? "grasp " : "place ") + obj +
+                              (pick ? " on " : " onto ") + ref + spot + " (" + failure.reason +
+                              ")",
+                          tried + 1);
         Inference inf;
         moveBaseAway(inf, ref, base);
         inf.reason = std::string("no IK to ") + (pick ? "pick " : "place ") + obj + spot +
@@ -232,8 +244,12 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
 }
 
 std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
-                                           const std::vector<Atom>& goal) {
+                                           const std::vector<Atom>& goal,
+                                           const core::Deadline& deadline) {
     std::vector<SampleRequest> out;
+    // Items by support once (a support index), not a scan of every item per support: a
+    // stack of n boxes has n supports.
+    const auto onSupport = state.itemsBySupport();
     std::map<std::string, std::vector<std::string>> wanted; // support → goal items
     for (const auto& g : goal) {
         if (!g.positive || g.predicate != "attached_to" || g.args.size() != 2) continue;
@@ -242,7 +258,9 @@ std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
         wanted[g.args[1]].push_back(g.args[0]);
     }
     for (const auto& s : state.supports()) {
+        if (deadline.stop()) break; // the caller sees the stop; partial requests are fine
         auto free = state.freePositions(s);
+        const auto on = onSupport.find(s);
         auto it = wanted.find(s);
         std::size_t need = it == wanted.end() ? 0 : it->second.size();
         std::size_t add = need > free.size() ? need - free.size() : 0;
@@ -251,8 +269,8 @@ std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
             std::string item;
             if (it != wanted.end() && k < it->second.size())
                 item = it->second[k];
-            else if (!state.itemsOn(s).empty())
-                item = state.itemsOn(s).front().first;
+            else if (on != onSupport.end() && !on->second.empty())
+                item = on->second.front().first;
             else if (!wanted.empty())
                 item = wanted.begin()->second.front();
             out.push_back({SampleRequest::Kind::PlacePosition, s, item});

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancel.h"
 #include "tamp/backend.h"
 #include "tamp/symbolic_state.h"
 
@@ -69,6 +70,7 @@ enum class Verdict {
     Replan,     ///< learned something: ask the task planner again
     RetryPlace, ///< place again at a new position on the same surface, no replanning
     Unsolvable, ///< the goal cannot be reached: `reason` says why
+    GaveUp,     ///< a sampling limit ran out (base poses per item): nothing is proved
 };
 [[nodiscard]] const char* toString(Verdict verdict);
 
@@ -88,6 +90,12 @@ struct InferenceMemory {
     std::map<std::string, int> referenceBases; ///< item → base poses whose IK hit the reference
     std::map<std::string, int> armPathBases;   ///< item → base poses with no arm path to it
     int doubleBlocks = 0;
+    /// > 0: the base poses tried per item before giving up, for every failure kind
+    /// (instead of kMaxNoIkBases, kMaxReferenceBases, kMaxArmPathBases).
+    int maxBasePoses = 0;
+    [[nodiscard]] int baseLimit(int fallback) const {
+        return maxBasePoses > 0 ? maxBasePoses : fallback;
+    }
 };
 
 /// The response to a failed action. `call` is the plan step as the planner wrote it.
@@ -97,8 +105,11 @@ struct InferenceMemory {
 /// The response to "no plan": new place positions where the goal needs room (one per goal
 /// item still to be placed on a support beyond the free positions there, at least one per
 /// support) and a base pose near every support whose every base pose is ruled out.
-[[nodiscard]] std::vector<SampleRequest> inferFromNoPlan(const SymbolicState& state,
-                                                         const std::vector<Atom>& goal);
+/// O(supports · log facts); stops early (returning the requests so far) when `deadline`
+/// stops.
+[[nodiscard]] std::vector<SampleRequest>
+inferFromNoPlan(const SymbolicState& state, const std::vector<Atom>& goal,
+                const core::Deadline& deadline = core::Deadline());
 
 /// Applies learned facts to the state (and clears blocks first when asked).
 void applyInference(const Inference& inference, SymbolicState& state);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "tamp/symbolic_state.h"
+#include "world/pddl_names.h"
 #include "world/support.h"
 
 namespace ts::tamp {
@@ -50,14 +51,10 @@ std::vector<Eigen::Vector3d> recordBasePath(const ExecutionRecord& record) {
 }
 
 std::map<std::string, world::EntityId> recordNames(const world::Scene& scene) {
-    std::map<std::string, world::EntityId> out;
-    std::map<std::string, int> used;
-    scene.forEach([&](const world::Entity& e) {
-        if (e.kind == world::EntityKind::Frame) return;
-        std::string n = pddlName(e.name);
-        if (used[n]++ > 0) n += "_" + std::to_string(used[n]);
-        out.emplace(n, e.id);
-    });
+    // The record's symbols, derived as the geometric backend derived them (world::PddlNames).
+    const world::PddlNames symbols(scene);
+    std::map<std::string, world::EntityId> out(symbols.bySymbol().begin(),
+                                               symbols.bySymbol().end());
     // Entity names second: a PDDL name another entity has keeps meaning that entity.
     scene.forEach([&](const world::Entity& e) { out.emplace(e.name, e.id); });
     return out;

@@ -8,3 +8,9 @@ add_dependencies(test_cli tamp)
 ts_add_gtest(test_cli_options SOURCES test_cli_options.cpp DEPS ts::core)
 target_compile_definitions(test_cli_options PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
 add_dependencies(test_cli_options tamp)
+
+# Hostile input (issue 19): FIFOs, devices, /dev/full, early signals. A hang is a failure
+# through the TIMEOUT, not a timed assertion.
+ts_add_gtest(test_cli_hostile SOURCES test_cli_hostile.cpp DEPS ts::core TIMEOUT 300)
+target_compile_definitions(test_cli_hostile PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_cli_hostile tamp)

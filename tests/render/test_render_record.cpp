@@ -22,6 +22,7 @@
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
 #include "tamp/replay.h"
+#include "tamp/solve_request.h"
 #include "tamp/task_planner.h"
 #include "world/world_file.h"
 
@@ -75,19 +76,16 @@ const Solved& solved() {
         auto backend = tamp::GeometricBackend::create(out.doc, out.model, kSeed);
         auto planner = tamp::makePddlPlanner();
         auto domain = tamp::loadTiagoDomain();
-        auto goal = tamp::parseGoal(out.doc.goals);
-        if (!backend || !planner || !domain || !goal) {
+        auto made = tamp::solveOptions(out.doc, out.doc.goals, out.doc.planner, kSeed);
+        if (!backend || !planner || !domain || !made) {
             out.why = !backend  ? backend.error().format()
                       : !domain ? domain.error().format()
-                      : !goal   ? goal.error().format()
+                      : !made   ? made.error().format()
                                 : "no PDDL planner";
             return out;
         }
-        tamp::SolveOptions options;
-        options.goal = std::move(*goal);
-        options.seed = kSeed;
+        tamp::SolveOptions options = std::move(*made);
         options.timeoutSeconds = 120;
-        options.maxIterations = out.doc.planner.maxIterations;
         options.worldName = "tabletop";
         out.result = tamp::solve(**backend, *planner, *domain, options);
         return out;
@@ -132,9 +130,7 @@ std::vector<Moment> moments(const world::Scene& scene, const tamp::ExecutionReco
 }
 
 TEST(RecordSnapshots, TabletopSolveMomentsMatchGoldens) {
-    std::string why;
-    OffscreenRenderer* gl = OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved) << s.result.message;
@@ -181,9 +177,7 @@ TEST(RecordSnapshots, TabletopSolveMomentsMatchGoldens) {
 }
 
 TEST(RecordSnapshots, MomentsDiffer) {
-    std::string why;
-    OffscreenRenderer* gl = OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved);
@@ -207,9 +201,7 @@ int run(const std::string& command) {
 }
 
 TEST(RenderCommand, RecordAndTimeRenderTheRecordedMoment) {
-    std::string why;
-    if (OffscreenRenderer::instance(&why) == nullptr)
-        GTEST_SKIP() << "no off-screen OpenGL: " << why;
+    TS_REQUIRE_GL(gl);
     const Solved& s = solved();
     ASSERT_TRUE(s.why.empty()) << s.why;
     ASSERT_EQ(s.result.status, tamp::SolveStatus::Solved);
@@ -235,7 +227,6 @@ TEST(RenderCommand, RecordAndTimeRenderTheRecordedMoment) {
     EXPECT_EQ(image->width, kWidth);
     EXPECT_EQ(image->height, kHeight);
     // The command draws exactly what the library call draws (its camera fitted to the moment).
-    OffscreenRenderer* gl = OffscreenRenderer::instance();
     gl->renderer->setOptions(RenderOptions{});
     const DrawData data = cli::worldDrawData(s.doc, s.model.get(), &s.result.record, m.time,
                                              double(kWidth) / kHeight);

@@ -180,9 +180,7 @@ TEST(SceneDraw, ArrowsSurfacesAndPathsAttachToTheScene) {
 }
 
 TEST(SceneDraw, PickingTheRenderedWorldFindsTheItemUnderItsCentre) {
-    std::string why;
-    auto* gl = testing::OffscreenRenderer::instance(&why);
-    if (gl == nullptr) GTEST_SKIP() << why;
+    TS_REQUIRE_GL(gl);
     const auto doc = mini();
     DrawData d = fromScene(doc.scene, {}, NamedView::Top, 1.0);
     const auto c1 = *doc.scene.idOf("c1");
