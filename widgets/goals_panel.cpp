@@ -166,6 +166,14 @@ GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
     v->addWidget(pin_);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
+    // Not height-for-width: the dock's scroll area would size the panel to its preferred
+    // height and push the buttons below the visible part of a short dock.
+    {
+        QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+        policy.setHeightForWidth(false);
+        hint_->setSizePolicy(policy);
+        hint_->setMinimumHeight(2 * hint_->fontMetrics().lineSpacing() + 2);
+    }
     v->addWidget(hint_);
     list_ = new QTreeWidget;
     list_->setObjectName(QStringLiteral("goalsList"));
