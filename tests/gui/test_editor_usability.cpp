@@ -452,7 +452,16 @@ private slots:
             const QRect visible = scroll->viewport()->rect();
             for (auto* b : goals->findChildren<QPushButton*>()) {
                 const QRect r(b->mapTo(scroll->viewport(), QPoint(0, 0)), b->size());
-                QVERIFY2(visible.contains(r), qPrintable(b->objectName()));
+                QVERIFY2(visible.contains(r),
+                         qPrintable(QStringLiteral("%1 at %2,%3 %4x%5 outside %6x%7 (window %8)")
+                                        .arg(b->objectName())
+                                        .arg(r.x())
+                                        .arg(r.y())
+                                        .arg(r.width())
+                                        .arg(r.height())
+                                        .arg(visible.width())
+                                        .arg(visible.height())
+                                        .arg(size.width())));
                 QVERIFY2(b->width() >= b->minimumSizeHint().width(), qPrintable(b->objectName()));
             }
             auto* list = goals->findChild<QTreeWidget*>(QStringLiteral("goalsList"));
