@@ -129,6 +129,9 @@ std::optional<world::GoalPin> pinAt(const world::Scene& scene, Id item, Id owner
 GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
     setObjectName(QStringLiteral("goalsPanel"));
     auto* v = new QVBoxLayout(this);
+    // Tight margins: the dock is short at 1024x700 and every button must stay visible.
+    v->setContentsMargins(6, 6, 6, 6);
+    v->setSpacing(4);
     mode_ = new QPushButton(tr("Set goal…"));
     mode_->setObjectName(QStringLiteral("setGoalButton"));
     mode_->setCheckable(true);
@@ -153,7 +156,7 @@ GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
         QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Minimum);
         policy.setHeightForWidth(false);
         hint_->setSizePolicy(policy);
-        hint_->setMinimumHeight(2 * hint_->fontMetrics().lineSpacing() + 2);
+        hint_->setMinimumHeight(hint_->fontMetrics().lineSpacing() + 2);
     }
     v->addWidget(hint_);
     list_ = new QTreeWidget;
@@ -183,9 +186,12 @@ GoalsPanel::GoalsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(d
                 }
             });
     connect(list_, &QTreeWidget::itemDoubleClicked, this, [this] { editCurrent(); });
+    // A few rows stay visible however short the dock; the list takes what is left.
+    list_->setMinimumHeight(2 * list_->fontMetrics().lineSpacing() + list_->header()->sizeHint().height() + 6);
     v->addWidget(list_, 1);
     // Two rows of two, so no button is clipped at the dock's default width.
     auto* row = new QGridLayout;
+    row->setVerticalSpacing(2);
     int buttons = 0;
     auto button = [&](const QString& text, const char* name, auto fn) {
         auto* b = new QPushButton(text);
@@ -228,6 +234,7 @@ void GoalsPanel::rebuild() {
                    : pin_->isChecked()
                        ? tr("Now click the exact point where %1 should stand.").arg(pending)
                        : tr("Now click where %1 should go.").arg(pending));
+    hint_->setToolTip(hint_->text()); // all of it, however short the dock
 }
 
 void GoalsPanel::refuse(const QString& reason) {

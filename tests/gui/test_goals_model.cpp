@@ -25,7 +25,7 @@
 #include "planning.h"
 #include "planning_panel.h"
 #include "scene_tree.h"
-#include "tamp/json.h"
+#include "core/json.h"
 #include "tamp/solve_request.h"
 #include "viewport.h"
 #include "world/furniture.h"
@@ -74,7 +74,7 @@ std::string withoutTimings(const tamp::ExecutionRecord& record) {
         it.seconds = 0;
     r.totals.solver = r.totals.ik = r.totals.armPlanning = r.totals.basePlanning = 0;
     r.totals.sampling = r.totals.wall = 0;
-    return r.toJson().dump(1);
+    return core::dumpJson(r.toJson(), 1);
 }
 
 std::string problemBody(std::string problem) {

@@ -104,11 +104,17 @@ TEST(SceneDraw, EditorStateUnpickableSurfaceTintsAndGhosts) {
     }
     EXPECT_EQ(ghosts, 1);
     EXPECT_EQ(unpickable, 1);
-    ASSERT_EQ(d.surfaces.size(), doc.scene.find(table)->surfaces.size());
+    // Every support surface is lit, the table's and the flat tops of items (which can be
+    // destinations too); only the hovered owner's get the brighter tint.
+    std::size_t allSurfaces = 0, tableSurfaces = 0;
+    for (const auto id : doc.scene.ids()) allSurfaces += doc.scene.find(id)->surfaces.size();
+    ASSERT_EQ(d.surfaces.size(), allSurfaces);
     for (const auto& s : d.surfaces) {
-        EXPECT_EQ(entityOfPick(s.entityId), table);
-        EXPECT_EQ(s.color, kSurfaceHoverTint);
+        const bool onTable = entityOfPick(s.entityId) == table;
+        tableSurfaces += onTable ? 1 : 0;
+        EXPECT_EQ(s.color, onTable ? kSurfaceHoverTint : kSurfaceTint);
     }
+    EXPECT_EQ(tableSurfaces, doc.scene.find(table)->surfaces.size());
     opt.hovered.clear();
     DrawData plain;
     addScene(plain, doc.scene, opt);
