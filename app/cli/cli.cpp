@@ -5,6 +5,7 @@
 #include <charconv>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -351,6 +352,16 @@ void installInterruptHandlers() {
     sigemptyset(&action.sa_mask);
     ::sigaction(SIGINT, &action, nullptr);
     ::sigaction(SIGTERM, &action, nullptr);
+    if (std::getenv(kInterruptsBlockedEnv) != nullptr) {
+        // Blocked by the front end across exec: a signal that came meanwhile is delivered
+        // now, to the handler, as a cancel.
+        ::unsetenv(kInterruptsBlockedEnv);
+        sigset_t interrupts;
+        sigemptyset(&interrupts);
+        sigaddset(&interrupts, SIGINT);
+        sigaddset(&interrupts, SIGTERM);
+        ::sigprocmask(SIG_UNBLOCK, &interrupts, nullptr);
+    }
 }
 
 int runCli(int argc, char** argv) {

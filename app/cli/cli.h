@@ -76,6 +76,11 @@ struct CommandSpec {
 /// calls it before anything else, runCli() again.
 void installInterruptHandlers();
 
+/// Set by the light `tamp` when it execs tamp-engine with SIGINT/SIGTERM blocked (so that a
+/// signal during the engine's dynamic loading waits instead of killing it);
+/// installInterruptHandlers() then lifts the block once the handlers are in place.
+inline constexpr const char* kInterruptsBlockedEnv = "TS_INTERRUPTS_BLOCKED";
+
 /// Runs the CLI; returns the process exit code. Never throws. A command that succeeded but
 /// could not write its standard output exits 1 ("cannot write to standard output").
 int runCli(int argc, char** argv);

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "engine_exec.h"
 
+#include <csignal>
+#include <cstdlib>
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -70,7 +73,20 @@ int execEngine(char** argv) {
         return kExitInternal;
     }
     std::fflush(stdout);
+    // SIGINT/SIGTERM stay blocked across exec: the engine's dynamic loader relocates LLVM,
+    // OMPL, assimp... for a good part of its start-up, a window in which no handler can exist
+    // and a signal would kill it. Blocked, the signal waits; the engine's first handler
+    // installation (installInterruptHandlers, from .preinit_array) unblocks it and it becomes
+    // a cancel (exit 4). The environment variable says the block is ours to lift.
+    sigset_t interrupts, previous;
+    sigemptyset(&interrupts);
+    sigaddset(&interrupts, SIGINT);
+    sigaddset(&interrupts, SIGTERM);
+    ::sigprocmask(SIG_BLOCK, &interrupts, &previous);
+    ::setenv(kInterruptsBlockedEnv, "1", 1);
     ::execv(path.c_str(), argv);
+    ::unsetenv(kInterruptsBlockedEnv);
+    ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     std::fprintf(stderr, "tamp: internal error: cannot run %s: %s\n", path.c_str(),
                  std::strerror(errno));
     return kExitInternal;
