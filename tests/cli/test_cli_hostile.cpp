@@ -234,6 +234,38 @@ TEST(HostileCli, ASignalAsSoonAsItCanBeCaughtIsExitFour) {
     }
 }
 
+TEST(HostileCli, ASignalDuringStartUpIsACancelNotAKill) {
+    // The earliest possible signal: already pending when tamp starts (blocked in the child,
+    // raised, then exec). Before any handler exists — the dynamic loader's relocations of the
+    // engine's libraries take tens of milliseconds — it must wait, blocked, and become a
+    // cancel once the handler is in place: exit 4, neither death nor a run that ignores it.
+    for (int sig : {SIGINT, SIGTERM}) {
+        const pid_t pid = ::fork();
+        ASSERT_NE(pid, -1);
+        if (pid == 0) {
+            sigset_t set;
+            sigemptyset(&set);
+            sigaddset(&set, sig);
+            ::sigprocmask(SIG_BLOCK, &set, nullptr);
+            ::raise(sig); // pending across exec
+            const int devnull = ::open("/dev/null", O_WRONLY);
+            ::dup2(devnull, 1);
+            ::dup2(devnull, 2);
+            std::string exe = TS_TAMP_EXE, cmd = "solve", world = source("worlds/hampered.xml"),
+                        quiet = "--quiet";
+            char* argv[] = {exe.data(), cmd.data(), world.data(), quiet.data(), nullptr};
+            ::execv(argv[0], argv);
+            ::_exit(127);
+        }
+        int status = 0;
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+        EXPECT_FALSE(WIFSIGNALED(status)) << "killed by signal " << WTERMSIG(status);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 4) << "signal " << sig;
+    }
+}
+
 // --- messages (item 10) -----------------------------------------------------------------------
 
 TEST(HostileCli, PlanJsonOnBadInputStillPrintsOneJsonObject) {
