@@ -69,8 +69,8 @@ Sample spawnOnce(const std::string& exe, const std::vector<std::string>& args) {
     int status = 0;
     rusage usage{};
     if (::wait4(pid, &status, 0, &usage) != pid) return s;
-    s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-               .count();
+    s.ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     s.rssMB = double(usage.ru_maxrss) / 1024.0; // kilobytes on Linux
     auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
     s.cpuMs = ms(usage.ru_utime) + ms(usage.ru_stime);
@@ -95,8 +95,7 @@ std::vector<StartupCase> measureStartup(int runs) {
                          ("tamp-startup-" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(dir, ec);
     const std::string domain = (dir / "domain.pddl").string(),
-                      problem = (dir / "problem.pddl").string(),
-                      plan = (dir / "plan.txt").string();
+                      problem = (dir / "problem.pddl").string(), plan = (dir / "plan.txt").string();
     if (!core::writeFileAtomic(domain, kTinyDomain) ||
         !core::writeFileAtomic(problem, kTinyProblem) || !core::writeFileAtomic(plan, kTinyPlan))
         return out;

@@ -13,9 +13,9 @@
 namespace ts::cli {
 
 struct StartupCase {
-    std::string name;  ///< "tamp --version", "tamp plan", ...
-    std::string exe;   ///< the executable spawned
-    int runs = 0;      ///< successful runs (exit 0)
+    std::string name; ///< "tamp --version", "tamp plan", ...
+    std::string exe;  ///< the executable spawned
+    int runs = 0;     ///< successful runs (exit 0)
     double medianMs = -1;
     double maxMs = -1;
     double medianCpuMs = -1; ///< user + system time: what the run costs on an idle machine

@@ -155,10 +155,8 @@ core::Json anytimeJson(const pddl::SearchResult& r, const AnytimeOutput& output)
     core::Json list = core::Json::array();
     for (std::size_t i = 0; i < r.improvements.size(); ++i) {
         const auto& m = r.improvements[i];
-        core::Json plan = {{"cost", m.cost},
-                           {"length", m.length},
-                           {"seconds", m.seconds},
-                           {"weight", m.weight}};
+        core::Json plan = {
+            {"cost", m.cost}, {"length", m.length}, {"seconds", m.seconds}, {"weight", m.weight}};
         if (i < output.files.size() && !output.files[i].empty()) plan["file"] = output.files[i];
         list.push_back(std::move(plan));
     }
@@ -352,7 +350,7 @@ int runPlan(const ParsedArgs& args) {
     if (!inputs) return code;
 
     pddl::GroundOptions groundOptions;
-    groundOptions.compileFreeParameters = true; // steps come from r.steps, resolved
+    groundOptions.compileFreeParameters = true;           // steps come from r.steps, resolved
     groundOptions.memoryLimitMB = s.search.memoryLimitMB; // --memory covers grounding too
     auto task = pddl::ground(inputs->domain, inputs->problem, deadline, groundOptions);
     if (!task) {
@@ -410,13 +408,15 @@ int runPlan(const ParsedArgs& args) {
     }
 
     if (s.json) {
-        std::fputs(planJson(s, *task, r, steps, report, s.search.anytime ? &anytime : nullptr).c_str(),
-                   stdout);
+        std::fputs(
+            planJson(s, *task, r, steps, report, s.search.anytime ? &anytime : nullptr).c_str(),
+            stdout);
     } else {
         if (r.status == pddl::SearchStatus::Solved) {
             if (s.search.anytime)
                 std::printf("; best: plan %zu of %zu%s\n", r.improvements.size(),
-                            r.improvements.size(), r.provedOptimal ? " (no cheaper plan exists)" : "");
+                            r.improvements.size(),
+                            r.provedOptimal ? " (no cheaper plan exists)" : "");
             if (s.out)
                 std::printf("; plan written to %s\n", s.out->c_str());
             else if (!s.search.anytime)

@@ -48,8 +48,8 @@ SearchResult anytimeSearch(const GroundTask& task, const SearchOptions& options,
     auto remaining = [&] { return limit > 0 ? limit - clock.elapsed() : 0.0; };
     // Landmarks once for every restart (the first search may have generated them too, but
     // does not hand them out).
-    const LandmarkGraph graph = findLandmarks(
-        task, core::Deadline(std::max(1e-3, remaining()), options.cancel), 1.0);
+    const LandmarkGraph graph =
+        findLandmarks(task, core::Deadline(std::max(1e-3, remaining()), options.cancel), 1.0);
     std::size_t next = 0;
     while (!clock.stop() && (limit <= 0 || remaining() > 1e-3)) {
         const double weight = weights[std::min(next, weights.size() - 1)];

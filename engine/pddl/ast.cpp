@@ -85,10 +85,12 @@ core::Result<std::map<std::string, int>> stratify(const Domain& domain,
                 }
             });
             if (culprit)
-                return core::fail(core::badInput(
-                    "derived predicate '" + a.predicate + "' depends negatively on itself "
-                        "(through '" + other + "'): the rules are not stratifiable",
-                    core::SourceLocation{fileName, a.pos.line, a.pos.column}));
+                return core::fail(
+                    core::badInput("derived predicate '" + a.predicate +
+                                       "' depends negatively on itself "
+                                       "(through '" +
+                                       other + "'): the rules are not stratifiable",
+                                   core::SourceLocation{fileName, a.pos.line, a.pos.column}));
         }
     }
     return layer;

@@ -5,8 +5,8 @@
 #include <deque>
 #include <map>
 #include <memory>
-#include <thread>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -1046,8 +1046,8 @@ private:
         });
         if (g.add.empty() && g.del.empty() && g.effects.empty()) return {};
         bytes_ += sizeof(BaseAction) + g.name.capacity() +
-                  4 * (g.pre.size() + g.add.size() + g.del.size()) +
-                  g.clauses.size() * 40 + g.effects.size() * (sizeof(BaseEffect) + 16);
+                  4 * (g.pre.size() + g.add.size() + g.del.size()) + g.clauses.size() * 40 +
+                  g.effects.size() * (sizeof(BaseEffect) + 16);
         actions_.push_back(std::move(g));
         return {};
     }
@@ -1336,9 +1336,8 @@ private:
             sortInPlace(task.derivedFacts);
             std::stable_sort(task.axioms.begin(), task.axioms.end(),
                              [](const auto& x, const auto& y) { return x.layer < y.layer; });
-            std::stable_sort(
-                task.negatedDerived.begin(), task.negatedDerived.end(),
-                [](const auto& x, const auto& y) { return x.layer < y.layer; });
+            std::stable_sort(task.negatedDerived.begin(), task.negatedDerived.end(),
+                             [](const auto& x, const auto& y) { return x.layer < y.layer; });
             // The initial state holds the axioms' fixpoint, as every state does.
             std::vector<std::uint64_t> packed = packState(task.init, task.facts.size());
             AxiomEvaluator(task).evaluate(packed.data());

@@ -9,10 +9,10 @@
 //   its cost, and the actions it uses (for helpful / preferred actions);
 // - LM-cut (Helmert & Domshlak 2009), admissible, on splitDisjunctions(task).
 // Axioms (derived predicates, task.h) are relaxed operators of cost 0 that never appear in a
-// relaxed plan's actions. Clauses (disjunctive preconditions) are nodes of the relaxed graph that are reached when
-// their cheapest fact is. Conditional effects are separate relaxed operators; LM-cut shares
-// one cost among the effects of an action, which keeps it admissible.
-// Evaluators are not thread-safe: use one per thread. Ties break on the lowest index.
+// relaxed plan's actions. Clauses (disjunctive preconditions) are nodes of the relaxed graph that
+// are reached when their cheapest fact is. Conditional effects are separate relaxed operators;
+// LM-cut shares one cost among the effects of an action, which keeps it admissible. Evaluators are
+// not thread-safe: use one per thread. Ties break on the lowest index.
 
 #include <cstdint>
 #include <limits>

@@ -61,10 +61,10 @@ LazySearchResult lazySearch(const SearchSpace& space, const SearchOptions& optio
         const double remaining = options.timeoutSeconds > 0
                                      ? std::max(1e-3, options.timeoutSeconds - limits.elapsed())
                                      : 0.0;
-        LandmarkGraph graph = config.graph ? *config.graph
-                                           : findLandmarks(task,
-                                                           core::Deadline(remaining, options.cancel),
-                                                           config.landmarkBudgetSeconds);
+        LandmarkGraph graph = config.graph
+                                  ? *config.graph
+                                  : findLandmarks(task, core::Deadline(remaining, options.cancel),
+                                                  config.landmarkBudgetSeconds);
         if (options.cancel.cancelled()) return {SearchStatus::Cancelled, {}};
         if (graph.unreachableGoal) return {SearchStatus::Unsolvable, {}};
         lmCount = std::make_unique<LandmarkCount>(task, std::move(graph), costType);
