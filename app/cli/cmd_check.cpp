@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "collision/scene_collision.h"
 #include "geometry/shape.h"
+#include "world/global_poses.h"
 #include "world/grid_map.h"
 #include "world/pddl_names.h"
 #include "world/support.h"
@@ -74,8 +75,9 @@ int run(const ParsedArgs& args) {
                 doc.planner.sideGraspAllowed ? "on" : "off");
 
     std::printf("\nentities:\n");
+    const world::GlobalPoses poses(scene); // one pass: a 5,000-deep stack stays linear
     scene.forEach([&](const world::Entity& e) {
-        const geometry::Pose g = scene.globalPose(e.id);
+        const geometry::Pose& g = poses(e.id);
         std::string parent = "world";
         if (e.parent != world::kWorld) {
             parent = scene.find(e.parent)->name;
@@ -90,7 +92,7 @@ int run(const ParsedArgs& args) {
     std::printf("\nsupport surfaces:\n");
     for (const auto& ref : world::allSurfaces(scene)) {
         const world::SupportSurface* s = scene.find(ref.owner)->surface(ref.surface);
-        const geometry::Pose p = *scene.surfacePose(ref.owner, ref.surface);
+        const geometry::Pose p = *poses.surface(ref.owner, ref.surface);
         std::printf("  %-30s %.3f x %.3f m at height %.3f%s\n",
                     (scene.find(ref.owner)->name + "/" + ref.surface).c_str(), s->sizeX, s->sizeY,
                     p.position.z(),

@@ -137,9 +137,15 @@ std::unique_ptr<btConvexShape> makeShape(const geometry::Shape& shape, Core& cor
             btConvexHullComputer computer;
             computer.compute(coords.data(), 3 * sizeof(double),
                              static_cast<int>(m->data->vertices.size()), 0.0, 0.0);
-            if (computer.vertices.size() >= 4) {
-                for (int i = 0; i < computer.vertices.size(); ++i)
-                    hull->addPoint(computer.vertices[i], false);
+            if (computer.vertices.size() >= 4 &&
+                computer.original_vertex_index.size() == computer.vertices.size()) {
+                // The input points the hull picked, not its computed coordinates: the computer
+                // works on a quantised copy and can return 0.39998 for an input of 0.4.
+                const auto& input = m->data->vertices;
+                for (int i = 0; i < computer.vertices.size(); ++i) {
+                    const auto k = std::size_t(computer.original_vertex_index[i]);
+                    hull->addPoint(k < input.size() ? toBt(input[k]) : computer.vertices[i], false);
+                }
             } else {
                 for (const auto& v : m->data->vertices)
                     hull->addPoint(toBt(v), false);
@@ -648,6 +654,11 @@ ObjectId CollisionWorld::add(const geometry::Shape& shape, const geometry::Pose&
     impl_->objects.push_back(std::move(o));
     ++impl_->live;
     ++impl_->structure;
+    // Bullet's dynamic tree inserts each leaf next to its nearest neighbour and never
+    // rebalances on its own: objects added in spatial order (a stack of 5,000 boxes) make it a
+    // list, and every insert and query O(n). Rebuilding it top-down whenever the count doubles
+    // keeps it balanced at O(log n) amortised per insert.
+    if (impl_->live >= 256 && (impl_->live & (impl_->live - 1)) == 0) impl_->broadphase.optimize();
     return id;
 }
 

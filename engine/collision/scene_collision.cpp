@@ -4,14 +4,16 @@
 #include <algorithm>
 #include <map>
 
+#include "world/global_poses.h"
+
 namespace ts::collision {
 
 SceneCollision::SceneCollision(const world::Scene& scene, CollisionWorld& world) : world_(&world) {
-    scene.forEach([&](const world::Entity& e) { addEntity(scene, e); });
+    const world::GlobalPoses poses(scene); // one pass: deep support chains stay linear
+    scene.forEach([&](const world::Entity& e) { addEntity(e, poses(e.id)); });
 }
 
-void SceneCollision::addEntity(const world::Scene& scene, const world::Entity& e) {
-    const geometry::Pose world_T_e = scene.globalPose(e.id);
+void SceneCollision::addEntity(const world::Entity& e, const geometry::Pose& world_T_e) {
     auto& list = objects_[world::toIndex(e.id)];
     for (const auto& s : e.shapes) {
         ObjectInfo info;
@@ -37,6 +39,7 @@ void SceneCollision::sync(const world::Scene& scene) {
             ++it;
         }
     }
+    const world::GlobalPoses poses(scene);
     scene.forEach([&](const world::Entity& e) {
         auto it = objects_.find(world::toIndex(e.id));
         if (it == objects_.end() || it->second.size() != e.shapes.size()) {
@@ -47,10 +50,10 @@ void SceneCollision::sync(const world::Scene& scene) {
                 }
                 objects_.erase(it);
             }
-            addEntity(scene, e);
+            addEntity(e, poses(e.id));
             return;
         }
-        const geometry::Pose world_T_e = scene.globalPose(e.id);
+        const geometry::Pose& world_T_e = poses(e.id);
         for (std::size_t i = 0; i < e.shapes.size(); ++i) {
             const geometry::Pose p = world_T_e * e.shapes[i].entity_T_shape;
             if (!(world_->pose(it->second[i]) == p)) world_->setPose(it->second[i], p);

@@ -39,7 +39,7 @@ public:
     [[nodiscard]] std::vector<EntityContact> entityContacts(const QueryFilter& filter = {}) const;
 
 private:
-    void addEntity(const world::Scene& scene, const world::Entity& e);
+    void addEntity(const world::Entity& e, const geometry::Pose& world_T_e);
     CollisionWorld* world_;
     std::unordered_map<std::uint32_t, std::vector<ObjectId>> objects_;
     std::unordered_map<std::uint32_t, world::EntityId> owners_;

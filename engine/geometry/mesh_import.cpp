@@ -11,8 +11,11 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
+#include <assimp/BaseImporter.h>
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/MemoryIOWrapper.h>
@@ -20,6 +23,7 @@
 #include <assimp/scene.h>
 
 #include "core/text_file.h"
+#include "geometry/mesh_readers.h"
 
 namespace ts::geometry {
 
@@ -253,6 +257,33 @@ core::Status checkScale(double scale) {
     return {};
 }
 
+// A reader's line, folded into the message (callers print the message of a mesh error).
+core::Error withLine(core::Error e) {
+    if (e.location && e.location->line > 0)
+        e.message = "line " + std::to_string(e.location->line) + ": " + e.message;
+    e.location.reset();
+    return e;
+}
+
+// assimp tries every importer it has when the one for the extension refuses a file (a glTF
+// that is not JSON goes to the OBJ, STL, ... parsers in turn), so a damaged file of one format
+// reaches parsers written for others. Only the importer for the named extension stays.
+// (glTF has two: version 1 and version 2.)
+void keepOnlyImporterFor(Assimp::Importer& importer, const std::string& extension) {
+    std::vector<Assimp::BaseImporter*> others;
+    for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+        Assimp::BaseImporter* imp = importer.GetImporter(i);
+        if (!imp) continue;
+        std::set<std::string> extensions;
+        imp->GetExtensionList(extensions);
+        if (!extensions.contains(extension)) others.push_back(imp);
+    }
+    for (Assimp::BaseImporter* imp : others) {
+        importer.UnregisterLoader(imp);
+        delete imp; // unregistered loaders are no longer the importer's to delete
+    }
+}
+
 } // namespace
 
 bool isSupportedMeshExtension(std::string_view extension) {
@@ -301,8 +332,24 @@ core::Result<std::shared_ptr<const TriangleMesh>> importMesh(const std::string& 
     if (!bytes) return withPath(bytes.error());
     if ((*bytes)->empty()) return withPath(core::badInput("file is empty"));
     if (auto s = checkPlyHeader(**bytes, limits); !s) return withPath(s.error());
+    if (const std::string format = lower(ext); format == "obj" || format == "stl") {
+        const fs::path folder = fs::path(path).parent_path();
+        auto r =
+            format == "stl"
+                ? readStl(**bytes, scale, limits)
+                : readObj(**bytes, scale, limits, [&](const std::string& name) -> core::Status {
+                      const fs::path ref =
+                          fs::path(name).is_absolute() ? fs::path(name) : folder / name;
+                      if (auto b = guard.read(ref.string()); !b) return core::fail(b.error());
+                      return {};
+                  });
+        if (!r) return withPath(withLine(r.error()));
+        if (auto s = validateMesh(**r, limits); !s) return withPath(s.error());
+        return r;
+    }
     try {
         Assimp::Importer importer;
+        keepOnlyImporterFor(importer, lower(ext));
         importer.SetIOHandler(new GuardedIoSystem(guard)); // the importer owns it
         const aiScene* scene = importer.ReadFile(path, kImportFlags);
         // A refused reference is the reason, whatever assimp made of the missing file.
@@ -338,8 +385,24 @@ core::Result<std::shared_ptr<const TriangleMesh>> importMeshFromMemory(std::stri
     // No file may be opened: assimp serves the buffer under a magic name and hands every
     // other name (an mtllib, a glTF buffer) to this IO system, which refuses it.
     ImportGuard guard({}, {}, limits);
+    if (hint == "obj" || hint == "stl") {
+        auto r = hint == "stl"
+                     ? readStl(bytes, scale, limits)
+                     : readObj(bytes, scale, limits, [&](const std::string& name) -> core::Status {
+                           if (auto b = guard.read(name); !b) return core::fail(b.error());
+                           return {};
+                       });
+        if (!r) {
+            core::Error e = withLine(r.error());
+            if (guard.refusal()) e.message = "cannot import mesh: it " + guard.refusal()->message;
+            return core::fail(std::move(e));
+        }
+        if (auto s = validateMesh(**r, limits); !s) return core::fail(s.error());
+        return r;
+    }
     try {
         Assimp::Importer importer;
+        keepOnlyImporterFor(importer, hint);
         importer.SetIOHandler(new GuardedIoSystem(guard));
         const aiScene* scene =
             importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());

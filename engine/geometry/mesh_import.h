@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// Mesh import through assimp, restricted to STL, OBJ, DAE (Collada), glTF/GLB and PLY.
-// The Debian assimp (5.2.x) has known heap overflows reachable from crafted files, so the
-// file size is checked before assimp sees a byte, only the listed extensions are accepted,
-// and the result is validated (non-empty, finite, within the extent limit).
+// Mesh import of STL, OBJ, DAE (Collada), glTF/GLB and PLY: OBJ by our own strict reader
+// (mesh_readers.h), the others through assimp. The Debian assimp (5.2.x) has known heap
+// overflows and crashes reachable from crafted files, so the file size is checked before
+// assimp sees a byte, only the listed extensions are accepted, only the importer for the
+// file's extension may read it (no fall-back to the other parsers), and the result is
+// validated (non-empty, finite, within the extent limit).
 
 #include <cstddef>
 #include <memory>

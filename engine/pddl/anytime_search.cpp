@@ -28,6 +28,52 @@ std::string weightedEngine(double weight) {
 
 } // namespace
 
+bool eliminateRedundantActions(const SearchSpace& space, std::vector<ActionId>& plan,
+                               const core::Deadline& deadline) {
+    const std::size_t words = space.words();
+    // prefix[i]: the state before step i (prefix[n]: the final state). Kept up to date as steps
+    // go, so each trial simulates from the step it removes, not from the initial state.
+    std::vector<std::uint64_t> prefix;
+    auto rebuild = [&] {
+        prefix.assign((plan.size() + 1) * words, 0);
+        const std::vector<std::uint64_t> init = space.initialState();
+        std::copy(init.begin(), init.end(), prefix.begin());
+        for (std::size_t i = 0; i < plan.size(); ++i)
+            space.apply(&prefix[i * words], plan[i], &prefix[(i + 1) * words]);
+    };
+    rebuild();
+    std::vector<std::uint64_t> state(words), next(words);
+    std::vector<char> kept;
+    bool shorter = false;
+    for (std::size_t i = 0; i < plan.size();) {
+        if (deadline.stop()) break;
+        // Drop step i, then every later step that is no longer applicable.
+        std::copy_n(&prefix[i * words], words, state.begin());
+        kept.assign(plan.size(), 1);
+        kept[i] = 0;
+        for (std::size_t j = i + 1; j < plan.size(); ++j) {
+            if (!space.isApplicable(state.data(), plan[j])) {
+                kept[j] = 0;
+                continue;
+            }
+            space.apply(state.data(), plan[j], next.data());
+            state.swap(next);
+        }
+        if (!space.isGoal(state.data())) {
+            ++i;
+            continue;
+        }
+        std::vector<ActionId> reduced;
+        reduced.reserve(plan.size());
+        for (std::size_t j = 0; j < plan.size(); ++j)
+            if (kept[j]) reduced.push_back(plan[j]);
+        plan = std::move(reduced);
+        shorter = true;
+        rebuild(); // steps before i are unchanged: try step i (a new one now) again
+    }
+    return shorter;
+}
+
 SearchResult anytimeSearch(const GroundTask& task, const SearchOptions& options,
                            std::span<const double> weights) {
     const core::Deadline clock(options.timeoutSeconds, options.cancel);
@@ -46,6 +92,22 @@ SearchResult anytimeSearch(const GroundTask& task, const SearchOptions& options,
         limit = limit > 0 ? std::min(limit, clock.elapsed() + options.anytimeSeconds)
                           : clock.elapsed() + options.anytimeSeconds;
     auto remaining = [&] { return limit > 0 ? limit - clock.elapsed() : 0.0; };
+    // Every plan found gets its redundant steps removed; a cheaper result is a plan of its own.
+    auto eliminate = [&](double weight) {
+        std::vector<ActionId> reduced = best.plan;
+        const core::Deadline until(limit > 0 ? std::max(1e-3, remaining()) : 0.0, options.cancel);
+        if (!eliminateRedundantActions(space, reduced, until)) return;
+        const std::int64_t cost = costOf(space, reduced);
+        if (cost >= best.cost) return; // zero-cost steps only: keep the reported plan
+        best.plan = std::move(reduced);
+        best.steps = planSteps(task, best.plan);
+        best.cost = cost;
+        best.stats.engine += "+action-elimination";
+        best.stats.planLength = best.plan.size();
+        best.improvements.push_back({cost, best.plan.size(), clock.elapsed(), weight, true});
+        if (options.onPlan) options.onPlan(best);
+    };
+    eliminate(0.0);
     // Landmarks once for every restart (the first search may have generated them too, but
     // does not hand them out).
     const LandmarkGraph graph =
@@ -86,6 +148,7 @@ SearchResult anytimeSearch(const GroundTask& task, const SearchOptions& options,
         best.stats.planLength = best.plan.size();
         best.improvements.push_back({cost, best.plan.size(), clock.elapsed(), weight});
         if (options.onPlan) options.onPlan(best);
+        eliminate(weight);
         ++next;
     }
     best.stats.seconds = clock.elapsed();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// Anytime plan improvement, as in LAMA (Richter & Westphal 2010, section 6): the first plan
+// Anytime plan improvement, as in LAMA (Richter & Westphal 2010, section 6), with action
+// elimination (Nakhost & Müller 2010) after every plan found. The first plan
 // comes from the configured search (SearchOptions::planner); then lazy weighted A* with h_FF
 // and the landmark-count heuristic restarts with weights 5, 3, 2, 1.5, 1 (and 1 after that),
 // each run pruning every state whose g reaches the best cost so far, so each plan it finds is
@@ -14,9 +15,22 @@
 
 #include <span>
 
+#include <vector>
+
+#include "core/cancel.h"
 #include "pddl/search.h"
+#include "pddl/search_space.h"
 
 namespace ts::pddl {
+
+/// Action elimination: removes each step whose removal, together with the later steps that it
+/// makes inapplicable, still leaves a plan that reaches the goal; repeated until no step can
+/// go. Polynomial (a pass is O(length^2) successor computations), so it runs after every plan
+/// the searches find: greedy plans carry detours a search would need seconds to avoid
+/// (barman's extra shaker cleaning). Returns true when the plan got shorter; stops early, with
+/// a valid plan, when the deadline does.
+bool eliminateRedundantActions(const SearchSpace& space, std::vector<ActionId>& plan,
+                               const core::Deadline& deadline);
 
 /// The weights of the restarts after the first plan (the last one repeats).
 inline constexpr double kAnytimeWeights[] = {5.0, 3.0, 2.0, 1.5, 1.0};

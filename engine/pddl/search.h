@@ -89,8 +89,9 @@ struct SearchResult {
     struct Improvement {
         std::int64_t cost = 0;
         std::size_t length = 0;
-        double seconds = 0.0; ///< since the search started
-        double weight = 0.0;  ///< of the weighted A* iteration; 0 for the first plan
+        double seconds = 0.0;    ///< since the search started
+        double weight = 0.0;     ///< of the weighted A* iteration; 0 for the first plan
+        bool eliminated = false; ///< found by removing redundant actions from the plan before
     };
     std::vector<Improvement> improvements;
 };

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "geometry/mesh_import.h"
+#include "world/global_poses.h"
 
 namespace ts::render {
 namespace {
@@ -83,9 +84,8 @@ bool contains(const std::vector<world::EntityId>& ids, world::EntityId id) {
 }
 
 /// Top centre of an entity's world bounds (where arrows and labels attach).
-Eigen::Vector3d topOf(const world::Scene& scene, world::EntityId id) {
-    const geometry::Aabb box = scene.worldAabb(id);
-    if (box.empty()) return scene.globalPose(id).position;
+Eigen::Vector3d topOf(const geometry::Aabb& box, const geometry::Pose& world_T_entity) {
+    if (box.empty()) return world_T_entity.position;
     return {0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()), box.max.z()};
 }
 
@@ -111,6 +111,7 @@ void addEntityAt(DrawData& data, const world::Entity& entity, const geometry::Po
 }
 
 void addScene(DrawData& data, const world::Scene& scene, const SceneDrawOptions& options) {
+    const world::GlobalPoses poses(scene); // one pass: deep support chains stay linear
     scene.forEach([&](const world::Entity& e) {
         if (contains(options.hidden, e.id)) return;
         std::uint32_t flags = 0;
@@ -118,10 +119,11 @@ void addScene(DrawData& data, const world::Scene& scene, const SceneDrawOptions&
         if (contains(options.selected, e.id)) flags |= kSelected;
         if (hovered) flags |= kHovered;
         if (contains(options.unpickable, e.id)) flags |= kNoPick;
-        addEntityAt(data, e, scene.globalPose(e.id), flags, pickId(e.id));
+        addEntityAt(data, e, poses(e.id), flags, pickId(e.id));
         if (options.labelItems && e.kind == world::EntityKind::Item) {
             Label label;
-            label.position = topOf(scene, e.id) + Eigen::Vector3d(0, 0, 0.02);
+            label.position =
+                topOf(poses.worldAabb(e.id), poses(e.id)) + Eigen::Vector3d(0, 0, 0.02);
             label.text = e.name;
             data.labels.push_back(std::move(label));
         }
@@ -250,8 +252,10 @@ void addBlockArrow(DrawData& data, const world::Scene& scene, world::EntityId bl
     const world::Entity* b = scene.find(blocked);
     if (a == nullptr || b == nullptr) return;
     Arrow arrow;
-    arrow.from = topOf(scene, blocker) + Eigen::Vector3d(0, 0, 0.01);
-    arrow.to = topOf(scene, blocked) + Eigen::Vector3d(0, 0, 0.01);
+    arrow.from =
+        topOf(scene.worldAabb(blocker), scene.globalPose(blocker)) + Eigen::Vector3d(0, 0, 0.01);
+    arrow.to =
+        topOf(scene.worldAabb(blocked), scene.globalPose(blocked)) + Eigen::Vector3d(0, 0, 0.01);
     arrow.label = label.empty() ? "block " + a->name + " " + b->name : std::move(label);
     data.arrows.push_back(std::move(arrow));
 }

@@ -19,6 +19,7 @@
 #include "nav/grid_planner.h"
 #include "nav/path_follower.h"
 #include "robot/tiago.h"
+#include "world/global_poses.h"
 #include "world/goal.h"
 #include "world/grid_map.h"
 #include "world/pddl_names.h"
@@ -512,6 +513,7 @@ WorldSnapshot GeometricBackend::snapshot() const {
     WorldSnapshot w;
     w.arm = "robot";
     w.base = {m.q[tiago::kBaseX], m.q[tiago::kBaseY], m.q[tiago::kBaseYaw]};
+    const world::GlobalPoses poses(m.scene); // one pass: deep support chains stay linear
     m.scene.forEach([&](const world::Entity& e) {
         if (e.kind == world::EntityKind::Frame) return;
         ItemInfo it;
@@ -523,10 +525,10 @@ WorldSnapshot GeometricBackend::snapshot() const {
         it.graspable = e.graspable && e.kind == world::EntityKind::Item;
         it.support = !e.surfaces.empty() && e.kind != world::EntityKind::Item;
         it.surface = !e.surfaces.empty();
-        geometry::Pose pose = m.scene.globalPose(e.id);
+        const geometry::Pose& pose = poses(e.id);
         it.position = {pose.position.x(), pose.position.y(), pose.position.z()};
         it.yaw = pose.yaw();
-        Vector3d size = m.scene.worldAabb(e.id).size();
+        Vector3d size = poses.worldAabb(e.id).size();
         it.size = {size.x(), size.y(), size.z()};
         it.yawPeriod = yawPeriodOf(e);
         w.items.push_back(std::move(it));
@@ -864,12 +866,13 @@ std::optional<std::string> GeometricBackend::provablyUnreachable(const std::stri
         return "the surfaces of " + support + " are too small for " + item;
     // Enclosed: every direction out of the item's centre (±x, ±y, +z) runs into another
     // entity's shape (a closed box or container around it).
-    Vector3d c = m.scene.worldAabb(*iid).centre();
+    const world::GlobalPoses poses(m.scene);
+    Vector3d c = poses.worldAabb(*iid).centre();
     std::string encloser;
     m.scene.forEach([&](const world::Entity& e) {
         if (!encloser.empty() || e.id == *iid || e.kind == world::EntityKind::Frame) return;
-        if (!m.scene.worldAabb(e.id).contains(c)) return;
-        geometry::Pose world_T_e = m.scene.globalPose(e.id);
+        if (!poses.worldAabb(e.id).contains(c)) return;
+        const geometry::Pose& world_T_e = poses(e.id);
         const Vector3d dirs[5] = {Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(),
                                   -Vector3d::UnitY(), Vector3d::UnitZ()};
         for (const auto& d : dirs) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "world/goal.h"
 
+#include "world/global_poses.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -58,9 +60,9 @@ core::Result<Goal> parseGoal(std::string_view text, const Scene& scene) {
                 for (char& ch : inner)
                     ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
                 if (inner == "not")
-                    return core::fail(bad(
-                        quoted + "negated goals are not supported: a goal says where an item "
-                                 "must end up, e.g. (attached_to cube1 table-2)"));
+                    return core::fail(
+                        bad(quoted + "negated goals are not supported: a goal says where an item "
+                                     "must end up, e.g. (attached_to cube1 table-2)"));
                 return core::fail(bad(quoted + "a goal is one atom, without nested lists"));
             }
         } else if (std::isspace(static_cast<unsigned char>(c))) {
@@ -73,7 +75,8 @@ core::Result<Goal> parseGoal(std::string_view text, const Scene& scene) {
     }
     flush();
     if (opens == 0)
-        return core::fail(bad(quoted + "a goal is a PDDL atom such as (attached_to cube1 table-2)"));
+        return core::fail(
+            bad(quoted + "a goal is a PDDL atom such as (attached_to cube1 table-2)"));
     if (closes < opens) return core::fail(bad(quoted + "unbalanced '('"));
     if (tokens.size() < 2)
         return core::fail(bad(quoted + "a goal needs a predicate and at least one entity"));
@@ -145,9 +148,9 @@ core::Result<geometry::Pose> pinnedPose(const Scene& scene, EntityId itemId, Ent
         std::string list;
         for (const auto& s : owner->surfaces)
             list += (list.empty() ? "" : ", ") + s.name;
-        return core::fail(bad(oname + " has no support surface '" + pin.surface + "'" +
-                              (list.empty() ? std::string(" (it has none)")
-                                            : " (it has: " + list + ")")));
+        return core::fail(
+            bad(oname + " has no support surface '" + pin.surface + "'" +
+                (list.empty() ? std::string(" (it has none)") : " (it has: " + list + ")")));
     }
     const Footprint fp = footprintOf(*item);
     const double c = std::abs(std::cos(pin.yaw)), s = std::abs(std::sin(pin.yaw));
@@ -161,8 +164,8 @@ core::Result<geometry::Pose> pinnedPose(const Scene& scene, EntityId itemId, Ent
                               num(surface->sizeX) + " x " + num(surface->sizeY) + " m)"));
     if (surface->clearance > 0 && fp.height > surface->clearance)
         return core::fail(bad(iname + " (" + num(fp.height) + " m tall) does not fit below the " +
-                              num(surface->clearance) + " m above " + oname + " (" +
-                              pin.surface + ")"));
+                              num(surface->clearance) + " m above " + oname + " (" + pin.surface +
+                              ")"));
     const auto world_T_surface = scene.surfacePose(owner->id, pin.surface);
     if (!world_T_surface) return core::fail(bad(oname + " has no pose"));
     const geometry::Pose world_T_item =
@@ -173,11 +176,12 @@ core::Result<geometry::Pose> pinnedPose(const Scene& scene, EntityId itemId, Ent
         boxes.push_back(
             geometry::shapeAabb(sh.shape, world_T_item * sh.entity_T_shape).inflated(-2e-3));
     std::string blocker;
+    const GlobalPoses poses(scene);
     scene.forEach([&](const Entity& e) {
-        if (!blocker.empty() || e.id == item->id || scene.isAncestor(item->id, e.id)) return;
+        if (!blocker.empty() || e.id == item->id || poses.isAncestor(item->id, e.id)) return;
         if (e.kind == EntityKind::Frame) return;
         if (e.kind == EntityKind::Item && e.graspable) return; // the planner moves it
-        const geometry::Pose world_T_e = scene.globalPose(e.id);
+        const geometry::Pose& world_T_e = poses(e.id);
         for (const auto& sh : e.shapes) {
             const geometry::Aabb b = geometry::shapeAabb(sh.shape, world_T_e * sh.entity_T_shape);
             for (const auto& box : boxes)
@@ -203,7 +207,8 @@ std::optional<std::string> overlappingPins(const Scene& scene, const std::vector
         std::vector<geometry::Aabb> b;
         if (item && pose)
             for (const auto& sh : item->shapes)
-                b.push_back(geometry::shapeAabb(sh.shape, *pose * sh.entity_T_shape).inflated(-2e-3));
+                b.push_back(
+                    geometry::shapeAabb(sh.shape, *pose * sh.entity_T_shape).inflated(-2e-3));
         boxes.emplace_back(&g, std::move(b));
     }
     for (std::size_t j = 1; j < boxes.size(); ++j)
@@ -211,8 +216,9 @@ std::optional<std::string> overlappingPins(const Scene& scene, const std::vector
             for (const auto& a : boxes[i].second)
                 for (const auto& b : boxes[j].second)
                     if (a.intersects(b))
-                        return "the pinned placements of " + argName(boxes[i].first->item(), scene) +
-                               " and " + argName(boxes[j].first->item(), scene) +
+                        return "the pinned placements of " +
+                               argName(boxes[i].first->item(), scene) + " and " +
+                               argName(boxes[j].first->item(), scene) +
                                " overlap: both cannot stand there";
     return std::nullopt;
 }

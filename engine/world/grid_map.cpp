@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "world/grid_map.h"
 
+#include "world/global_poses.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -172,10 +174,10 @@ void edt1d(std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
     f.swap(d);
 }
 
-bool ignored(const Scene& scene, const Entity& e, const GridMapOptions& opt) {
+bool ignored(const GlobalPoses& tree, const Entity& e, const GridMapOptions& opt) {
     if (opt.ignoreItems && e.kind == EntityKind::Item) return true;
     for (EntityId id : opt.ignore)
-        if (scene.isAncestor(id, e.id)) return true;
+        if (tree.isAncestor(id, e.id)) return true;
     return false;
 }
 
@@ -192,9 +194,10 @@ geometry::Grid2D projectScene(const Scene& scene, const GridMapOptions& opt) {
     };
     std::vector<Part> parts;
     geometry::Aabb bounds;
+    const GlobalPoses poses(scene); // one pass: deep support chains stay linear
     scene.forEach([&](const Entity& e) {
-        if (e.shapes.empty() || ignored(scene, e, opt)) return;
-        const geometry::Pose world_T_e = scene.globalPose(e.id);
+        if (e.shapes.empty() || ignored(poses, e, opt)) return;
+        const geometry::Pose& world_T_e = poses(e.id);
         for (const auto& s : e.shapes) {
             const geometry::Pose pose = world_T_e * s.entity_T_shape;
             const geometry::Aabb box = geometry::shapeAabb(s.shape, pose);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "world/scene.h"
 
+#include "world/global_poses.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -184,8 +186,9 @@ geometry::Aabb Scene::worldAabb(EntityId id) const {
 
 geometry::Aabb Scene::bounds() const {
     geometry::Aabb box;
+    const GlobalPoses poses(*this);
     for (EntityId id : order_)
-        box.extend(worldAabb(id));
+        box.extend(poses.worldAabb(id));
     return box;
 }
 

@@ -91,7 +91,7 @@ std::optional<SurfaceRef> surfaceUnder(const Scene& scene, EntityId item,
     return SupportIndex(scene).surfaceUnder(item, tol);
 }
 
-SupportIndex::SupportIndex(const Scene& scene) : scene_(scene) {
+SupportIndex::SupportIndex(const Scene& scene) : scene_(scene), tree_(scene) {
     ids_ = scene.ids();
     const std::size_t n = ids_.size();
     slot_.reserve(n);
@@ -99,40 +99,10 @@ SupportIndex::SupportIndex(const Scene& scene) : scene_(scene) {
         slot_.emplace(toIndex(ids_[i]), i);
     poses_.resize(n);
     bounds_.resize(n);
-    // Parents before children without relying on the entity order: resolve each pose from its
-    // parent's, iteratively along the chain (no recursion: chains may be thousands deep).
-    std::vector<char> done(n, 0);
-    std::vector<std::size_t> chain;
     for (std::size_t i = 0; i < n; ++i) {
-        std::size_t k = i;
-        chain.clear();
-        while (!done[k]) {
-            chain.push_back(k);
-            const Entity* e = scene.find(ids_[k]);
-            if (e->parent == kWorld) break;
-            auto it = slot_.find(toIndex(e->parent));
-            if (it == slot_.end() || chain.size() > n) break; // bug guard (acyclic by design)
-            k = it->second;
-        }
-        for (auto c = chain.rbegin(); c != chain.rend(); ++c) {
-            if (done[*c]) continue;
-            const Entity& e = *scene.find(ids_[*c]);
-            geometry::Pose frame;
-            if (e.parent != kWorld) {
-                auto it = slot_.find(toIndex(e.parent));
-                if (it != slot_.end() && done[it->second]) {
-                    frame = poses_[it->second];
-                    if (!e.parentSurface.empty())
-                        if (const SupportSurface* s =
-                                scene.find(e.parent)->surface(e.parentSurface))
-                            frame = frame * s->entity_T_surface;
-                }
-            }
-            poses_[*c] = frame * e.local;
-            for (const auto& sh : e.shapes)
-                bounds_[*c].extend(geometry::shapeAabb(sh.shape, poses_[*c] * sh.entity_T_shape));
-            done[*c] = 1;
-        }
+        poses_[i] = tree_(ids_[i]);
+        for (const auto& sh : scene.find(ids_[i])->shapes)
+            bounds_[i].extend(geometry::shapeAabb(sh.shape, poses_[i] * sh.entity_T_shape));
     }
     surfaceRange_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -189,7 +159,7 @@ std::optional<SurfaceRef> SupportIndex::surfaceUnder(EntityId item,
     auto consider = [&](std::size_t k) {
         const Surface& s = surfaces_[k];
         if (best && *best <= k) return;
-        if (scene_.isAncestor(item, s.ref.owner)) return;
+        if (tree_.isAncestor(item, s.ref.owner)) return;
         if (restingOn(item, s, tol)) best = k;
     };
     // A horizontal surface can only hold the item at the height of the item's lowest point
@@ -220,7 +190,7 @@ std::optional<EntityId> SupportIndex::entityUnder(EntityId item, double toleranc
         const std::size_t k = *it;
         const EntityId other = ids_[k];
         if (other == item || (best && *best <= k)) continue;
-        if (scene_.isAncestor(item, other) || scene_.isAncestor(other, item)) continue;
+        if (tree_.isAncestor(item, other) || tree_.isAncestor(other, item)) continue;
         const geometry::Aabb& b = bounds_[k];
         // Footprints overlap with some area (touching edges do not hold anything up).
         const double ox = std::min(box.max.x(), b.max.x()) - std::max(box.min.x(), b.min.x());
@@ -234,27 +204,48 @@ std::optional<EntityId> SupportIndex::entityUnder(EntityId item, double toleranc
 double SupportIndex::gapBelow(EntityId item, double tolerance) const {
     const geometry::Aabb& box = bounds(item);
     if (box.empty()) return 0.0;
-    double best = box.min.z();
+    const double bottom = box.min.z();
+    double best = bottom; // the floor
     const Eigen::Vector3d c = box.centre();
-    for (const auto& s : surfaces_) {
-        if (scene_.isAncestor(item, s.ref.owner)) continue;
+    // Only what lies below bottom + tolerance counts (a gap above -tolerance), and the highest
+    // of it gives the smallest gap: walk the height-sorted lists down from there and stop at
+    // the first that is under the item (linear in what is skipped, not in the scene).
+    const double limit = bottom + tolerance + 1e-9; // a margin: the exact test is below
+    auto counts = [&](double top) { return bottom - top > -tolerance; };
+    auto under = [&](const Surface& s) {
+        if (tree_.isAncestor(item, s.ref.owner)) return false;
         const Eigen::Vector3d local = s.world_T_surface.inverse() * c;
-        if (std::abs(local.x()) > 0.5 * s.surface->sizeX ||
-            std::abs(local.y()) > 0.5 * s.surface->sizeY)
-            continue;
-        const double gap = box.min.z() - s.world_T_surface.position.z();
-        if (gap > -tolerance && gap < best) best = gap;
+        return std::abs(local.x()) <= 0.5 * s.surface->sizeX &&
+               std::abs(local.y()) <= 0.5 * s.surface->sizeY;
+    };
+    auto consider = [&](double top) {
+        if (counts(top)) best = std::min(best, bottom - top);
+    };
+    auto end = std::ranges::lower_bound(horizontal_, limit, {}, [&](std::size_t k) {
+        return surfaces_[k].world_T_surface.position.z();
+    });
+    for (auto it = end; it != horizontal_.begin();) {
+        const Surface& s = surfaces_[*--it];
+        if (!counts(s.world_T_surface.position.z()) || !under(s)) continue;
+        consider(s.world_T_surface.position.z());
+        break;
     }
-    for (std::size_t k : byTop_) {
+    for (std::size_t k : tilted_)
+        if (under(surfaces_[k])) consider(surfaces_[k].world_T_surface.position.z());
+    auto top = std::ranges::lower_bound(byTop_, limit, {},
+                                        [&](std::size_t k) { return bounds_[k].max.z(); });
+    for (auto it = top; it != byTop_.begin();) {
+        const std::size_t k = *--it;
         const EntityId other = ids_[k];
-        if (other == item || scene_.isAncestor(item, other) || scene_.isAncestor(other, item))
-            continue;
         const geometry::Aabb& b = bounds_[k];
+        if (!counts(b.max.z()) || other == item || tree_.isAncestor(item, other) ||
+            tree_.isAncestor(other, item))
+            continue;
         const double ox = std::min(box.max.x(), b.max.x()) - std::max(box.min.x(), b.min.x());
         const double oy = std::min(box.max.y(), b.max.y()) - std::max(box.min.y(), b.min.y());
         if (ox <= 1e-6 || oy <= 1e-6) continue;
-        const double gap = box.min.z() - b.max.z();
-        if (gap > -tolerance && gap < best) best = gap;
+        consider(b.max.z());
+        break;
     }
     return best;
 }
@@ -305,10 +296,11 @@ std::optional<geometry::Pose> sampleFreeSpot(core::Rng& rng, const Scene& scene,
     };
     std::vector<Rect> obstacles;
     const double slabTop = fp.height + 0.01;
+    const GlobalPoses poses(scene); // one pass, not a walk up the tree per entity
     scene.forEach([&](const Entity& e) {
         if (e.id == ref.owner || e.shapes.empty()) return;
-        if (options.ignore != EntityId{} && scene.isAncestor(options.ignore, e.id)) return;
-        const geometry::Aabb b = boxInFrame(scene.worldAabb(e.id), s_T_world);
+        if (options.ignore != EntityId{} && poses.isAncestor(options.ignore, e.id)) return;
+        const geometry::Aabb b = boxInFrame(poses.worldAabb(e.id), s_T_world);
         if (b.empty() || b.max.z() < 1e-4 || b.min.z() > slabTop) return;
         obstacles.push_back({b.min.x(), b.min.y(), b.max.x(), b.max.y()});
     });

@@ -13,6 +13,7 @@
 
 #include "core/rng.h"
 #include "geometry/pose.h"
+#include "world/global_poses.h"
 #include "world/scene.h"
 
 namespace ts::world {
@@ -85,6 +86,7 @@ public:
 
 private:
     const Scene& scene_;
+    GlobalPoses tree_;                                    ///< poses and O(1) ancestor tests
     std::unordered_map<std::uint32_t, std::size_t> slot_; ///< id → index in the arrays below
     std::vector<geometry::Pose> poses_;
     std::vector<geometry::Aabb> bounds_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -250,14 +251,68 @@ TEST(Cli, CheckRefusesAGoalNamingAMissingEntityWithTheLine) {
 }
 
 // Issue 15: names that collide as PDDL symbols; check says how each goal is planned.
+// Derived predicates end to end (issue 16): every planner plans them, the validator evaluates
+// them (a plan that never makes g reachable fails at its step, one that opens the trap road
+// misses the derived (safe) goal), and rules that are not stratifiable are bad input with the
+// file and line.
+TEST(Cli, DerivedPredicatesArePlannedAndValidated) {
+    const std::string data = std::string(TS_SOURCE_DIR) + "/tests/cli/data/";
+    const std::string domain = data + "derived-roads-domain.pddl";
+    const std::string problem = data + "derived-roads-problem.pddl";
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("ts_cli_derived_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    for (const char* planner : {"ff", "lama", "astar", "auto --optimal"}) {
+        const std::string plan = (dir / "plan.txt").string();
+        const CliRun r =
+            tamp("plan " + domain + " " + problem + " --planner " + planner + " --out " + plan);
+        ASSERT_EQ(r.code, 0) << planner << ": " << r.out;
+        EXPECT_NE(r.out.find("plan valid, cost 4"), std::string::npos) << planner << ": " << r.out;
+        const CliRun v = tamp("validate " + domain + " " + problem + " " + plan);
+        EXPECT_EQ(v.code, 0) << planner << ": " << v.out;
+    }
+    auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream((dir / name).string()) << text;
+        return (dir / name).string();
+    };
+    const CliRun unreached = tamp("validate " + domain + " " + problem + " " +
+                                  write("bad.txt", "(open-road home a)\n(open-road a b)\n"
+                                                   "(celebrate g)\n"));
+    EXPECT_EQ(unreached.code, 1);
+    EXPECT_NE(unreached.out.find("bad.txt:3: error: step 3 (celebrate g): unsatisfied "
+                                 "precondition: (reachable g) is false"),
+              std::string::npos)
+        << unreached.out;
+    const CliRun unsafe =
+        tamp("validate " + domain + " " + problem + " " +
+             write("trap.txt", "(open-road home a)\n(open-road a b)\n(open-road b g)\n"
+                               "(open-road home trap)\n(celebrate g)\n"));
+    EXPECT_EQ(unsafe.code, 1);
+    EXPECT_NE(unsafe.out.find("goal not satisfied: (safe) is false"), std::string::npos)
+        << unsafe.out;
+    std::ifstream in(domain);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string rule = "(:derived (cut-off ?p) (not (reachable ?p)))";
+    ASSERT_NE(text.find(rule), std::string::npos);
+    text.replace(text.find(rule), rule.size(),
+                 rule + "\n  (:derived (reachable ?p) (not (cut-off ?p)))");
+    const CliRun cyclic = tamp("plan " + write("cyclic.pddl", text) + " " + problem);
+    EXPECT_EQ(cyclic.code, 1);
+    EXPECT_NE(cyclic.out.find("cyclic.pddl:14:3: error: derived predicate 'cut-off' depends "
+                              "negatively on itself"),
+              std::string::npos)
+        << cyclic.out;
+    std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, CheckShowsHowAGoalIsPlanned) {
     auto text = [] {
         std::ifstream in(tabletop());
         return std::string((std::istreambuf_iterator<char>(in)), {});
     }();
-    for (auto [from, to] : {std::pair{"\"cube1\"", "\"cylinder\""},
-                            std::pair{"\"cylinder1\"", "\"Cylinder\""},
-                            std::pair{"(attached_to cylinder1 ", "(attached_to Cylinder "}})
+    for (auto [from, to] :
+         {std::pair{"\"cube1\"", "\"cylinder\""}, std::pair{"\"cylinder1\"", "\"Cylinder\""},
+          std::pair{"(attached_to cylinder1 ", "(attached_to Cylinder "}})
         text.replace(text.find(from), std::string(from).size(), to);
     const auto world = writeWorld("renamed", text);
     const CliRun r = tamp("check " + world.string());
@@ -273,13 +328,15 @@ TEST(Cli, CheckShowsHowAGoalIsPlanned) {
 // the limit and the option to raise it; bad limits are bad input.
 TEST(Cli, GivingUpExitsThreeNamingTheLimitAndTheOption) {
     std::string walls;
-    for (const char* w :
-         {R"(<object><name name="wall_w"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.23" y="0.12" z="0.06"/>)",
-          R"(<object><name name="wall_e"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.07" y="0.12" z="0.06"/>)",
-          R"(<object><name name="wall_n"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.21" z="0.06"/>)",
-          R"(<object><name name="wall_s"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.03" z="0.06"/>)"})
-        walls += std::string(w) +
-                 R"(<reference ref="table-1"/><shape shape="box"/><graspable graspable="false"/></object>
+    for (
+        const char* w :
+        {R"(<object><name name="wall_w"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.23" y="0.12" z="0.06"/>)",
+         R"(<object><name name="wall_e"/><size x="0.02" y="0.2" z="0.12"/><position x="-0.07" y="0.12" z="0.06"/>)",
+         R"(<object><name name="wall_n"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.21" z="0.06"/>)",
+         R"(<object><name name="wall_s"/><size x="0.14" y="0.02" z="0.12"/><position x="-0.15" y="0.03" z="0.06"/>)"})
+        walls +=
+            std::string(w) +
+            R"(<reference ref="table-1"/><shape shape="box"/><graspable graspable="false"/></object>
 )";
     const auto world = writeWorld("boxed", R"(<world version="1">
 <planner seed="1" top_grasp="false" max_iterations="50"/>

@@ -173,6 +173,48 @@ TEST(CollisionWorld, DistanceToAllWithinMargin) {
     ASSERT_EQ(w.distanceToAll(probe, 0.3, f).size(), 1u);
 }
 
+// A mesh's hull keeps the mesh's own points: Bullet's hull computer returns quantised
+// coordinates (0.39998 for a corner at 0.4), so the points it picks are taken from the input.
+TEST(CollisionWorld, MeshHullKeepsTheExactCorners) {
+    auto data = std::make_shared<geometry::TriangleMesh>();
+    for (double x : {0.2, 0.4})
+        for (double y : {-0.05, 0.05})
+            for (double z : {-0.05, 0.05})
+                data->vertices.emplace_back(x, y, z);
+    data->vertices.emplace_back(0.3, 0.0, 0.0); // inside: not a hull point
+    data->triangles = {{0, 1, 2}};
+    geometry::Mesh mesh;
+    mesh.data = data;
+    CollisionWorld world;
+    const ObjectId id = world.add(mesh, Pose(Vector3d(1.0, 0.0, 0.0)), {});
+    const geometry::Aabb box = world.aabb(id);
+    EXPECT_NEAR(box.min.x(), 1.2, 1e-12);
+    EXPECT_NEAR(box.max.x(), 1.4, 1e-12);
+    EXPECT_NEAR(box.max.y(), 0.05, 1e-12);
+    EXPECT_NEAR(box.min.z(), -0.05, 1e-12);
+}
+
+// Many objects added in spatial order (a stack) keep the broadphase balanced: every object is
+// still found by its own box and the neighbours it touches are its only contacts.
+TEST(CollisionWorld, ATallStackAddedInOrderIsQueriedCorrectly) {
+    CollisionWorld world;
+    std::vector<ObjectId> ids;
+    for (int i = 0; i < 3000; ++i) {
+        ObjectInfo info;
+        info.owner = static_cast<std::uint32_t>(i + 1);
+        ids.push_back(world.add(Box{Vector3d(0.04, 0.04, 0.0199)},
+                                Pose(Vector3d(0.0, 0.0, 0.01 + 0.02 * i)), info));
+    }
+    EXPECT_EQ(world.size(), 3000u);
+    EXPECT_TRUE(world.contacts().empty()) << "0.1 mm gaps: nothing touches";
+    world.setPose(ids[1500], Pose(Vector3d(0.0, 0.0, 0.01 + 0.02 * 1499 + 0.01)));
+    const auto c = world.contacts();
+    EXPECT_FALSE(c.empty());
+    for (const auto& k : c) {
+        EXPECT_TRUE(k.a == ids[1500] || k.b == ids[1500]);
+    }
+}
+
 TEST(CollisionWorld, RemoveAndQueryAabb) {
     CollisionWorld w;
     const auto a = w.add(Sphere{0.1}, Pose());

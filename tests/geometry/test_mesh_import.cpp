@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -107,6 +112,143 @@ TEST(MeshImport, RejectsBadInput) {
     EXPECT_FALSE(importMeshFromMemory(kQuadObj, "fbx"));
     EXPECT_TRUE(isSupportedMeshExtension(".GLB"));
     EXPECT_FALSE(isSupportedMeshExtension("blend"));
+}
+
+TEST(MeshImport, ObjReaderTakesTheUsualForms) {
+    // v/vt/vn forms, negative (relative) indices, a continued line, comments, a polygon fanned
+    // into triangles, a vertex colour, and statements without geometry.
+    const std::string obj = "# a pentagon and a triangle\n"
+                            "o part\ng side\ns 1\nusemtl red\n"
+                            "v 0 0 0 1 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 2 0\nv -0.5 1 0\n"
+                            "vt 0 0\nvn 0 0 1\n"
+                            "f 1/1/1 2//1 3/1 \\\n 4 5\n"
+                            "v 0 0 1\nf -1 -6 -5\n";
+    auto m = importMeshFromMemory(obj, "obj");
+    ASSERT_TRUE(m) << m.error().format();
+    EXPECT_EQ((*m)->vertices.size(), 6u);
+    ASSERT_EQ((*m)->triangles.size(), 4u); // 3 from the pentagon, 1 from the triangle
+    EXPECT_EQ((*m)->triangles[2], (std::array<std::uint32_t, 3>{0, 3, 4}));
+    EXPECT_EQ((*m)->triangles[3], (std::array<std::uint32_t, 3>{5, 0, 1}));
+}
+
+TEST(MeshImport, MalformedObjLinesAreErrorsWithTheirLine) {
+    const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const std::pair<std::string, std::string> cases[] = {
+        {v3 + "f 1 2 9\n", "line 4: face refers to vertex 9, but the file has only 3"},
+        {v3 + "f 1 2\n", "line 4: face needs at least three vertices"},
+        {v3 + "f 1 x 3\n", "line 4: face vertex 'x' is not a vertex index"},
+        {v3 + "f 0 1 2\n", "line 4: face vertex '0' is not a vertex index"},
+        {v3 + "f -4 -1 -2\n", "line 4: face refers to vertex -4 before the first one"},
+        {"v 0 0\n", "line 1: vertex needs three coordinates"},
+        {"v 0 0 1e999\n", "line 1: vertex coordinate '1e999' is not a finite number"},
+        {"\n\nv 0 0 0 red\n", "line 3: vertex has a non-numeric value 'red'"},
+        {"mtllib\n", "line 1: mtllib names no file"},
+    };
+    for (const auto& [text, expected] : cases) {
+        auto r = importMeshFromMemory(text, "obj");
+        ASSERT_FALSE(r) << text;
+        EXPECT_NE(r.error().message.find(expected), std::string::npos)
+            << text << " -> " << r.error().message;
+    }
+    // The path and the line, from a file.
+    TempDir dir;
+    auto r = importMesh(dir.write("bad.obj", v3 + "f 1 2 3\nf 1 2 4\n"));
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("bad.obj': line 5: face refers to vertex 4"),
+              std::string::npos)
+        << r.error().message;
+}
+
+TEST(MeshImport, ObjLimitsAreCheckedWhileReading) {
+    MeshLimits small;
+    small.maxVertices = 3;
+    auto r = importMeshFromMemory(std::string(kQuadObj), "obj", 1.0, small);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("more than 3 vertices"), std::string::npos);
+    small = {};
+    small.maxTriangles = 1;
+    r = importMeshFromMemory(std::string(kQuadObj), "obj", 1.0, small);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("more than 1 triangles"), std::string::npos);
+}
+
+/// A binary STL of `count` declared triangles and the facets given (12 floats each, normal
+/// first), optionally with a header that begins with "solid" as some exporters write.
+std::string binaryStl(std::uint32_t count, const std::vector<std::array<float, 12>>& facets,
+                      bool solidHeader = false) {
+    std::string out(80, ' ');
+    if (solidHeader) out.replace(0, 11, "solid robot");
+    out.append(reinterpret_cast<const char*>(&count), 4);
+    for (const auto& f : facets) {
+        out.append(reinterpret_cast<const char*>(f.data()), 48);
+        out.append(2, '\0');
+    }
+    return out;
+}
+
+TEST(MeshImport, BinaryStlJoinsVerticesAndMayBeginWithSolid) {
+    const std::vector<std::array<float, 12>> two = {{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                    {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0}};
+    for (bool solid : {false, true}) {
+        auto m = importMeshFromMemory(binaryStl(2, two, solid), "stl", 0.5);
+        ASSERT_TRUE(m) << m.error().format();
+        EXPECT_EQ((*m)->triangles.size(), 2u);
+        EXPECT_EQ((*m)->vertices.size(), 4u) << "shared corners are one vertex";
+        EXPECT_TRUE((*m)->bounds().max.isApprox(Eigen::Vector3d(0.5, 0.5, 0.0)));
+    }
+    // A count that does not match the size, and a lying count, are refused before allocating.
+    auto r = importMeshFromMemory(binaryStl(3, two), "stl");
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("declares 3 triangles, which take 234 bytes, but it has 184"),
+              std::string::npos)
+        << r.error().message;
+    MeshLimits small;
+    small.maxTriangles = 1;
+    r = importMeshFromMemory(binaryStl(2, two), "stl", 1.0, small);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("more than the limit of 1"), std::string::npos);
+    const float inf = std::numeric_limits<float>::infinity();
+    r = importMeshFromMemory(binaryStl(1, {{0, 0, 1, inf, 0, 0, 1, 0, 0, 0, 1, 0}}), "stl");
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("triangle 1 has a non-finite vertex"), std::string::npos);
+}
+
+TEST(MeshImport, MalformedAsciiStlIsAnErrorWithTheLine) {
+    auto m = importMeshFromMemory(kTetraStl, "stl");
+    ASSERT_TRUE(m) << m.error().format();
+    EXPECT_EQ((*m)->vertices.size(), 4u);
+    const std::pair<std::string, std::string> cases[] = {
+        {"solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 x\n",
+         "line 4: expected a finite number, found 'x'"},
+        {"solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n endloop\n",
+         "line 5: expected 'vertex', found 'endloop'"},
+        {"solid t\nfacet normal 0 0 1\n outer loop\n", "expected 'vertex', found the end"},
+        {"solid t\nfacet oops\n", "line 2: expected 'normal', found 'oops'"},
+        {"solid t\nendsolid t\njunk\n", "line 3: expected 'solid', found 'junk'"},
+        {"facet normal 0 0 1\n", "not an STL file"},
+    };
+    for (const auto& [text, expected] : cases) {
+        auto r = importMeshFromMemory(text, "stl");
+        ASSERT_FALSE(r) << text;
+        EXPECT_NE(r.error().message.find(expected), std::string::npos)
+            << text << " -> " << r.error().message;
+    }
+}
+
+// A file the importer for its extension refuses is not handed to the other parsers: assimp's
+// OBJ parser crashed on these bytes when a glTF importer passed them on (found by fuzzing).
+TEST(MeshImport, NoOtherFormatsParserReadsARefusedFile) {
+    const std::string objLike = "mtllib 9\n normal";
+    for (const char* ext : {"gltf", "glb", "dae", "ply", "stl"}) {
+        auto r = importMeshFromMemory(objLike, ext);
+        EXPECT_FALSE(r) << ext << " read OBJ text";
+    }
+    // A valid OBJ named .stl is not read as OBJ either.
+    EXPECT_FALSE(importMeshFromMemory(kQuadObj, "stl"));
+    EXPECT_FALSE(importMeshFromMemory(kTetraStl, "ply"));
+    // The right extension still reads it.
+    EXPECT_TRUE(importMeshFromMemory(kTetraStl, "stl"));
+    EXPECT_FALSE(importMeshFromMemory(objLike, "obj")); // no triangles, and no crash
 }
 
 // --- hostile files: everything assimp opens is checked ---------------------------------------

@@ -160,6 +160,66 @@ TEST(Anytime, AStopAfterTheFirstPlanKeepsIt) {
     EXPECT_EQ(r.improvements.size(), 1u);
 }
 
+// Action elimination: a walk a -> b -> a -> b -> c loses its detour (the first step, and the
+// step back that it leaves inapplicable), a plan without redundant steps stays as it is, and
+// a stopped deadline leaves the plan untouched.
+TEST(Anytime, ActionEliminationRemovesADetour) {
+    TaskBuilder b;
+    const FactId a = b.fact("(at a)"), bb = b.fact("(at b)"), c = b.fact("(at c)"),
+                 seen = b.fact("(seen b)");
+    b.action("(go a b)", {a}, {bb, seen}, {a}, 1);
+    b.action("(go b a)", {bb}, {a}, {bb}, 1);
+    b.action("(go b c)", {bb}, {c}, {bb}, 1);
+    const ActionId ab{0}, ba{1}, bc{2};
+    b.init(a);
+    b.goal(c);
+    b.goal(seen);
+    const GroundTask task = b.build();
+    const SearchSpace space(task);
+    std::vector<ActionId> plan{ab, ba, ab, bc};
+    ASSERT_EQ(simulate(task, plan), "");
+    EXPECT_TRUE(eliminateRedundantActions(space, plan, core::Deadline{}));
+    EXPECT_EQ(plan, (std::vector<ActionId>{ab, bc}));
+    EXPECT_EQ(simulate(task, plan), "");
+    EXPECT_FALSE(eliminateRedundantActions(space, plan, core::Deadline{}));
+    EXPECT_EQ(plan, (std::vector<ActionId>{ab, bc}));
+    core::CancelSource cancel;
+    cancel.cancel();
+    std::vector<ActionId> stopped{ab, ba, ab, bc};
+    EXPECT_FALSE(eliminateRedundantActions(space, stopped, core::Deadline(0.0, cancel.token())));
+    EXPECT_EQ(stopped.size(), 4u);
+}
+
+// On random tasks (costs 0 to 4, clauses, conditional effects) every plan action elimination
+// returns is valid and never costlier than the plan it started from, which it may shorten
+// only by removing steps (a subsequence).
+TEST(Anytime, ActionEliminationKeepsRandomPlansValid) {
+    const std::uint64_t seed = 424242;
+    std::printf("[ info ] seed %llu\n", static_cast<unsigned long long>(seed));
+    core::Rng rng(seed);
+    int shortened = 0;
+    for (int round = 0; round < 150; ++round) {
+        const GroundTask task =
+            testing::randomTask(rng, 8 + int(rng.below(5)), 6 + int(rng.below(10)));
+        SearchOptions o; // FF-style first plans: greedy, often with detours
+        const SearchResult r = search(task, o);
+        if (r.status != SearchStatus::Solved) continue;
+        const SearchSpace space(task);
+        std::vector<ActionId> plan = r.plan;
+        const bool changed = eliminateRedundantActions(space, plan, core::Deadline{});
+        EXPECT_EQ(simulate(task, plan), "") << "round " << round;
+        EXPECT_LE(costOf(task, plan), r.cost) << "round " << round;
+        EXPECT_EQ(changed, plan.size() < r.plan.size()) << "round " << round;
+        // A subsequence of the original plan.
+        std::size_t k = 0;
+        for (ActionId step : r.plan)
+            if (k < plan.size() && plan[k] == step) ++k;
+        EXPECT_EQ(k, plan.size()) << "round " << round;
+        shortened += changed;
+    }
+    std::printf("[ info ] %d plans shortened\n", shortened);
+}
+
 // Before a first plan there is nothing to keep: the limit is reported as usual.
 TEST(Anytime, AStopBeforeTheFirstPlanIsReported) {
     const GroundTask task = testing::gripper(12);
