@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Every third-party dependency is found here, once. Modules link the imported targets:
 #   Eigen3::Eigen, ts::bullet, ompl::ompl, ts::nlopt, assimp::assimp, tinyxml2::tinyxml2,
+#   ts::urdfdom,
 #   ts::osmesa, PNG::PNG, CLI11::CLI11, nlohmann_json::nlohmann_json, GTest::gtest,
 #   benchmark::benchmark, Qt6::*.
 find_package(PkgConfig REQUIRED)
@@ -9,6 +10,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
+# URDF parsing (Debian liburdfdom-dev 3.0, with console_bridge and TinyXML 1): private to
+# engine/robot, which turns urdf::Model into its own types.
+find_package(urdfdom REQUIRED CONFIG)
+add_library(ts_urdfdom INTERFACE)
+add_library(ts::urdfdom ALIAS ts_urdfdom)
+target_link_libraries(ts_urdfdom INTERFACE urdfdom::urdfdom_model console_bridge::console_bridge)
 # Header-only (Debian libcli11-dev, nlohmann-json3-dev): build dependencies only.
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)

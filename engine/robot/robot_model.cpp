@@ -43,6 +43,30 @@ std::string suggestions(std::string_view name, const std::vector<std::string>& n
 
 } // namespace
 
+JointGroupNames tiagoJointGroupNames() {
+    JointGroupNames g;
+    for (int k = 1; k <= 7; ++k)
+        g.arm.push_back("arm_" + std::to_string(k) + "_joint");
+    g.torso = {"torso_lift_joint"};
+    g.gripper = {"gripper_right_finger_joint", "gripper_left_finger_joint", "gripper_finger_joint",
+                 "hand_thumb_joint",           "hand_index_joint",          "hand_mrl_joint"};
+    g.head = {"head_1_joint", "head_2_joint"};
+    g.toolLink = "arm_tool_link";
+    return g;
+}
+
+namespace {
+
+// An orthonormal basis (u, v) of the plane normal to the unit vector n, with u x v = n.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> planeBasis(const Eigen::Vector3d& n) {
+    const Eigen::Vector3d e =
+        std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d u = (e - e.dot(n) * n).normalized();
+    return {u, n.cross(u)};
+}
+
+} // namespace
+
 Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urdf,
                                                             const ModelOptions& options) {
     std::shared_ptr<RobotModel> m(new RobotModel());
@@ -53,6 +77,9 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
     std::map<std::string, int> urdfLink;
     for (std::size_t i = 0; i < urdf.links.size(); ++i)
         urdfLink[urdf.links[i].name] = int(i);
+    std::map<std::string, int> urdfJoint;
+    for (std::size_t j = 0; j < urdf.joints.size(); ++j)
+        urdfJoint[urdf.joints[j].name] = int(j);
     std::map<std::string, std::vector<int>> childJoints; // parent link -> urdf joints
     std::set<std::string> isChild;
     for (std::size_t j = 0; j < urdf.joints.size(); ++j) {
@@ -70,11 +97,52 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
                                          "' needs exactly one root link, has " +
                                          std::to_string(roots.size())));
 
-    // Movable URDF joints in document order give the configuration layout.
+    // Mimic joints follow a movable, non-mimic joint: resolve chains, refuse cycles.
+    struct MimicOf {
+        int master = -1;
+        double multiplier = 1, offset = 0;
+    };
+    std::map<int, MimicOf> mimicOf;
+    for (std::size_t j = 0; j < urdf.joints.size(); ++j) {
+        if (!urdf.joints[j].mimic) continue;
+        MimicOf r;
+        int cur = int(j);
+        std::set<int> seen;
+        while (urdf.joints[std::size_t(cur)].mimic) {
+            if (!seen.insert(cur).second)
+                return core::fail(core::badInput("mimic joints form a cycle through joint '" +
+                                                 urdf.joints[std::size_t(cur)].name + "'"));
+            const Mimic& mm = *urdf.joints[std::size_t(cur)].mimic;
+            auto it = urdfJoint.find(mm.joint);
+            if (it == urdfJoint.end())
+                return core::fail(core::badInput("joint '" + urdf.joints[std::size_t(cur)].name +
+                                                 "' mimics unknown joint '" + mm.joint + "'"));
+            // value(cur) = mm.multiplier * value(next) + mm.offset
+            r.offset = r.multiplier * mm.offset + r.offset;
+            r.multiplier *= mm.multiplier;
+            cur = it->second;
+        }
+        const UrdfJoint& master = urdf.joints[std::size_t(cur)];
+        if (master.type == JointType::Fixed || master.type == JointType::Planar)
+            return core::fail(core::badInput("joint '" + urdf.joints[j].name + "' mimics '" +
+                                             master.name + "', which is " + toString(master.type) +
+                                             " (a mimic needs a one-DoF joint to follow)"));
+        if (urdf.joints[j].type == JointType::Fixed || urdf.joints[j].type == JointType::Planar)
+            return core::fail(core::badInput("joint '" + urdf.joints[j].name + "' is " +
+                                             toString(urdf.joints[j].type) +
+                                             " and cannot mimic another joint"));
+        r.master = cur;
+        mimicOf[int(j)] = r;
+    }
+
+    // Movable, non-mimic URDF joints in document order give the configuration layout.
     std::map<int, int> qOfUrdfJoint;
     int nq = options.planarBase ? 3 : 0;
-    for (std::size_t j = 0; j < urdf.joints.size(); ++j)
-        if (urdf.joints[j].type != JointType::Fixed) qOfUrdfJoint[int(j)] = nq++;
+    for (std::size_t j = 0; j < urdf.joints.size(); ++j) {
+        if (urdf.joints[j].type == JointType::Fixed || mimicOf.contains(int(j))) continue;
+        qOfUrdfJoint[int(j)] = nq;
+        nq += urdf.joints[j].type == JointType::Planar ? 3 : 1;
+    }
     m->nq_ = nq;
     m->qJoint_.assign(std::size_t(nq), -1);
 
@@ -91,7 +159,8 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
             joint.parentLink = parent;
             joint.childLink = index;
             link.joint = int(m->joints_.size());
-            if (joint.qIndex >= 0) m->qJoint_[std::size_t(joint.qIndex)] = link.joint;
+            if (joint.qIndex >= 0 && joint.mimicOf < 0)
+                m->qJoint_[std::size_t(joint.qIndex)] = link.joint;
             m->joints_.push_back(std::move(joint));
         }
         m->links_.push_back(std::move(link));
@@ -129,6 +198,10 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
         parent = addLink(roots.front(), -1, {}, &urdf.links[std::size_t(urdfLink[roots.front()])]);
     }
 
+    // Joint index in joints_ of each URDF joint (the theta joint for a planar one), for mimics.
+    std::map<int, int> modelJointOf;
+    std::vector<std::pair<int, int>> pendingMimics; // (model joint, urdf joint)
+
     // Depth-first, children in document order.
     std::vector<std::pair<std::string, int>> stack{{roots.front(), parent}};
     while (!stack.empty()) {
@@ -138,13 +211,51 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
         if (it == childJoints.end()) continue;
         for (int uj : it->second) {
             const UrdfJoint& u = urdf.joints[std::size_t(uj)];
+            const UrdfLink* source = &urdf.links[std::size_t(urdfLink[u.child])];
+            if (u.type == JointType::Planar) {
+                const int q0 = qOfUrdfJoint[uj];
+                const auto [axisU, axisV] = planeBasis(u.axis);
+                Joint x;
+                x.name = u.name + "/x";
+                x.type = JointType::Prismatic;
+                x.parent_T_joint = u.parent_T_joint;
+                x.axis = axisU;
+                x.qIndex = q0;
+                x.lower = -kInf;
+                x.upper = kInf;
+                x.velocity = u.velocity;
+                x.isVirtual = true;
+                const int lx = addLink(u.name + "/x", linkIndex, x, nullptr);
+                Joint y = x;
+                y.name = u.name + "/y";
+                y.parent_T_joint = Eigen::Isometry3d::Identity();
+                y.axis = axisV;
+                y.qIndex = q0 + 1;
+                const int ly = addLink(u.name + "/y", lx, y, nullptr);
+                Joint theta = y;
+                theta.name = u.name + "/theta";
+                theta.type = JointType::Continuous;
+                theta.axis = u.axis;
+                theta.qIndex = q0 + 2;
+                modelJointOf[uj] = int(m->joints_.size());
+                const int child = addLink(u.child, ly, theta, source);
+                stack.emplace_back(u.child, child);
+                continue;
+            }
             Joint j;
             j.name = u.name;
             j.type = u.type;
             j.parent_T_joint = u.parent_T_joint;
             j.axis = u.axis;
             j.velocity = u.velocity;
-            if (u.type != JointType::Fixed) j.qIndex = qOfUrdfJoint[uj];
+            if (auto mi = mimicOf.find(uj); mi != mimicOf.end()) {
+                j.multiplier = mi->second.multiplier;
+                j.offset = mi->second.offset;
+                pendingMimics.emplace_back(int(m->joints_.size()), mi->second.master);
+                j.mimicOf = 0; // set below, once the master's model index is known
+            } else if (u.type != JointType::Fixed) {
+                j.qIndex = qOfUrdfJoint[uj];
+            }
             if (u.type == JointType::Continuous) {
                 j.lower = -kInf;
                 j.upper = kInf;
@@ -152,21 +263,30 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
                 j.lower = u.lower;
                 j.upper = u.upper;
             }
-            const int child =
-                addLink(u.child, linkIndex, j, &urdf.links[std::size_t(urdfLink[u.child])]);
+            modelJointOf[uj] = int(m->joints_.size());
+            const int child = addLink(u.child, linkIndex, j, source);
             stack.emplace_back(u.child, child);
         }
     }
-    if (m->links_.size() != urdf.links.size() + (options.planarBase ? 3 : 0))
+    if (m->links_.size() !=
+        urdf.links.size() + (options.planarBase ? 3 : 0) +
+            2 * std::size_t(
+                    std::count_if(urdf.joints.begin(), urdf.joints.end(),
+                                  [](const UrdfJoint& j) { return j.type == JointType::Planar; })))
         return core::fail(core::badInput("robot '" + urdf.name +
                                          "' has links that are not connected to the root"));
+    for (const auto& [joint, master] : pendingMimics) {
+        Joint& j = m->joints_[std::size_t(joint)];
+        j.mimicOf = modelJointOf[master];
+        j.qIndex = m->joints_[std::size_t(j.mimicOf)].qIndex;
+    }
 
     const std::size_t n = m->links_.size();
     m->lower_.resize(nq);
     m->upper_.resize(nq);
     m->velocity_.resize(nq);
     for (const auto& j : m->joints_) {
-        if (j.qIndex < 0) continue;
+        if (j.qIndex < 0 || j.mimicOf >= 0) continue;
         m->lower_[j.qIndex] = j.lower;
         m->upper_[j.qIndex] = j.upper;
         m->velocity_[j.qIndex] = j.velocity;
@@ -177,7 +297,9 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
     m->steps_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Link& l = m->links_[i];
-        m->frameByName_[l.name] = int(i);
+        if (!m->frameByName_.emplace(l.name, int(i)).second)
+            return core::fail(core::badInput("robot '" + urdf.name + "': frame name '" + l.name +
+                                             "' is used twice (a planar joint's frames?)"));
         if (l.parent >= 0) {
             m->chains_[i] = m->chains_[std::size_t(l.parent)];
             m->supports_[i] = m->supports_[std::size_t(l.parent)];
@@ -193,6 +315,8 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
             s.parent_p_joint = j.parent_T_joint.translation();
             s.axis = j.axis;
             s.q = j.qIndex;
+            s.scale = j.multiplier;
+            s.offset = j.offset;
             if (j.type == JointType::Fixed)
                 s.motion = 0;
             else if (j.type == JointType::Prismatic)
@@ -214,6 +338,7 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
         if (!f) return core::fail(std::move(f.error()));
         m->graspFrame_ = *f;
     }
+    if (auto g = m->resolveGroups(options); !g) return core::fail(std::move(g.error()));
     for (const auto& pose : options.namedPoses) {
         NamedConfiguration c{pose.name, m->neutral(), pose.description};
         for (const auto& [jointName, value] : pose.values) {
@@ -241,6 +366,49 @@ Result<std::shared_ptr<const RobotModel>> RobotModel::build(const UrdfRobot& urd
     return std::shared_ptr<const RobotModel>(std::move(m));
 }
 
+core::Status RobotModel::resolveGroups(const ModelOptions& options) {
+    const bool strict = options.groups.has_value();
+    const JointGroupNames names = strict ? *options.groups : tiagoJointGroupNames();
+    std::vector<std::string> movable;
+    for (const auto& j : joints_)
+        if (j.qIndex >= 0 && j.mimicOf < 0) movable.push_back(j.name);
+    auto resolve = [&](const std::vector<std::string>& list, const char* role,
+                       std::vector<int>& out) -> core::Status {
+        for (const auto& name : list) {
+            bool found = false;
+            for (const auto& j : joints_) {
+                if (j.name == name) {
+                    found = true;
+                    if (j.qIndex >= 0 && j.mimicOf < 0) out.push_back(j.qIndex);
+                } else if (j.isVirtual && j.name.size() > name.size() && j.name.starts_with(name) &&
+                           j.name[name.size()] == '/') {
+                    found = true; // the joints of a planar URDF joint
+                    out.push_back(j.qIndex);
+                }
+            }
+            if (!found && strict)
+                return core::fail(core::notFound(
+                    "joint group '" + std::string(role) + "' names joint '" + name +
+                    "', which robot '" + name_ +
+                    "' does not have (closest: " + suggestions(name, movable) + ")"));
+        }
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return {};
+    };
+    if (auto r = resolve(names.arm, "arm", groups_.arm); !r) return r;
+    if (auto r = resolve(names.torso, "torso", groups_.torso); !r) return r;
+    if (auto r = resolve(names.gripper, "gripper", groups_.gripper); !r) return r;
+    if (auto r = resolve(names.head, "head", groups_.head); !r) return r;
+    if (!names.toolLink.empty()) {
+        if (auto f = findFrame(names.toolLink))
+            groups_.tool = *f;
+        else if (strict)
+            return core::fail(std::move(frame(names.toolLink).error().within("the tool link")));
+    }
+    return {};
+}
+
 std::optional<FrameId> RobotModel::findFrame(std::string_view name) const {
     auto it = frameByName_.find(name);
     if (it == frameByName_.end()) return std::nullopt;
@@ -260,10 +428,14 @@ Result<int> RobotModel::qIndex(std::string_view jointName) const {
     std::vector<std::string> names;
     for (const auto& j : joints_) {
         if (j.name == jointName) {
+            if (j.mimicOf >= 0)
+                return core::fail(core::badInput("joint '" + j.name + "' mimics joint '" +
+                                                 joints_[std::size_t(j.mimicOf)].name +
+                                                 "' and has no configuration entry"));
             if (j.qIndex < 0) return core::fail(core::badInput("joint '" + j.name + "' is fixed"));
             return j.qIndex;
         }
-        if (j.qIndex >= 0) names.push_back(j.name);
+        if (j.qIndex >= 0 && j.mimicOf < 0) names.push_back(j.name);
     }
     return core::fail(core::notFound("robot '" + name_ + "' has no joint '" +
                                      std::string(jointName) +
@@ -319,18 +491,20 @@ inline void step(const RobotModel::Step& s, const double* q,
     // world_T_joint = world_T_parent * parent_T_joint
     Eigen::Matrix3d R = Rp * s.parent_R_joint;
     Eigen::Vector3d p = world_T_parent.translation() + Rp * s.parent_p_joint;
+    // 1 * q + 0 is q to the bit: joints that mimic nothing are not affected.
+    const double v = s.motion == 0 ? 0.0 : s.scale * q[s.q] + s.offset;
     switch (s.motion) {
     case 0: break;
     case 1: {
         // Rotation about the local z axis: mix the first two columns.
-        const double c = std::cos(q[s.q]), sn = std::sin(q[s.q]);
+        const double c = std::cos(v), sn = std::sin(v);
         const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
         R.col(0) = c * c0 + sn * c1;
         R.col(1) = c * c1 - sn * c0;
         break;
     }
-    case 2: R = R * Eigen::AngleAxisd(q[s.q], s.axis).toRotationMatrix(); break;
-    case 3: p += R * (s.axis * q[s.q]); break;
+    case 2: R = R * Eigen::AngleAxisd(v, s.axis).toRotationMatrix(); break;
+    case 3: p += R * (s.axis * v); break;
     default: break;
     }
     out.linear() = R;
@@ -378,11 +552,12 @@ void pointJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
     for (int ji : model.supportingJoints(frame)) {
         const Joint& j = model.joint(ji);
         const Eigen::Isometry3d& T = data.world_T_frame[std::size_t(j.childLink)];
-        const Eigen::Vector3d axis = T.linear() * j.axis;
+        // A mimic joint adds multiplier times its motion to the column of the joint it follows.
+        const Eigen::Vector3d axis = j.multiplier * (T.linear() * j.axis);
         if (j.type == JointType::Prismatic)
-            J.col(j.qIndex).head<3>() = axis;
+            J.col(j.qIndex).head<3>() += axis;
         else
-            J.col(j.qIndex).head<3>() = axis.cross(world_p - T.translation());
+            J.col(j.qIndex).head<3>() += axis.cross(world_p - T.translation());
     }
 }
 
@@ -393,12 +568,12 @@ void frameJacobian(const RobotModel& model, const KinematicsData& data, FrameId 
     for (int ji : model.supportingJoints(frame)) {
         const Joint& j = model.joint(ji);
         const Eigen::Isometry3d& T = data.world_T_frame[std::size_t(j.childLink)];
-        const Eigen::Vector3d axis = T.linear() * j.axis;
+        const Eigen::Vector3d axis = j.multiplier * (T.linear() * j.axis);
         if (j.type == JointType::Prismatic) {
-            J.col(j.qIndex).head<3>() = axis;
+            J.col(j.qIndex).head<3>() += axis;
         } else {
-            J.col(j.qIndex).head<3>() = axis.cross(p - T.translation());
-            J.col(j.qIndex).tail<3>() = axis;
+            J.col(j.qIndex).head<3>() += axis.cross(p - T.translation());
+            J.col(j.qIndex).tail<3>() += axis;
         }
     }
 }

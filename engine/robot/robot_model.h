@@ -12,6 +12,11 @@
 // virtual joints base_x_joint (prismatic, world x), base_y_joint (prismatic, world y) and
 // base_yaw_joint (revolute about z, unbounded) come first, then the URDF's movable joints in
 // document order. For TIAGo the indices are in robot/tiago.h.
+//
+// Mimic joints have no entry: they move with the joint they mimic (value = multiplier * q +
+// offset, chains of mimics composed), in FK and in the Jacobians; their own limits are not
+// enforced. A planar URDF joint NAME becomes three virtual joints NAME/x, NAME/y (prismatic in
+// the plane) and NAME/theta (about its axis), with frames NAME/x and NAME/y between them.
 
 #include <map>
 #include <memory>
@@ -40,10 +45,13 @@ struct Joint {
     int qIndex = -1; ///< -1 for fixed joints
     Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(); ///< unit, in the child link frame
-    double lower = 0;    ///< -inf when unbounded (continuous, base x/y/yaw)
-    double upper = 0;    ///< +inf when unbounded
-    double velocity = 0; ///< 0 when the URDF gives none
-    bool isVirtual = false;
+    double lower = 0;       ///< -inf when unbounded (continuous, base x/y/yaw)
+    double upper = 0;       ///< +inf when unbounded
+    double velocity = 0;    ///< 0 when the URDF gives none
+    bool isVirtual = false; ///< the planar base's joints, and the joints of a planar URDF joint
+    int mimicOf = -1;       ///< joint index of the (non-mimic) joint this one follows, or -1
+    double multiplier = 1;  ///< joint value = multiplier * q[qIndex] + offset
+    double offset = 0;
 };
 
 struct Link {
@@ -67,6 +75,23 @@ struct NamedPose {
     std::string description;
 };
 
+/// Joint names per role (an SRDF's groups through applySrdf in robot/srdf.h, or by hand).
+/// Fixed and mimic joints named here are skipped; a planar joint stands for its three.
+struct JointGroupNames {
+    std::vector<std::string> arm, torso, gripper, head;
+    std::string toolLink; ///< the end effector's parent link; empty if none
+};
+
+/// Configuration indices per role, in configuration order.
+struct JointGroups {
+    std::vector<int> arm, torso, gripper, head;
+    FrameId tool = -1; ///< -1 if none
+};
+
+/// TIAGo's names (arm_1..7_joint, torso_lift_joint, the gripper or hand joints, head_1/2_joint,
+/// arm_tool_link): the groups of a model built without an SRDF, where it has those joints.
+[[nodiscard]] JointGroupNames tiagoJointGroupNames();
+
 struct ModelOptions {
     bool planarBase = false; ///< prepend base_x/base_y/base_yaw virtual joints
     std::string graspFrame;  ///< optional tool frame name (must exist)
@@ -74,6 +99,9 @@ struct ModelOptions {
     /// Link pairs a self-collision check tests (as an SRDF's disabled-collision list leaves
     /// them); every other pair of links is disabled. Empty: the checker's own rule.
     std::vector<std::pair<std::string, std::string>> selfCollisionPairs;
+    /// Joint groups; unset: tiagoJointGroupNames(), keeping the names the model has. Set: every
+    /// name must exist (NotFound names the group).
+    std::optional<JointGroupNames> groups;
 };
 
 class RobotModel {
@@ -101,6 +129,8 @@ public:
     [[nodiscard]] core::Result<int> qIndex(std::string_view jointName) const;
     /// The grasp/tool frame from ModelOptions, -1 if none.
     [[nodiscard]] FrameId graspFrame() const { return graspFrame_; }
+    /// Arm, torso, gripper and head joints (ModelOptions::groups).
+    [[nodiscard]] const JointGroups& groups() const { return groups_; }
 
     [[nodiscard]] const Eigen::VectorXd& lowerLimits() const { return lower_; }
     [[nodiscard]] const Eigen::VectorXd& upperLimits() const { return upper_; }
@@ -135,12 +165,15 @@ public:
         Eigen::Vector3d axis;
         int parent = -1;
         int q = -1;
-        int motion = 0; // 0 fixed, 1 revolute z, 2 revolute other, 3 prismatic
+        int motion = 0;   // 0 fixed, 1 revolute z, 2 revolute other, 3 prismatic
+        double scale = 1; // joint value = scale * q[q] + offset (mimic joints)
+        double offset = 0;
     };
     [[nodiscard]] const std::vector<Step>& steps() const { return steps_; }
 
 private:
     RobotModel() = default;
+    core::Status resolveGroups(const ModelOptions& options);
 
     std::vector<Step> steps_;
 
@@ -154,6 +187,7 @@ private:
     std::vector<std::vector<char>> movedBy_; // [link][qIndex]
     std::map<std::string, int, std::less<>> frameByName_;
     FrameId graspFrame_ = -1;
+    JointGroups groups_;
     Eigen::VectorXd lower_, upper_, velocity_;
     std::vector<NamedConfiguration> named_;
     std::vector<std::pair<FrameId, FrameId>> selfPairs_;

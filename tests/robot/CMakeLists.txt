@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-ts_add_gtest(test_robot SOURCES test_kinematics.cpp test_urdf.cpp DEPS ts::robot)
+# test_urdfdom reads the files with urdfdom directly too (the FK cross-check's reference).
+ts_add_gtest(test_robot
+  SOURCES test_kinematics.cpp test_urdf.cpp test_urdfdom.cpp test_srdf.cpp
+  DEPS ts::robot ts::urdfdom)

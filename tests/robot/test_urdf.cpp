@@ -53,7 +53,9 @@ std::string robotWith(const std::string& body) {
 } // namespace
 
 TEST(Urdf, ParsesGenericRobot) {
-    auto r = parseUrdf(kTwoLink, "arm2.urdf");
+    UrdfOptions options;
+    options.meshes = MeshCheck::Skip; // the text names a package that is not installed
+    auto r = parseUrdf(kTwoLink, "arm2.urdf", options);
     ASSERT_TRUE(r) << r.error().format();
     EXPECT_EQ(r->name, "arm2");
     ASSERT_EQ(r->links.size(), 4u);
@@ -67,33 +69,34 @@ TEST(Urdf, ParsesGenericRobot) {
     const auto* mesh = std::get_if<Mesh>(&r->links[1].collisions[0].geometry);
     ASSERT_NE(mesh, nullptr);
     EXPECT_DOUBLE_EQ(mesh->scale.x(), 2.0);
-    // mimic, sensor and the unresolved mesh are reported; transmission, inertial, dynamics not.
-    ASSERT_EQ(r->warnings.size(), 3u);
-    bool sawMimic = false, sawSensor = false;
-    for (const auto& w : r->warnings) {
-        sawMimic |= w.find("mimic") != std::string::npos;
-        sawSensor |= w.find("<sensor>") != std::string::npos && w.find("arm2.urdf:25") == 0;
-    }
-    EXPECT_TRUE(sawMimic);
-    EXPECT_TRUE(sawSensor);
+    EXPECT_TRUE(mesh->path.empty());
+    // The elbow mimics the shoulder (urdfdom reads <mimic>; it is no longer a warning).
+    ASSERT_TRUE(r->joints[1].mimic);
+    EXPECT_EQ(r->joints[1].mimic->joint, "shoulder");
+    EXPECT_DOUBLE_EQ(r->joints[1].mimic->multiplier, 1.0);
+    // <sensor> is reported with its line; transmission, inertial, dynamics are not.
+    ASSERT_EQ(r->warnings.size(), 1u) << r->warnings.front();
+    EXPECT_EQ(r->warnings[0].find("arm2.urdf:25"), 0u) << r->warnings[0];
+    EXPECT_NE(r->warnings[0].find("<sensor>"), std::string::npos) << r->warnings[0];
 
     auto model = RobotModel::build(*r);
     ASSERT_TRUE(model) << model.error().format();
     const RobotModel& m = **model;
-    EXPECT_EQ(m.nq(), 3);
-    EXPECT_EQ(*m.qIndex("slide"), 2);
+    EXPECT_EQ(m.nq(), 2); // shoulder, slide: the elbow follows the shoulder
+    EXPECT_EQ(*m.qIndex("slide"), 1);
+    EXPECT_FALSE(m.qIndex("elbow"));
     KinematicsData data(m);
-    Eigen::VectorXd q(3);
-    q << 0.0, 0.0, 0.05;
+    Eigen::VectorXd q(2);
+    q << 0.0, 0.05;
     forwardKinematics(m, data, q);
     EXPECT_TRUE(data.world_T_frame[std::size_t(*m.frame("tip"))].translation().isApprox(
         Eigen::Vector3d(0, 0, 0.55)));
-    q << M_PI / 2, 0.0, 0.0; // shoulder about y swings the elbow to +x
+    q << M_PI / 2, 0.0; // shoulder about y swings the elbow to +x
     forwardKinematics(m, data, q);
     EXPECT_TRUE(data.world_T_frame[std::size_t(*m.frame("lower"))].translation().isApprox(
         Eigen::Vector3d(0.5, 0, 0), 1e-12));
-    EXPECT_FALSE(m.withinLimits(Eigen::Vector3d(0, 3, 0)));
-    EXPECT_TRUE(m.withinLimits(Eigen::Vector3d(100, 1, 0.1)));
+    EXPECT_FALSE(m.withinLimits(Eigen::Vector2d(0, 0.2)));
+    EXPECT_TRUE(m.withinLimits(Eigen::Vector2d(100, 0.1)));
 }
 
 TEST(Urdf, ErrorsCarryLineNumbers) {
