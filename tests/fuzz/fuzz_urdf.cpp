@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// libFuzzer target: URDF text through the parser, the model builder and FK.
+// libFuzzer target: URDF text through urdfdom and our checks (robot/urdf.h), the model builder
+// (mimic and planar joints, groups) and FK. Meshes are not resolved: the input names files.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -9,7 +10,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    auto urdf = ts::robot::parseUrdf(text, "fuzz.urdf");
+    ts::robot::UrdfOptions options;
+    options.meshes = ts::robot::MeshCheck::Skip;
+    options.useEnvironment = false;
+    auto urdf = ts::robot::parseUrdf(text, "fuzz.urdf", options);
     if (!urdf) return 0;
     auto model = ts::robot::RobotModel::build(*urdf);
     if (!model) return 0;
