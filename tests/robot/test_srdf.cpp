@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/text_file.h"
+#include "robot/robot_files.h"
 #include "robot/robot_model.h"
 #include "robot/srdf.h"
 #include "robot/tiago.h"
@@ -251,4 +252,30 @@ TEST(Srdf, FuzzRegressions) {
             if (applySrdf(*s, miniUrdf(), o)) (void)RobotModel::build(miniUrdf(), o);
         }
     }
+}
+
+TEST(RobotFiles, LoadsUrdfMeshesAndSrdfInOneCall) {
+    RobotFiles files;
+    files.urdf = (kData / "mini_tiago.urdf").string();
+    files.srdf = (kData / "mini_tiago.srdf").string();
+    files.packagePath = {(kData / "ws/src").string(), (kData / "ament/share").string()};
+    UrdfOptions hermetic;
+    hermetic.useEnvironment = false;
+    auto model = loadRobot(files, {}, hermetic);
+    ASSERT_TRUE(model) << model.error().format();
+    EXPECT_EQ((*model)->nq(), 18);
+    EXPECT_TRUE((*model)->namedConfiguration("up_pos"));
+
+    files.srdf = (kData / "none.srdf").string();
+    auto missing = loadRobot(files, {}, hermetic);
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().format().find("none.srdf"), std::string::npos)
+        << missing.error().format();
+    files.srdf.clear();
+    files.packagePath.clear();
+    auto noMeshes = loadRobot(files, {}, hermetic);
+    ASSERT_FALSE(noMeshes);
+    EXPECT_NE(noMeshes.error().message.find("package 'mini_tiago_description' not found"),
+              std::string::npos)
+        << noMeshes.error().message;
 }

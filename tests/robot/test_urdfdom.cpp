@@ -451,6 +451,13 @@ TEST(UrdfDom, BadInputIsAClearErrorWithALine) {
                              "<child link=\"b\"/><mimic joint=\"nobody\"/></joint>"));
     EXPECT_NE(e.message.find("mimics unknown joint 'nobody'"), std::string::npos) << e.message;
 
+    // Nesting deeper than TinyXML 1 (urdfdom's parser, recursive) should ever see.
+    std::string deep = "<robot name=\"r\"><link name=\"a\"/><gazebo>";
+    for (int i = 0; i < 200000; ++i)
+        deep += "<x>";
+    e = parseError(deep + "</robot>");
+    EXPECT_NE(e.message.find("malformed XML"), std::string::npos) << e.message;
+
     // NUL bytes and empty text.
     static constexpr char kNul[] = "<robot name=\"r\">\0</robot>";
     e = parseError(std::string(kNul, sizeof(kNul) - 1));
