@@ -10,7 +10,7 @@ namespace ts::cli {
 CommandSpec benchCommand() {
     CommandSpec spec;
     spec.name = "bench";
-    spec.summary = "run a benchmark: pddl, collision, ik, motion, tamp, render";
+    spec.summary = "run a benchmark: pddl, collision, ik, motion, tamp, render (merge: shards)";
     spec.usage = "tamp bench NAME [options] [--json]";
     spec.description = "Benchmarks print a table, or with --json one JSON object with their "
                        "figures. `tamp bench NAME --help` lists each one's options.";

@@ -106,6 +106,7 @@ int reportError(const std::string& command, const core::Error& error);
 [[nodiscard]] CommandSpec benchIkCommand();        // bench_ik.cpp
 [[nodiscard]] CommandSpec benchMotionCommand();    // bench_motion.cpp
 [[nodiscard]] CommandSpec benchTampCommand();      // bench_tamp.cpp
+[[nodiscard]] CommandSpec benchMergeCommand();     // bench_tamp.cpp: bench tamp --jsonl shards
 [[nodiscard]] CommandSpec benchRenderCommand();    // bench_render.cpp
 [[nodiscard]] const std::vector<CommandSpec>& benchCommands();
 /// `tamp bench`: runs one of benchCommands() (bench_command.cpp).

@@ -137,6 +137,21 @@ void printTables(const tamp::ExecutionRecord& rec) {
     std::printf("%-28s %10.3f\n", "pose sampling", t.sampling);
     std::printf("%-28s %10.3f\n", "trajectory duration", t.trajectoryDuration);
     std::printf("%-28s %10.3f\n", "wall time (planning)", t.wall);
+    if (rec.metrics) {
+        const tamp::ExecutionMetrics& m = *rec.metrics;
+        std::printf("\n%-28s %10s\n", "execution", "value");
+        std::printf("%-28s %10.3f\n", "duration (s)", m.duration);
+        std::printf("%-28s %10.3f\n", "base travel (m)", m.baseTravel);
+        std::printf("%-28s %10.3f\n", "base rotation (rad)", m.baseRotation);
+        std::printf("%-28s %10.3f\n", "arm path length (rad)", m.armPathLength);
+        std::printf("%-28s %10d\n", "base moves", m.baseMoves);
+        std::printf("%-28s %10.3f  (base %.3f + arm %.3f)\n", "lower bound (s)", m.bound,
+                    m.boundBase, m.boundArm);
+        if (m.bound > 0)
+            std::printf("%-28s %10.2f\n", "duration / lower bound", m.ratio());
+        else
+            std::printf("%-28s %10s\n", "duration / lower bound", "-");
+    }
     std::printf("\n%d iteration(s), %d action(s), %d learned fact(s)\n", t.iterations, t.actions,
                 t.learnedFacts);
 }
@@ -217,7 +232,9 @@ CommandSpec solveCommand() {
         "yaw on its <goal>) must be met within 1 cm and 5 degrees. Prints a progress line and, at "
         "the end, per-iteration and total tables. Exit status 2 when the goal is proved "
         "unreachable, 3 when a limit ran out first (time, iterations, base poses, rounds "
-        "without a plan: nothing is proved, the message says which option raises it).";
+        "without a plan: nothing is proved, the message says which option raises it). The "
+        "execution table gives how long and how far the robot moves and a lower bound for "
+        "the same base poses and grasps at the TIAGo's speed limits.";
     spec.minPositional = 1;
     spec.maxPositional = 1;
     spec.options = {

@@ -5,9 +5,9 @@ namespace ts::cli {
 
 const std::vector<CommandSpec>& benchCommands() {
     static const std::vector<CommandSpec> list = [] {
-        std::vector<CommandSpec> v{benchPddlCommand(), benchCollisionCommand(),
-                                   benchIkCommand(),   benchMotionCommand(),
-                                   benchTampCommand(), benchRenderCommand()};
+        std::vector<CommandSpec> v{
+            benchPddlCommand(), benchCollisionCommand(), benchIkCommand(),   benchMotionCommand(),
+            benchTampCommand(), benchRenderCommand(),    benchMergeCommand()};
         for (auto& b : v) {
             b.name = b.name.empty() ? "?" : b.name;
             b.usage = b.usage.empty() ? "tamp bench " + b.name + " [--json]" : b.usage;

@@ -134,6 +134,7 @@ Json ExecutionRecord::toJson() const {
                        {"iterations", totals.iterations},
                        {"actions", totals.actions},
                        {"learnedFacts", totals.learnedFacts}};
+    if (metrics) j["metrics"] = metrics->toJson();
     j["executedPlan"] = executedPlan;
     j["initialBase"] = base(initialBase);
     Json& itemsOut = j["initialItems"] = Json::array();
@@ -222,6 +223,8 @@ core::Result<ExecutionRecord> ExecutionRecord::fromJson(const Json& j) {
     r.totals.iterations = static_cast<int>(integer(member(t, "iterations")));
     r.totals.actions = static_cast<int>(integer(member(t, "actions")));
     r.totals.learnedFacts = static_cast<int>(integer(member(t, "learnedFacts")));
+    if (const Json& m = member(j, "metrics"); m.is_object())
+        r.metrics = ExecutionMetrics::fromJson(m);
     r.executedPlan = strings(member(j, "executedPlan"));
     r.initialBase = base(member(j, "initialBase"));
     for (const auto& o : items(member(j, "initialItems")))

@@ -4,14 +4,17 @@
 // What one run of the loop did, enough to animate it and to re-export any iteration's
 // PDDL: the iterations with their problem text, solver figures, plan and learned facts,
 // and the timed trajectories of base, arm, gripper and attached items on one time axis.
-// Written and read as JSON (format "tamp-studio.execution-record", version 1).
+// Written and read as JSON (format "tamp-studio.execution-record", version 1; "metrics" is
+// an optional member).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/json.h"
 #include "core/result.h"
+#include "tamp/execution_metrics.h"
 #include "tamp/task_planner.h"
 #include "tamp/trajectory.h"
 
@@ -77,6 +80,9 @@ struct ExecutionRecord {
     SolveStatus status = SolveStatus::Failed;
     std::string message;
     Totals totals;
+    /// Duration, travel and the lower bound (execution_metrics.h), filled by solve();
+    /// absent in records written before them.
+    std::optional<ExecutionMetrics> metrics;
 
     [[nodiscard]] Json toJson() const;
     [[nodiscard]] static core::Result<ExecutionRecord> fromJson(const Json& json);

@@ -696,7 +696,9 @@ private:
 
 SolveResult solve(Backend& backend, TaskPlanner& planner, const std::string& domainText,
                   const SolveOptions& options, const EventSink& sink) {
-    return Loop(backend, planner, domainText, options, sink).run();
+    SolveResult r = Loop(backend, planner, domainText, options, sink).run();
+    r.record.metrics = computeMetrics(r.record, options.limits);
+    return r;
 }
 
 } // namespace ts::tamp

@@ -49,6 +49,9 @@ struct SolveOptions {
     bool anytime = false;
     double anytimeSeconds = 0.5;
     std::string worldName; ///< stored in the record
+    /// The speed limits of the record's lower bound (execution_metrics.h); solveOptions()
+    /// sets the executors' own (executorLimits(), solve_request.h).
+    MotionLimits limits;
 };
 
 struct SolveResult {

@@ -3,9 +3,22 @@
 
 #include <algorithm>
 
+#include "motion/joint_space.h"
+#include "nav/path_follower.h"
 #include "world/pddl_names.h"
 
 namespace ts::tamp {
+
+MotionLimits executorLimits() {
+    MotionLimits limits;
+    const nav::BaseLimits base;
+    limits.baseSpeed = base.maxForward;
+    limits.baseYawRate = base.maxYawRate;
+    const motion::JointSpace arm = motion::tiagoArmTorsoSpace();
+    for (std::size_t i = 0; i < arm.names.size(); ++i)
+        limits.jointVelocity[arm.names[i]] = arm.maxVelocity[i];
+    return limits;
+}
 
 core::Result<SolveOptions> solveOptions(const world::WorldDocument& world,
                                         const std::vector<world::Goal>& goals,
@@ -34,6 +47,7 @@ core::Result<SolveOptions> solveOptions(const world::WorldDocument& world,
         o.goal.push_back(std::move(atom));
     }
     o.seed = seed;
+    o.limits = executorLimits();
     o.optimal = settings.optimal;
     o.timeoutSeconds = settings.timeBudget;
     o.maxIterations = std::max(1, settings.maxIterations);

@@ -14,3 +14,9 @@ add_dependencies(test_cli_options tamp)
 ts_add_gtest(test_cli_hostile SOURCES test_cli_hostile.cpp DEPS ts::core TIMEOUT 300)
 target_compile_definitions(test_cli_hostile PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
 add_dependencies(test_cli_hostile tamp)
+
+# Issue 17: execution metrics of `tamp solve`, and a sharded `tamp bench tamp` sweep through
+# GNU parallel (scripts/setup-deps installs it) put together by `tamp bench merge`.
+ts_add_gtest(test_cli_bench SOURCES test_cli_bench.cpp DEPS ts::core TIMEOUT 900)
+target_compile_definitions(test_cli_bench PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_cli_bench tamp)

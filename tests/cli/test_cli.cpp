@@ -62,7 +62,7 @@ TEST(Cli, EverySubcommandHasHelp) {
         EXPECT_EQ(r.code, 0) << cmd;
         EXPECT_NE(r.out.find(std::string("Usage: tamp ") + cmd), std::string::npos) << cmd;
     }
-    for (const char* b : {"pddl", "collision", "ik", "motion", "tamp", "render"}) {
+    for (const char* b : {"pddl", "collision", "ik", "motion", "tamp", "render", "merge"}) {
         const CliRun r = tamp(std::string("bench ") + b + " --help");
         EXPECT_EQ(r.code, 0) << b;
         EXPECT_NE(r.out.find("--json"), std::string::npos) << b;
@@ -207,7 +207,8 @@ TEST(Cli, FrontEndHelpIsTheEngineHelp) {
 TEST(Cli, BenchListIsAnsweredByTheEngine) {
     const CliRun r = tamp("bench --help");
     EXPECT_EQ(r.code, 0);
-    for (const char* b : {"  pddl ", "  collision ", "  ik ", "  motion ", "  tamp ", "  render "})
+    for (const char* b :
+         {"  pddl ", "  collision ", "  ik ", "  motion ", "  tamp ", "  render ", "  merge "})
         EXPECT_NE(r.out.find(b), std::string::npos) << b << "\n" << r.out;
 }
 

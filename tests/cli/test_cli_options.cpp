@@ -124,6 +124,9 @@ const std::vector<Documented> kOptions = {
     {"bench tamp", "seeds", "N"},
     {"bench tamp", "timeout", "S"},
     {"bench tamp", "json", ""},
+    {"bench tamp", "shard", "K/N"},
+    {"bench tamp", "jsonl", "FILE"},
+    {"bench merge", "json", ""},
     {"bench render", "world", "FILE"},
     {"bench render", "size", "WxH"},
     {"bench render", "frames", "N"},
@@ -173,7 +176,7 @@ TEST(CliOptions, ReadmeUsageLinesParse) {
 TEST(CliOptions, UnknownOptionsAreExitOneNamingTheOption) {
     for (const std::string cmd : {"plan a b", "validate a b c", "check a", "solve a", "render a",
                                   "export-pddl a", "bench pddl", "bench collision", "bench ik",
-                                  "bench motion", "bench tamp", "bench render"}) {
+                                  "bench motion", "bench tamp", "bench render", "bench merge a"}) {
         const CliRun r = tamp(cmd + " --frobnicate");
         EXPECT_EQ(r.code, 1) << cmd;
         EXPECT_NE(r.err.find("unknown option '--frobnicate'"), std::string::npos) << cmd << "\n"
@@ -417,7 +420,9 @@ TEST(CliOptions, BenchTampJsonHasTheDocumentedKeys) {
     const auto& w = (*j)["worlds"][0];
     expectKeys(w,
                {"world", "runs", "solved", "successRate", "computeMedian", "computeP10",
-                "computeP90", "computeMax", "solverMedian", "iterationsMedian", "failures"},
+                "computeP90", "computeMax", "solverMedian", "iterationsMedian", "executionMedian",
+                "executionP90", "baseTravelMedian", "baseTravelP90", "durationOverBoundMedian",
+                "failures"},
                "bench tamp world");
     EXPECT_EQ(w.value("runs", 0), 2);
     EXPECT_EQ(w.value("solved", -1), 0);

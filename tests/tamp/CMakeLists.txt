@@ -3,7 +3,7 @@
 # (no world, collision, IK or motion in the link).
 ts_add_gtest(test_tamp_core
   SOURCES test_symbolic_state.cpp test_inference.cpp test_loop.cpp
-          test_execution_record.cpp test_pddl_loop.cpp test_pins.cpp test_support_chain.cpp
+          test_execution_record.cpp test_execution_metrics.cpp test_pddl_loop.cpp test_pins.cpp test_support_chain.cpp
   DEPS ts::tamp_core)
 # The geometric backend on bundled worlds, and the replay of records over a world.
 ts_add_gtest(test_tamp_geometry

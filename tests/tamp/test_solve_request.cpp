@@ -45,6 +45,40 @@ world::WorldDocument renamed(const std::string& cube, const std::string& cylinde
     return doc ? std::move(*doc) : world::WorldDocument{};
 }
 
+// The lower bound of a record's metrics assumes the executors' speed limits: the URDF's for
+// torso and arm, the planar base's for the base (tiago.md: 1.0 m/s, 2.09 rad/s).
+TEST(SolveRequest, CarriesTheRobotModelsSpeedLimits) {
+    auto model = robot::tiago::loadTiago();
+    ASSERT_TRUE(model) << model.error().format();
+    const MotionLimits limits = executorLimits();
+    ASSERT_EQ(limits.jointVelocity.size(), robot::tiago::kArmTorsoJoints.size());
+    for (const robot::Joint& j : (*model)->joints()) {
+        if (j.name == "base_x_joint") {
+            EXPECT_DOUBLE_EQ(limits.baseSpeed, j.velocity);
+            continue;
+        }
+        if (j.name == "base_yaw_joint") {
+            EXPECT_DOUBLE_EQ(limits.baseYawRate, j.velocity);
+            continue;
+        }
+        auto it = limits.jointVelocity.find(j.name);
+        if (it != limits.jointVelocity.end()) {
+            EXPECT_GT(j.velocity, 0.0) << j.name;
+            EXPECT_DOUBLE_EQ(it->second, j.velocity) << j.name;
+        }
+    }
+    for (const char* name : robot::tiago::kArmTorsoJoints)
+        EXPECT_TRUE(limits.jointVelocity.contains(name)) << name;
+    EXPECT_DOUBLE_EQ(limits.baseSpeed, 1.0);
+    EXPECT_DOUBLE_EQ(limits.baseYawRate, 2.09);
+    auto doc = world::loadWorldFromString(tabletopXml(), "tabletop.xml");
+    ASSERT_TRUE(doc) << doc.error().format();
+    auto o = solveOptions(*doc);
+    ASSERT_TRUE(o) << o.error().format();
+    EXPECT_EQ(o->limits.jointVelocity, limits.jointVelocity);
+    EXPECT_EQ(o->limits.baseSpeed, limits.baseSpeed);
+}
+
 TEST(SolveRequest, MadeFromTheWorldsGoalsSettingsAndSeed) {
     world::WorldDocument doc = renamed("Cylinder", "cylinder");
     doc.planner.maxIterations = 0; // clamped to one iteration, whoever asks
