@@ -73,7 +73,7 @@ core::Json toJson(const RunFigures& r) {
 /// A run read back; the sentence says what is wrong with the line.
 std::optional<std::string> fromJson(const core::Json& j, RunFigures& r) {
     if (!j.is_object()) return "not a JSON object";
-    if (j.value("benchmark", "") != "tamp")
+    if (auto b = j.find("benchmark"); b == j.end() || *b != "tamp")
         return "not a `tamp bench tamp` run (no \"benchmark\": \"tamp\")";
     auto need = [&](const char* key, auto ok) -> const core::Json* {
         auto it = j.find(key);

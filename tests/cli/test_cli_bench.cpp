@@ -239,8 +239,8 @@ TEST(CliBench, MergeRefusesMalformedLinesAndRepeatedRunsWithFileAndLine) {
     }
     std::string noSeed = good;
     noSeed.replace(noSeed.find(R"("seed": 1)"), 9, R"("seed": "1")");
-    const std::string bad =
-        write("bad.jsonl", good + "\n{\"benchmark\": \"tamp\", \n" + noSeed + "\n[1, 2]\n");
+    const std::string bad = write("bad.jsonl", good + "\n{\"benchmark\": \"tamp\", \n" + noSeed +
+                                                   "\n[1, 2]\n{\"benchmark\": 7}\n");
     {
         const CliRun r = tamp("bench merge " + bad);
         EXPECT_EQ(r.code, 1) << r.out;
@@ -251,6 +251,8 @@ TEST(CliBench, MergeRefusesMalformedLinesAndRepeatedRunsWithFileAndLine) {
                   std::string::npos)
             << r.err;
         EXPECT_NE(r.err.find("bad.jsonl:4: error: not a JSON object"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("bad.jsonl:5: error: not a `tamp bench tamp` run"), std::string::npos)
+            << r.err;
     }
     {
         const std::string again = write("again.jsonl", "\n" + good + "\n");
