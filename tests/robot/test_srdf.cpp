@@ -242,7 +242,7 @@ TEST(Srdf, ReferencesTheUrdfLacksAreClearErrors) {
 TEST(Srdf, FuzzRegressions) {
     const fs::path dir = fs::path(TS_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_srdf";
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) GTEST_SKIP() << "no regression folder";
+    ASSERT_TRUE(fs::is_directory(dir, ec)) << dir;
     for (const auto& entry : fs::directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;
         auto text = core::readTextFile(entry.path().string());

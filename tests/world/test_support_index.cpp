@@ -191,7 +191,9 @@ TEST(GlobalPoses, AgreesWithTheSceneWalksOnRandomTrees) {
         // entity order: the one-pass walk must not rely on that order.
         for (int k = 0; k < 10; ++k) {
             const EntityId a = all[rng.below(all.size())], b = all[rng.below(all.size())];
-            if (!s.isAncestor(a, b)) ASSERT_TRUE(s.reparent(a, b));
+            if (!s.isAncestor(a, b)) {
+                ASSERT_TRUE(s.reparent(a, b));
+            }
         }
         const GlobalPoses poses(s);
         for (EntityId a : all) {
