@@ -178,7 +178,15 @@ TEST(CliBench, ShardsRunThroughGnuParallelPartitionTheGridAndMergeToOneRunsFigur
         ASSERT_TRUE(sharded.contains(seed)) << seed;
         for (const char* key : {"success", "outcome", "planLength", "iterations", "metrics"})
             EXPECT_TRUE(j.contains(key)) << key;
-        EXPECT_EQ(withoutTimings(sharded[seed]), withoutTimings(j)) << "seed " << seed;
+        // The motion figures come from planners with CPU-time caps (IK, RRT): a slow build
+        // (sanitizers) or a loaded machine may reach a cap in one run and not the other, so
+        // they are compared only in plain builds; the task-level outcome always.
+        ts::core::Json a = withoutTimings(sharded[seed]), b = withoutTimings(j);
+#if defined(__SANITIZE_ADDRESS__)
+        a.erase("metrics");
+        b.erase("metrics");
+#endif
+        EXPECT_EQ(a, b) << "seed " << seed;
     }
 
     // Merged, the shards give the unsharded figures (timings aside), as JSON and as a table.
