@@ -207,9 +207,9 @@ core::Result<ExecutionRecord> ExecutionRecord::fromJson(const Json& j) {
     r.goal = strings(member(j, "goal"));
     std::string st = str(member(j, "status"));
     r.status = SolveStatus::Failed;
-    for (auto s : {SolveStatus::Solved, SolveStatus::Unsolvable, SolveStatus::Timeout,
-                   SolveStatus::Cancelled, SolveStatus::Failed, SolveStatus::Stopped,
-                   SolveStatus::GaveUp})
+    for (auto s :
+         {SolveStatus::Solved, SolveStatus::Unsolvable, SolveStatus::Timeout,
+          SolveStatus::Cancelled, SolveStatus::Failed, SolveStatus::Stopped, SolveStatus::GaveUp})
         if (st == toString(s)) r.status = s;
     r.message = str(member(j, "message"));
     const Json& t = member(j, "totals");

@@ -116,7 +116,8 @@ addPinnedPositions(SymbolicState& state, const WorldSnapshot& world,
         if (state.hasObject(name)) name = state.freshName(name);
         if (auto st = state.addArmPos(name, *info); !st) return std::unexpected(st.error());
         const auto it = std::ranges::find(world.items, item, &ItemInfo::name);
-        const bool there = state.holds(*attached) && it != world.items.end() && !pinMiss(*it, *info);
+        const bool there =
+            state.holds(*attached) && it != world.items.end() && !pinMiss(*it, *info);
         if (there) {
             state.set({"obj_at", {item, state.positionOf(item)}}, false);
             state.set({"obj_at", {item, name}}, true);
@@ -207,8 +208,8 @@ private:
     InferenceMemory memory_;
     int iteration_ = 0;
     int learnedCount_ = 0;
-    std::vector<Atom> goal_; ///< options_.goal plus (obj_at item pin) per pinned placement
-    std::vector<Atom> pinAtoms_; ///< (obj_at item pinned_item_pos) per pin
+    std::vector<Atom> goal_;       ///< options_.goal plus (obj_at item pin) per pinned placement
+    std::vector<Atom> pinAtoms_;   ///< (obj_at item pinned_item_pos) per pin
     bool replanAfterStep_ = false; ///< a step was rerouted off another item's pin
     double clock_ = 0.0;           // trajectory time axis
 

@@ -81,9 +81,8 @@ addPinnedPositions(SymbolicState& state, const WorldSnapshot& world,
 /// The PDDL problem of the loop's first iteration for this backend and options: the symbolic
 /// state of the backend's world with the pins' positions, and the goal plus their obj_at
 /// atoms (what `tamp export-pddl --iteration 1` and the editor's export write).
-[[nodiscard]] core::Result<std::string> initialProblem(const Backend& backend,
-                                                       const SolveOptions& options,
-                                                       const std::string& problemName);
+[[nodiscard]] core::Result<std::string>
+initialProblem(const Backend& backend, const SolveOptions& options, const std::string& problemName);
 
 /// Why `it` misses its pin (beyond kPinPositionTolerance, or kPinYawTolerance modulo its
 /// yawPeriod); nullopt when it is there.

@@ -32,9 +32,9 @@ core::Result<SolveOptions> solveOptions(const world::WorldDocument& world,
         for (world::EntityId id : g.args) {
             std::string symbol = names.of(id);
             if (symbol.empty())
-                return core::fail(core::badInput(
-                    "the goal " + world::goalText(g, world.scene) +
-                    " names an entity that is not in the world (or a frame)"));
+                return core::fail(
+                    core::badInput("the goal " + world::goalText(g, world.scene) +
+                                   " names an entity that is not in the world (or a frame)"));
             atom.args.push_back(std::move(symbol));
         }
         if (g.pin && g.isPlacement()) {

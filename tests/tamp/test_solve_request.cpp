@@ -195,10 +195,10 @@ TEST(SolveRequest, ABoxedInItemGivesUpNamingTheCulprits) {
     std::string xml = tabletopXml();
     xml = replaced(xml, R"(top_grasp="true")", R"(top_grasp="false")");
     std::string walls;
-    for (const auto& [name, x, y, sx, sy] :
-         {std::tuple{"wall_w", -0.23, 0.12, 0.02, 0.2}, std::tuple{"wall_e", -0.07, 0.12, 0.02, 0.2},
-          std::tuple{"wall_n", -0.15, 0.21, 0.14, 0.02},
-          std::tuple{"wall_s", -0.15, 0.03, 0.14, 0.02}}) {
+    for (const auto& [name, x, y, sx, sy] : {std::tuple{"wall_w", -0.23, 0.12, 0.02, 0.2},
+                                             std::tuple{"wall_e", -0.07, 0.12, 0.02, 0.2},
+                                             std::tuple{"wall_n", -0.15, 0.21, 0.14, 0.02},
+                                             std::tuple{"wall_s", -0.15, 0.03, 0.14, 0.02}}) {
         char buf[512];
         std::snprintf(buf, sizeof buf,
                       "  <object><name name=\"%s\"/><size x=\"%g\" y=\"%g\" z=\"0.12\"/>"
