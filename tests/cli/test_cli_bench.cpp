@@ -81,11 +81,31 @@ std::vector<ts::core::Json> jsonLines(const fs::path& file) {
 }
 
 /// The figures without those that measure compute time (they differ from run to run).
+// Sanitizer builds run IK and RRT several times slower, so a CPU-time safety cap may end one
+// run's search and not another's: there the motion figures of two runs of one seed can differ.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kMotionReproducible = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kMotionReproducible = false;
+#else
+constexpr bool kMotionReproducible = true;
+#endif
+#else
+constexpr bool kMotionReproducible = true;
+#endif
+
+/// `j` without wall/CPU timings, and without the motion figures where they are not
+/// reproducible (sanitizer builds); the task-level outcome always stays.
 ts::core::Json withoutTimings(ts::core::Json j) {
     if (j.is_object()) {
         for (const char* key : {"compute", "solver", "computeMedian", "computeP10", "computeP90",
                                 "computeMax", "solverMedian"})
             j.erase(key);
+        if (!kMotionReproducible)
+            for (const char* key : {"metrics", "executionMedian", "executionP90",
+                                    "baseTravelMedian", "baseTravelP90", "durationOverBoundMedian"})
+                j.erase(key);
         for (auto& [key, value] : j.items())
             value = withoutTimings(value);
     } else if (j.is_array()) {
@@ -178,15 +198,7 @@ TEST(CliBench, ShardsRunThroughGnuParallelPartitionTheGridAndMergeToOneRunsFigur
         ASSERT_TRUE(sharded.contains(seed)) << seed;
         for (const char* key : {"success", "outcome", "planLength", "iterations", "metrics"})
             EXPECT_TRUE(j.contains(key)) << key;
-        // The motion figures come from planners with CPU-time caps (IK, RRT): a slow build
-        // (sanitizers) or a loaded machine may reach a cap in one run and not the other, so
-        // they are compared only in plain builds; the task-level outcome always.
-        ts::core::Json a = withoutTimings(sharded[seed]), b = withoutTimings(j);
-#if defined(__SANITIZE_ADDRESS__)
-        a.erase("metrics");
-        b.erase("metrics");
-#endif
-        EXPECT_EQ(a, b) << "seed " << seed;
+        EXPECT_EQ(withoutTimings(sharded[seed]), withoutTimings(j)) << "seed " << seed;
     }
 
     // Merged, the shards give the unsharded figures (timings aside), as JSON and as a table.
