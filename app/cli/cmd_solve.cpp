@@ -145,8 +145,12 @@ void printTables(const tamp::ExecutionRecord& rec) {
         std::printf("%-28s %10.3f\n", "base rotation (rad)", m.baseRotation);
         std::printf("%-28s %10.3f\n", "arm path length (rad)", m.armPathLength);
         std::printf("%-28s %10d\n", "base moves", m.baseMoves);
-        std::printf("%-28s %10.3f  (base %.3f + arm %.3f)\n", "lower bound (s)", m.bound,
-                    m.boundBase, m.boundArm);
+        if (m.boundArmAll > m.boundBase + m.boundArm)
+            std::printf("%-28s %10.3f  (arm and torso; base %.3f + arm %.3f)\n", "lower bound (s)",
+                        m.bound, m.boundBase, m.boundArm);
+        else
+            std::printf("%-28s %10.3f  (base %.3f + arm %.3f)\n", "lower bound (s)", m.bound,
+                        m.boundBase, m.boundArm);
         if (m.bound > 0)
             std::printf("%-28s %10.2f\n", "duration / lower bound", m.ratio());
         else

@@ -3,6 +3,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
+#include <limits>
 #include <memory>
 
 namespace ts::core {
@@ -34,7 +36,16 @@ private:
     std::shared_ptr<std::atomic<bool>> flag_;
 };
 
-/// A wall-clock deadline plus a cancel token: the one stop condition searches poll.
+/// Seconds of CPU time the calling thread has used.
+[[nodiscard]] inline double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// A deadline plus a cancel token: the one stop condition searches poll. Wall-clock by
+/// default; threadCpu() makes one that counts the calling thread's CPU time instead, so a
+/// seeded search does the same work on a loaded machine (only that thread may poll it).
 class Deadline {
 public:
     using Clock = std::chrono::steady_clock;
@@ -43,10 +54,22 @@ public:
     /// represent (inf, 9e18) saturates to "never" instead of overflowing into the past.
     explicit Deadline(double seconds = 0.0, CancelToken token = {})
         : start_(Clock::now()), end_(saturatedEnd(start_, seconds)), token_(std::move(token)) {}
+    /// A budget of the calling thread's CPU time (seconds <= 0 or NaN: none).
+    [[nodiscard]] static Deadline threadCpu(double seconds, CancelToken token = {}) {
+        Deadline d(0.0, std::move(token));
+        d.cpu_ = true;
+        d.cpuStart_ = threadCpuSeconds();
+        d.cpuBudget_ = seconds > 0.0 ? seconds : std::numeric_limits<double>::infinity();
+        return d;
+    }
     [[nodiscard]] bool cancelled() const { return token_.cancelled(); }
-    [[nodiscard]] bool expired() const { return Clock::now() >= end_; }
+    [[nodiscard]] bool expired() const {
+        if (cpu_) return threadCpuSeconds() - cpuStart_ >= cpuBudget_;
+        return Clock::now() >= end_;
+    }
     [[nodiscard]] bool stop() const { return cancelled() || expired(); }
     [[nodiscard]] double elapsed() const {
+        if (cpu_) return threadCpuSeconds() - cpuStart_;
         return std::chrono::duration<double>(Clock::now() - start_).count();
     }
     [[nodiscard]] const CancelToken& token() const { return token_; }
@@ -66,6 +89,9 @@ private:
     Clock::time_point start_;
     Clock::time_point end_;
     CancelToken token_;
+    bool cpu_ = false;
+    double cpuStart_ = 0.0;
+    double cpuBudget_ = 0.0;
 };
 
 } // namespace ts::core

@@ -67,11 +67,7 @@ constexpr double kStallRatio = 0.95;      // violation kept over a window: not c
 
 // The budget counts this thread's CPU time: on a loaded machine a wall-clock budget would
 // measure the other processes. Cancellation is checked at the same points.
-double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
+using core::threadCpuSeconds;
 
 class CpuDeadline {
 public:
@@ -822,9 +818,10 @@ IkResult IkSolver::solve(const IkRequest& request, core::Rng& rng, DistanceQuery
         return found;
     };
 
-    for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
-        if (attempt > 0 && deadline.stop()) break;
-        result.attempts = attempt + 1;
+    const int first = std::max(0, request.firstAttempt);
+    for (int attempt = first; attempt < first + options_.maxAttempts; ++attempt) {
+        if (attempt > first && deadline.stop()) break;
+        result.attempts = attempt - first + 1;
         if (options_.mode == IkMode::WholeBody && !s.postures.empty()) {
             // The caller's seed first when its base is near the target, then the postures
             // placed at the target, with a uniform sample every fourth attempt.

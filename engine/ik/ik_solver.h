@@ -120,6 +120,9 @@ struct IkRequest {
     std::optional<ObstacleKey> grasped;
     /// Obstacles that already block something (for the "new objects in contact" count).
     std::vector<ObstacleKey> alreadyBlocking;
+    /// Start the restart sequence this many attempts in (the caller's seed and the first
+    /// postures skipped): a second solve of the same target then finds another solution.
+    int firstAttempt = 0;
 };
 
 struct IkResult {

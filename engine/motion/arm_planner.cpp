@@ -228,7 +228,120 @@ ArmPlanner::ArmPlanner(JointSpace space, StateValidity& validity, double motionR
     silenceOmpl();
 }
 
+namespace {
+
+/// A validity checker in scaled coordinates x = q * w over one in joint units.
+class ScaledValidity final : public StateValidity {
+public:
+    ScaledValidity(StateValidity& inner, std::vector<double> w)
+        : inner_(&inner), w_(std::move(w)), q_(w_.size()) {}
+    [[nodiscard]] bool valid(std::span<const double> x) override {
+        return inner_->valid(unscale(x));
+    }
+    [[nodiscard]] std::optional<CollidingPair> explain(std::span<const double> x) override {
+        return inner_->explain(unscale(x));
+    }
+
+private:
+    std::span<const double> unscale(std::span<const double> x) {
+        for (std::size_t i = 0; i < w_.size(); ++i)
+            q_[i] = x[i] / w_[i];
+        return q_;
+    }
+    StateValidity* inner_;
+    std::vector<double> w_;
+    JointVector q_;
+};
+
+JointVector scaled(std::span<const double> q, std::span<const double> w) {
+    JointVector x(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i)
+        x[i] = q[i] * w[i];
+    return x;
+}
+JointVector unscaled(std::span<const double> x, std::span<const double> w) {
+    JointVector q(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+        q[i] = x[i] / w[i];
+    return q;
+}
+
+} // namespace
+
 ArmPlan ArmPlanner::plan(const ArmPlanRequest& request) {
+    if (!request.timeMetric || !space_.validate() || !space_.stepScale.empty())
+        return planDirect(request);
+    // The search in joint units (its nearest-neighbour metric and step are tuned there, and
+    // a time metric would let the slow torso dominate every distance), the post-processing
+    // in time coordinates x_j = q_j / v_j: shortcuts and the energy pass then minimise time.
+    ArmPlanRequest search = request;
+    search.smoothing.shortcut = false;
+    search.smoothing.minimiseEnergy = false;
+    search.timeTrajectory = false;
+    ArmPlan p = planDirect(search);
+    if (!p.solved()) return p;
+
+    const std::size_t dim = space_.dimension();
+    std::vector<double> w(dim);
+    JointSpace timeSpace = space_;
+    timeSpace.stepScale.assign(dim, 1.0);
+    for (std::size_t j = 0; j < dim; ++j) {
+        w[j] = 1.0 / space_.maxVelocity[j];
+        timeSpace.lower[j] = space_.lower[j] * w[j];
+        timeSpace.upper[j] = space_.upper[j] * w[j];
+        timeSpace.maxVelocity[j] = 1.0;
+        timeSpace.stepScale[j] = w[j];
+    }
+    ScaledValidity validity(*validity_, w);
+    MotionChecker checker(timeSpace, validity, resolution_);
+    const std::uint64_t searchChecks = p.validityChecks;
+    const auto finish = [&](ArmPlan out) {
+        out.validityChecks = searchChecks + checker.checks();
+        return out;
+    };
+
+    core::Stopwatch smoothClock;
+    JointPath path;
+    for (const auto& q : p.rawPath)
+        path.push_back(scaled(q, w));
+    // The same stream planDirect smooths with, so a seed still fixes the whole result.
+    core::Rng smoothRng = core::Rng(request.seed).fork("arm-smoothing");
+    const auto smoothDeadline =
+        core::Deadline::threadCpu(request.smoothingTimeLimit, request.cancel);
+    p.smoothing = smoothPath(path, checker, smoothRng, request.smoothing, smoothDeadline);
+    p.smoothingTime = smoothClock.seconds();
+    p.smoothingChecks = checker.checks();
+    if (request.cancel.cancelled()) {
+        p.status = ArmPlanStatus::Cancelled;
+        p.message = "cancelled while smoothing";
+        return finish(std::move(p));
+    }
+    if (request.timeTrajectory) {
+        core::Stopwatch timingClock;
+        auto timed = timeParametrize(path, timeSpace, request.timing, &checker);
+        p.timingTime = timingClock.seconds();
+        if (!timed) {
+            p.status = ArmPlanStatus::Internal;
+            p.message = "timing: " + timed.error().message;
+            return finish(std::move(p));
+        }
+        std::vector<JointVector> pos, vel;
+        for (const auto& x : timed->knotPositions())
+            pos.push_back(unscaled(x, w));
+        for (const auto& x : timed->knotVelocities())
+            vel.push_back(unscaled(x, w));
+        p.trajectory = JointTrajectory(timed->knotTimes(), std::move(pos), std::move(vel));
+    }
+    p.path.clear();
+    for (const auto& x : path)
+        p.path.push_back(unscaled(x, w));
+    // The ends exactly as the search gave them (scaling there and back may round).
+    p.path.front() = p.rawPath.front();
+    p.path.back() = p.rawPath.back();
+    return finish(std::move(p));
+}
+
+ArmPlan ArmPlanner::planDirect(const ArmPlanRequest& request) {
     core::Stopwatch clock;
     if (auto ok = space_.validate(); !ok)
         return failed(ArmPlanStatus::BadRequest, ok.error().message);
@@ -288,7 +401,8 @@ ArmPlan ArmPlanner::plan(const ArmPlanRequest& request) {
         return finish(std::move(p));
     }
 
-    const core::Deadline deadline(request.timeLimit, request.cancel);
+    // CPU time of this thread: a seed gives the same search on a loaded machine.
+    const auto deadline = core::Deadline::threadCpu(request.timeLimit, request.cancel);
     const core::Rng root(request.seed);
     core::Rng samplerRng = root.fork("arm-sampler");
     core::Rng plannerRng = root.fork("arm-planner");
@@ -426,7 +540,8 @@ ArmPlan ArmPlanner::plan(const ArmPlanRequest& request) {
 
     core::Stopwatch smoothClock;
     JointPath path = raw;
-    const core::Deadline smoothDeadline(request.smoothingTimeLimit, request.cancel);
+    const auto smoothDeadline =
+        core::Deadline::threadCpu(request.smoothingTimeLimit, request.cancel);
     result.smoothing = smoothPath(path, checker, smoothRng, request.smoothing, smoothDeadline);
     result.smoothingTime = smoothClock.seconds();
     result.smoothingChecks = checker.checks() - result.planningChecks;

@@ -10,7 +10,8 @@
 // custom OMPL state sampler, the planners' own RNG re-seeded before each solve, and a
 // deterministic nearest-neighbour structure), so the same request gives the same trajectory
 // bit for bit, whatever ran before in the process, provided the solve finishes within its
-// time limit.
+// time limit. The time limits count the calling thread's CPU time, so the load of the
+// machine does not change where a search stops (a sanitizer build's slowdown does).
 
 #include <cstdint>
 #include <optional>
@@ -55,7 +56,7 @@ struct ArmPlanRequest {
     JointVector start;
     std::vector<JointVector> goals; ///< any one of them will do (e.g. several IK solutions)
     ArmPlannerType planner = ArmPlannerType::RRTConnect;
-    double timeLimit = 1.0; ///< s for the planner's search (> 0)
+    double timeLimit = 1.0; ///< s of this thread's CPU time for the planner's search (> 0)
     /// After its first solution an asymptotically optimal planner keeps refining for this
     /// many iterations (deterministic) or optimizationTime seconds, whichever ends first
     /// (within timeLimit). Only the iteration bound keeps results repeatable across machines.
@@ -64,9 +65,17 @@ struct ArmPlanRequest {
     std::uint64_t seed = 0;
     core::CancelToken cancel;
     SmoothingOptions smoothing;
-    double smoothingTimeLimit = 0.5; ///< s; smoothing stops early with a valid path
+    double smoothingTimeLimit = 0.5; ///< s of CPU time; smoothing stops early with a valid path
     bool timeTrajectory = true;
     TimingOptions timing;
+    /// Shortcut and smooth in time coordinates (the search stays in joint units): each joint
+    /// divided by its velocity limit, so the length the post-processing minimises is (close
+    /// to) the time the motion takes and a slow joint (TIAGo's torso, 0.07 m/s against about
+    /// 2 rad/s for the arm) no longer counts as cheap as a fast one. Collision checks stay
+    /// at the resolution in joint units (JointSpace::stepScale).
+    /// Measured on the thesis worlds: about 3 % shorter executions, within the noise of
+    /// the seeds, so it is off by default.
+    bool timeMetric = false;
 };
 
 struct ArmPlan {
@@ -104,6 +113,9 @@ public:
     [[nodiscard]] double motionResolution() const { return resolution_; }
 
 private:
+    /// plan() in the space's own coordinates.
+    [[nodiscard]] ArmPlan planDirect(const ArmPlanRequest& request);
+
     JointSpace space_;
     StateValidity* validity_;
     double resolution_;

@@ -27,7 +27,24 @@ core::Status JointSpace::validate() const {
             return core::fail(
                 core::badInput("joint '" + names[i] + "': velocity limit must be positive"));
     }
+    if (!stepScale.empty()) {
+        if (stepScale.size() != n)
+            return core::fail(core::badInput("joint space: " + std::to_string(n) + " names but " +
+                                             std::to_string(stepScale.size()) + " step scales"));
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(stepScale[i]) || stepScale[i] <= 0)
+                return core::fail(
+                    core::badInput("joint '" + names[i] + "': step scale must be positive"));
+    }
     return {};
+}
+
+double JointSpace::scaledDelta(std::span<const double> a, std::span<const double> b) const {
+    if (stepScale.empty()) return maxJointDelta(a, b);
+    double m = 0;
+    for (std::size_t i = 0; i < a.size() && i < stepScale.size(); ++i)
+        m = std::max(m, std::abs(a[i] - b[i]) / stepScale[i]);
+    return m;
 }
 
 bool JointSpace::contains(std::span<const double> q, double tolerance) const {
@@ -77,7 +94,7 @@ bool MotionChecker::stateValid(std::span<const double> q) {
 }
 
 bool MotionChecker::motionValid(std::span<const double> a, std::span<const double> b) {
-    const double delta = maxJointDelta(a, b);
+    const double delta = space_->scaledDelta(a, b);
     const int steps = std::max(1, static_cast<int>(std::ceil(delta / resolution_)));
     // End state first (most likely to fail), then bisection order so collisions are found
     // early: the van der Corput sequence over the interior samples.

@@ -103,14 +103,15 @@ std::vector<double> fitDurations(std::span<const JointVector> path, std::span<co
 }
 
 // Number of samples on segment i so no joint moves more than res between two of them.
-int samplesFor(const JointTrajectory& tr, std::size_t i, double res) {
+int samplesFor(const JointTrajectory& tr, std::size_t i, double res, const JointSpace& space) {
     const auto& t = tr.knotTimes();
     const double d = t[i + 1] - t[i];
     const auto a = tr.sample(t[i]), b = tr.sample(t[i + 1]);
     double peak = 0;
     for (std::size_t k = 0; k < a.position.size(); ++k)
         peak = std::max(
-            peak, hermitePeakVel(a.position[k], a.velocity[k], b.position[k], b.velocity[k], d));
+            peak, hermitePeakVel(a.position[k], a.velocity[k], b.position[k], b.velocity[k], d) /
+                      (k < space.stepScale.size() ? space.stepScale[k] : 1.0));
     return std::max(1, static_cast<int>(std::ceil(peak * d / res)));
 }
 
@@ -132,7 +133,7 @@ std::vector<std::size_t> invalidSegments(const JointTrajectory& tr, MotionChecke
             };
             if (atRest(a.velocity) && atRest(b.velocity)) continue;
         }
-        const int n = samplesFor(tr, i, checker.resolution());
+        const int n = samplesFor(tr, i, checker.resolution(), checker.space());
         for (int k = 1; k <= n; ++k) {
             const double time = t[i] + (t[i + 1] - t[i]) * k / n;
             if (!checker.stateValid(tr.sample(time).position)) {

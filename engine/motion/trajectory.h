@@ -36,6 +36,7 @@ public:
     }
     [[nodiscard]] const std::vector<double>& knotTimes() const { return times_; }
     [[nodiscard]] const std::vector<JointVector>& knotPositions() const { return positions_; }
+    [[nodiscard]] const std::vector<JointVector>& knotVelocities() const { return velocities_; }
 
     /// Position and velocity at t, clamped to [0, duration()].
     [[nodiscard]] TrajectorySample sample(double t) const;

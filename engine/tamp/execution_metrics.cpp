@@ -39,7 +39,8 @@ core::Json ExecutionMetrics::toJson() const {
                       {"baseRotation", baseRotation}, {"armPathLength", armPathLength},
                       {"baseMoves", baseMoves},       {"gripperEvents", gripperEvents},
                       {"lowerBound", bound},          {"lowerBoundBase", boundBase},
-                      {"lowerBoundArm", boundArm},    {"durationOverBound", ratio()}};
+                      {"lowerBoundArm", boundArm},    {"lowerBoundArmAll", boundArmAll},
+                      {"durationOverBound", ratio()}};
 }
 
 ExecutionMetrics ExecutionMetrics::fromJson(const core::Json& j) {
@@ -53,6 +54,7 @@ ExecutionMetrics ExecutionMetrics::fromJson(const core::Json& j) {
     m.bound = number(j, "lowerBound");
     m.boundBase = number(j, "lowerBoundBase");
     m.boundArm = number(j, "lowerBoundArm");
+    m.boundArmAll = number(j, "lowerBoundArmAll");
     return m;
 }
 
@@ -115,16 +117,27 @@ ExecutionMetrics computeMetrics(const ExecutionRecord& record, const MotionLimit
     }
 
     std::vector<double> vmax(keyJoints.size(), 0.0);
-    for (std::size_t k = 0; k < keyJoints.size(); ++k)
+    std::vector<char> driving(keyJoints.size(), 0);
+    for (std::size_t k = 0; k < keyJoints.size(); ++k) {
         if (auto it = limits.jointVelocity.find(keyJoints[k]); it != limits.jointVelocity.end())
             vmax[k] = it->second;
-    for (std::size_t i = 1; i < keys.size(); ++i) {
-        double t = 0.0;
-        for (std::size_t k = 0; k < vmax.size() && k < keys[i].size(); ++k)
-            if (vmax[k] > 0) t = std::max(t, std::abs(keys[i][k] - keys[i - 1][k]) / vmax[k]);
-        m.boundArm += t;
+        driving[k] =
+            std::ranges::find(limits.whileDriving, keyJoints[k]) != limits.whileDriving.end();
     }
-    m.bound = m.boundBase + m.boundArm;
+    double allJoints = 0.0; // every arm move with all its joints, the base overlapped
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        double t = 0.0, all = 0.0;
+        for (std::size_t k = 0; k < vmax.size() && k < keys[i].size(); ++k) {
+            if (vmax[k] <= 0) continue;
+            const double tk = std::abs(keys[i][k] - keys[i - 1][k]) / vmax[k];
+            all = std::max(all, tk);
+            if (!driving[k]) t = std::max(t, tk);
+        }
+        m.boundArm += t;
+        allJoints += all;
+    }
+    m.boundArmAll = allJoints;
+    m.bound = std::max(m.boundBase + m.boundArm, allJoints);
     return m;
 }
 

@@ -18,11 +18,16 @@
 //   (joint-space distance at the joint limits; any path between the two takes at least
 //   that long, however it is shaped);
 // - nothing for the gripper, whose timing is the executors' fixed 0.5 s, not a limit.
+// Joints listed in MotionLimits::whileDriving (TIAGo's torso: the executors lift it while the
+// base drives) may overlap the base moves, so the bound is the larger of
+//   base + sum_i max_{j not while driving} |dq_ij| / v_j   (base and arm in turn), and
+//   sum_i max_j |dq_ij| / v_j                               (every arm move, base overlapped).
 // Both parts stay below the time the record's motions take as long as they respect the
 // limits (the base follower and the arm timing do), so bound <= duration.
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/json.h"
 
@@ -36,6 +41,8 @@ struct MotionLimits {
     double baseSpeed = 0.0;                      ///< m/s, forward
     double baseYawRate = 0.0;                    ///< rad/s
     std::map<std::string, double> jointVelocity; ///< by joint name: rad/s (m/s for the torso)
+    /// Joints the executors may move while the base drives (their time can overlap it).
+    std::vector<std::string> whileDriving;
     [[nodiscard]] bool empty() const {
         return baseSpeed <= 0 && baseYawRate <= 0 && jointVelocity.empty();
     }
@@ -51,8 +58,13 @@ struct ExecutionMetrics {
     int baseMoves = 0;      ///< actions whose base trajectory moved the base
     int gripperEvents = 0;  ///< grasps and releases the arm bound goes through
     double boundBase = 0.0; ///< s
-    double boundArm = 0.0;  ///< s
-    double bound = 0.0;     ///< s: boundBase + boundArm
+    double boundArm = 0.0;  ///< s: the arm moves without the joints that may move while driving
+    /// s: the arm moves with every joint, the joints that may move while driving included
+    /// (their time may overlap the base moves).
+    double boundArmAll = 0.0;
+    /// s: max(boundBase + boundArm, boundArmAll); boundBase + boundArm when no joint moves
+    /// while driving.
+    double bound = 0.0;
     /// duration / bound (>= 1); 0 when there is no bound (nothing moved, no limits).
     [[nodiscard]] double ratio() const { return bound > 0 ? duration / bound : 0.0; }
 

@@ -155,6 +155,9 @@ struct GeometricBackend::Impl {
             for (const char* n : tiago::kArmTorsoJoints)
                 out.jointNames.emplace_back(n);
         for (const auto& s : t.sampleAtRate(options.trajectoryRate)) {
+            // A motion starts where the previous one stopped: keep the times strictly
+            // increasing (ROS trajectories need it) by not repeating the shared knot.
+            if (!out.times.empty() && t0 + s.time <= out.times.back() + 1e-9) continue;
             out.times.push_back(t0 + s.time);
             out.points.push_back(s.position);
         }
@@ -163,6 +166,7 @@ struct GeometricBackend::Impl {
         if (out.jointNames.empty())
             for (const char* n : tiago::kArmTorsoJoints)
                 out.jointNames.emplace_back(n);
+        if (!out.times.empty() && t <= out.times.back() + 1e-9) return;
         std::vector<double> p(tiago::kArmTorsoIndices.size());
         for (std::size_t i = 0; i < p.size(); ++i)
             p[i] = config[tiago::kArmTorsoIndices[i]];
@@ -336,6 +340,25 @@ struct GeometricBackend::Impl {
         ActionFailure failure;
     };
 
+    /// Seconds the robot needs from q to `goal` at its limits: the base's drive and turn,
+    /// then the slowest arm or torso joint (a lower bound on the motion, used to rank IK
+    /// solutions).
+    double motionCost(const Eigen::VectorXd& goal) const {
+        static const motion::JointSpace arm = motion::tiagoArmTorsoSpace();
+        static const nav::BaseLimits base;
+        const double d = std::hypot(goal[tiago::kBaseX] - q[tiago::kBaseX],
+                                    goal[tiago::kBaseY] - q[tiago::kBaseY]);
+        const double yaw =
+            std::abs(std::remainder(goal[tiago::kBaseYaw] - q[tiago::kBaseYaw], 2 * kPi));
+        double t = d > 1e-6 ? d / base.maxForward + yaw / base.maxYawRate : 0.0;
+        double slowest = 0;
+        for (std::size_t k = 0; k < arm.dimension(); ++k) {
+            const int i = tiago::kArmTorsoIndices[k];
+            slowest = std::max(slowest, std::abs(goal[i] - q[i]) / arm.maxVelocity[k]);
+        }
+        return t + slowest;
+    }
+
     /// Arm first, then whole body, over the targets; the best failure when none works.
     IkOutcome solveIk(const std::vector<Isometry3d>& targets, std::optional<world::EntityId> ref,
                       std::optional<world::EntityId> grasped, const core::Deadline& stop,
@@ -371,8 +394,23 @@ struct GeometricBackend::Impl {
                 ik::IkResult res = solver.solve(r, ikRng, rc.get(), stop.token());
                 placeRobot(q);
                 if (res.ok()) {
+                    // More solutions for the same target, and the one the robot reaches
+                    // soonest wins: the first one found is often a wide reconfiguration.
+                    Eigen::VectorXd bestQ = res.q;
+                    double bestCost = motionCost(res.q);
+                    for (int extra = 0; extra < options.ikAlternatives && !stop.stop(); ++extra) {
+                        ik::IkRequest ra = r;
+                        ra.firstAttempt = res.attempts + extra * 4;
+                        ik::IkResult alt = solver.solve(ra, ikRng, rc.get(), stop.token());
+                        placeRobot(q);
+                        if (!alt.ok()) continue;
+                        if (const double c = motionCost(alt.q); c < bestCost) {
+                            bestCost = c;
+                            bestQ = alt.q;
+                        }
+                    }
                     out.times.ik += sw.seconds();
-                    return {true, res.q, i, mode == ik::IkMode::WholeBody, {}};
+                    return {true, bestQ, i, mode == ik::IkMode::WholeBody, {}};
                 }
                 // A solution that touches the reference and items: the items are what
                 // inference can act on (move them), so report them.
@@ -406,17 +444,73 @@ struct GeometricBackend::Impl {
         return best;
     }
 
-    std::vector<Eigen::VectorXd> carryConfigs() const {
+    /// The carrying configurations (thesis 6.1.1's "up_pos") at the current base. With
+    /// keepTorso, each keeps the torso where it is: the arm posture is what carrying needs,
+    /// and the torso is by far the slowest joint (0.07 m/s, 5 s over its range), so going
+    /// back to the named height after every pick and place would dominate the execution time.
+    std::vector<Eigen::VectorXd> carryConfigs(bool keepTorso = false) const {
         std::vector<Eigen::VectorXd> out;
         for (auto name : tiago::kCarryConfigurations) {
             auto c = model->namedConfiguration(name);
             if (!c) continue;
             Eigen::VectorXd full = q;
             for (int i : tiago::kArmTorsoIndices)
-                full[i] = (*c)[i];
+                if (!(keepTorso && i == tiago::kTorso)) full[i] = (*c)[i];
             out.push_back(full);
         }
         return out;
+    }
+
+    /// Moves the torso towards `height` while the base follows the samples `out` received
+    /// since index `firstSample` (the drive that just ended at `clock`), at the torso's
+    /// velocity limit and only where every sampled pose of the drive is collision-free with
+    /// the torso where it is then. Tried in turn: the whole way at the end of the drive
+    /// (the robot has left the furniture it stood at, where a held item may be just above
+    /// the board), at its start, then half the way at the end. The arm joints stay in their
+    /// carrying posture; the arm planner continues from the torso reached.
+    void torsoDuringDrive(double height, std::size_t firstSample,
+                          const std::vector<world::EntityId>& ignored, ActionOutcome& out,
+                          double clock) {
+        const auto& base = out.trajectory.base;
+        if (firstSample >= base.times.size()) return;
+        const double t0 = base.times[firstSample];
+        const double from = q[tiago::kTorso];
+        const double speed = motion::tiagoArmTorsoSpace().maxVelocity[0];
+        const double dz = height - from;
+        const double sign = dz > 0 ? 1.0 : -1.0;
+        const double full = std::min(std::abs(dz) / speed, clock - t0);
+        struct Schedule {
+            double start, duration;
+        };
+        // Latest first, then shorter: near furniture a lower carrying posture may put the
+        // held item into the board, so on arrival the torso may only get part of the way.
+        std::vector<Schedule> schedules;
+        for (double part : {1.0, 0.75, 0.5, 0.25}) {
+            schedules.push_back({clock - part * full, part * full});
+            if (part == 1.0) schedules.push_back({t0, full});
+        }
+        for (const Schedule& plan : schedules) {
+            if (plan.duration < 0.05) continue;
+            auto torsoAt = [&](double t) {
+                return from + sign * speed * std::clamp(t - plan.start, 0.0, plan.duration);
+            };
+            Eigen::VectorXd c = q;
+            bool free = true;
+            for (std::size_t k = firstSample; k < base.times.size() && free; ++k) {
+                if (base.times[k] <= plan.start) continue; // still at the old height
+                const BasePose& p = base.poses[k];
+                tiago::setBase(c, p.x, p.y, p.theta);
+                c[tiago::kTorso] = torsoAt(base.times[k]);
+                free = !robotCollides(c, ignored);
+            }
+            placeRobot(q);
+            if (!free) continue;
+            appendStill(out.trajectory.arm, q, plan.start);
+            q[tiago::kTorso] = torsoAt(clock);
+            appendStill(out.trajectory.arm, q, plan.start + plan.duration);
+            placeRobot(q);
+            return;
+        }
     }
 
     /// Moves the base when the IK solution needs it, then plans the arm to `goal`.
@@ -435,7 +529,11 @@ struct GeometricBackend::Impl {
             };
             if (robotCollides(atTarget(q), ignored)) {
                 bool switched = false;
-                for (const auto& c : carryConfigs()) {
+                // The torso where it is first (it is slow), then the named heights.
+                std::vector<Eigen::VectorXd> carry = carryConfigs(true);
+                for (auto& c : carryConfigs())
+                    carry.push_back(std::move(c));
+                for (const auto& c : carry) {
                     if (robotCollides(atTarget(c), ignored)) continue;
                     if (planArm({c}, ignored, stop, out, clock)) continue;
                     switched = true;
@@ -447,7 +545,9 @@ struct GeometricBackend::Impl {
                                          "the whole-body IK chose",
                                          {}};
             }
+            const std::size_t firstSample = out.trajectory.base.times.size();
             if (auto f = driveBase(target, stop, out, clock)) return f;
+            torsoDuringDrive(goal[tiago::kTorso], firstSample, ignored, out, clock);
         }
         if (auto why = planArm({goal}, ignored, stop, out, clock))
             return ActionFailure{FailureKind::NoArmPath, "arm path to the target: " + *why, {}};
@@ -459,6 +559,13 @@ struct GeometricBackend::Impl {
     std::optional<ActionFailure> retreat(const std::vector<world::EntityId>& ignored,
                                          const core::Deadline& stop, ActionOutcome& out,
                                          double& clock) {
+        // The torso stays where it is when a carrying posture is free there; otherwise the
+        // named configurations, torso included.
+        std::vector<Eigen::VectorXd> keep;
+        for (const auto& c : carryConfigs(true))
+            if (!robotCollides(c, ignored)) keep.push_back(c);
+        placeRobot(q);
+        if (!keep.empty() && !planArm(keep, ignored, stop, out, clock)) return std::nullopt;
         auto why = planArm(carryConfigs(), ignored, stop, out, clock);
         if (why)
             return ActionFailure{FailureKind::NoArmPath,

@@ -30,8 +30,11 @@ namespace ts::tamp {
 struct GeometricOptions {
     bool topGrasp = true;
     bool sideGrasp = true;
-    int ikAttempts = 12;          ///< IK restarts per solve (whole body: twice as many)
-    double ikTimeBudget = 0.25;   ///< s per IK solve, a safety cap
+    int ikAttempts = 12;        ///< IK restarts per solve (whole body: twice as many)
+    double ikTimeBudget = 0.25; ///< s per IK solve, a safety cap
+    /// After an IK success, this many more solves of the same target; the solution the
+    /// robot reaches soonest (base travel, then the slowest joint) is taken.
+    int ikAlternatives = 2;
     int maxGraspCandidates = 9;   ///< candidates tried per mode
     double armPlanTime = 1.5;     ///< s per RRTConnect query
     double basePlanTime = 1.0;    ///< s per grid query

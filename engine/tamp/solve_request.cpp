@@ -5,6 +5,7 @@
 
 #include "motion/joint_space.h"
 #include "nav/path_follower.h"
+#include "robot/tiago.h"
 #include "world/pddl_names.h"
 
 namespace ts::tamp {
@@ -17,6 +18,8 @@ MotionLimits executorLimits() {
     const motion::JointSpace arm = motion::tiagoArmTorsoSpace();
     for (std::size_t i = 0; i < arm.names.size(); ++i)
         limits.jointVelocity[arm.names[i]] = arm.maxVelocity[i];
+    // GeometricBackend lifts the torso while the base drives to a pick or place.
+    limits.whileDriving = {std::string(robot::tiago::kArmTorsoJoints[0])};
     return limits;
 }
 

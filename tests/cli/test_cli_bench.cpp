@@ -140,7 +140,13 @@ TEST(CliBench, SolveWritesTheExecutionMetricsIntoTheRecordAndTheTable) {
     EXPECT_GE(m.value("gripperEvents", 0), 2); // a pick and a place at least
     EXPECT_GT(m.value("lowerBoundBase", 0.0), 0.0);
     EXPECT_GT(m.value("lowerBoundArm", 0.0), 0.0);
-    EXPECT_NEAR(bound, m.value("lowerBoundBase", 0.0) + m.value("lowerBoundArm", 0.0), 1e-9);
+    // The torso may move while the base drives: the bound is the larger of base and arm in
+    // turn and every arm move with the torso.
+    EXPECT_NEAR(bound,
+                std::max(m.value("lowerBoundBase", 0.0) + m.value("lowerBoundArm", 0.0),
+                         m.value("lowerBoundArmAll", 0.0)),
+                1e-9);
+    EXPECT_GT(m.value("lowerBoundArmAll", 0.0), 0.0);
     EXPECT_GT(bound, 0.0);
     EXPECT_LE(bound, duration);
     EXPECT_NEAR(m.value("durationOverBound", 0.0), duration / bound, 1e-9);

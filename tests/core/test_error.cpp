@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "core/cancel.h"
 #include "core/result.h"
 
@@ -56,6 +59,24 @@ TEST(Cancel, DeadlineExpiresAndHonoursToken) {
     EXPECT_FALSE(d.stop());
     s.cancel();
     EXPECT_TRUE(d.stop());
+}
+
+// A CPU-time deadline counts only the polling thread's work: sleeping (a loaded machine
+// giving the thread no CPU) does not use it up, spinning does.
+TEST(Cancel, ThreadCpuDeadlineCountsOnlyThisThreadsWork) {
+    Deadline cpu = Deadline::threadCpu(0.02);
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    EXPECT_FALSE(cpu.expired());
+    EXPECT_LT(cpu.elapsed(), 0.02);
+    while (!cpu.expired()) {
+    }
+    EXPECT_GE(cpu.elapsed(), 0.02);
+    EXPECT_FALSE(Deadline::threadCpu(0.0).expired()); // no budget: never
+    CancelSource s;
+    Deadline c = Deadline::threadCpu(100.0, s.token());
+    EXPECT_FALSE(c.stop());
+    s.cancel();
+    EXPECT_TRUE(c.stop());
 }
 
 } // namespace

@@ -108,6 +108,40 @@ TEST(IkSolver, ArmTorsoReachesRandomTargets) {
     EXPECT_GE(ok, 59);
 }
 
+// A later first attempt skips the caller's seed and the first restarts: the same target
+// then gives other solutions (the executors compare a few and keep the nearest).
+TEST(IkSolver, ALaterFirstAttemptFindsAnotherSolution) {
+    const auto& model = test::tiago();
+    core::Rng targets(21);
+    std::printf("seed 21\n");
+    IkOptions options;
+    options.timeBudget = 0.1;
+    IkSolver solver(model, options);
+    const Eigen::VectorXd home = test::named("home");
+    int compared = 0, different = 0;
+    for (int k = 0; k < 20; ++k) {
+        Eigen::VectorXd goal = home;
+        for (int i : kArmTorsoIndices)
+            goal[i] = targets.uniform(model->lowerLimits()[i], model->upperLimits()[i]);
+        IkRequest request;
+        request.world_T_target = graspPose(goal);
+        request.seed = home;
+        core::Rng rng(5);
+        const IkResult first = solver.solve(request, rng);
+        if (!first.ok()) continue;
+        request.firstAttempt = first.attempts + 3;
+        const IkResult later = solver.solve(request, rng);
+        if (!later.ok()) continue;
+        checkPose(later.q, request.world_T_target, 1e-5, 1e-4);
+        EXPECT_TRUE(model->withinLimits(later.q));
+        EXPECT_LE(later.attempts, options.maxAttempts);
+        ++compared;
+        if ((later.q - first.q).cwiseAbs().maxCoeff() > 1e-3) ++different;
+    }
+    EXPECT_GE(compared, 5);
+    EXPECT_GT(different, compared / 2);
+}
+
 TEST(IkSolver, WholeBodyMovesTheBase) {
     const auto& model = test::tiago();
     core::Rng rng(3);

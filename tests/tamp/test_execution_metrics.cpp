@@ -130,6 +130,22 @@ TEST(ExecutionMetrics, YawWrapsAndATurnInPlaceIsBoundedByTheYawRate) {
     EXPECT_LE(m.bound, m.duration);
 }
 
+// A torso that may move while the base drives: base and arm in turn count the arm joints
+// only; every arm move with the torso is the other bound, and the larger one holds.
+TEST(ExecutionMetrics, AJointThatMovesWhileDrivingMayOverlapTheBase) {
+    MotionLimits limits = tiagoLimits();
+    limits.whileDriving = {"torso_lift_joint"};
+    const ExecutionMetrics m = computeMetrics(handBuilt(), limits);
+    EXPECT_NEAR(m.boundBase, 3.0, 1e-12);
+    // q0 -> q2: arm_1 1 rad at 1.95; q2 -> q3: arm_7 2 rad at 1.76.
+    EXPECT_NEAR(m.boundArm, 1.0 / 1.95 + 2.0 / 1.76, 1e-12);
+    EXPECT_NEAR(m.boundArmAll, 2 * 0.1 / 0.07, 1e-12);
+    EXPECT_NEAR(m.bound, std::max(m.boundBase + m.boundArm, m.boundArmAll), 1e-12);
+    EXPECT_LE(m.bound, computeMetrics(handBuilt(), tiagoLimits()).bound);
+    const ExecutionMetrics back = ExecutionMetrics::fromJson(m.toJson());
+    EXPECT_DOUBLE_EQ(back.boundArmAll, m.boundArmAll);
+}
+
 TEST(ExecutionMetrics, UnknownLimitsLeaveTheirPartOut) {
     MotionLimits noArm = tiagoLimits();
     noArm.jointVelocity.clear();

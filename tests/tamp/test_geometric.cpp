@@ -77,6 +77,57 @@ TEST(Geometric, TabletopSolvesWithItsStoredGoal) {
     });
 }
 
+/// The torso (first arm joint) at time t, linearly between the samples.
+double torsoAt(const JointTrajectory& arm, double t) {
+    if (arm.times.empty()) return std::nan("");
+    if (t <= arm.times.front()) return arm.points.front()[0];
+    for (std::size_t i = 1; i < arm.times.size(); ++i)
+        if (t <= arm.times[i]) {
+            const double s = (t - arm.times[i - 1]) / (arm.times[i] - arm.times[i - 1]);
+            return arm.points[i - 1][0] + s * (arm.points[i][0] - arm.points[i - 1][0]);
+        }
+    return arm.points.back()[0];
+}
+
+// The torso is the slow joint (0.07 m/s): the executors keep its height in the carrying
+// posture instead of going back to the named one, and move it towards the next grasp while
+// the base drives.
+TEST(Geometric, TheTorsoKeepsItsHeightWhileCarryingAndMovesWhileTheBaseDrives) {
+    auto f = load("tabletop.xml");
+    ASSERT_TRUE(f);
+    auto backend = GeometricBackend::create(f->doc, f->model, 1);
+    ASSERT_TRUE(backend) << backend.error().format();
+    auto planner = makePddlPlanner();
+    SolveOptions o = solveOptions(f->doc).value();
+    o.seed = 1;
+    o.timeoutSeconds = 120;
+    const auto r = solve(**backend, *planner, f->domain, o, {});
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    const double named = f->model->namedConfiguration("carry_high").value()[robot::tiago::kTorso];
+    int movedWhileDriving = 0, keptAfterPick = 0, picks = 0;
+    for (const ActionTrajectory& a : r.record.trajectories) {
+        SCOPED_TRACE(a.action);
+        for (std::size_t i = 1; i < a.arm.times.size(); ++i)
+            EXPECT_GT(a.arm.times[i], a.arm.times[i - 1]);
+        if (a.base.times.size() >= 2 && !a.arm.empty()) {
+            const double t0 = a.base.times.front(), t1 = a.base.times.back();
+            if (std::abs(torsoAt(a.arm, t1) - torsoAt(a.arm, t0)) > 0.01) ++movedWhileDriving;
+        }
+        if (a.action.starts_with("(pick") && !a.attachments.empty() && !a.arm.empty()) {
+            ++picks;
+            const double atGrasp = torsoAt(a.arm, a.attachments.front().time);
+            const double carried = a.arm.points.back()[0];
+            if (std::abs(atGrasp - named) > 0.02 && std::abs(carried - atGrasp) < 1e-9)
+                ++keptAfterPick;
+        }
+    }
+    EXPECT_GT(picks, 0);
+    EXPECT_GT(keptAfterPick, 0);
+    EXPECT_GT(movedWhileDriving, 0);
+    ASSERT_TRUE(r.record.metrics);
+    EXPECT_LE(r.record.metrics->bound, r.record.metrics->duration + 1e-9);
+}
+
 TEST(Geometric, SnapshotNamesEveryItemAndFurniturePiece) {
     auto f = load("tabletop.xml");
     ASSERT_TRUE(f);
