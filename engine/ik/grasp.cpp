@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 namespace ts::ik {
 
@@ -28,6 +30,16 @@ Eigen::Vector3d raised(Eigen::Vector3d p, const Eigen::Vector3d& approach, doubl
     const double want = std::min(bottom + o.palmClearance, top - 0.005);
     if (p.z() < want) p.z() = want;
     return p;
+}
+
+// The same horizontal approach near the object's top, when that differs from `p`.
+std::optional<Eigen::Vector3d> highVariant(const Eigen::Vector3d& p,
+                                           const Eigen::Vector3d& approach, double top,
+                                           const GraspOptions& o) {
+    if (o.highGraspBelowTop <= 0 || std::abs(approach.z()) > 0.3) return std::nullopt;
+    const double z = top - o.highGraspBelowTop;
+    if (z < p.z() + 0.01) return std::nullopt;
+    return Eigen::Vector3d(p.x(), p.y(), z);
 }
 
 GraspCandidate makeCandidate(const Eigen::Vector3d& surfacePoint, const Eigen::Matrix3d& R,
@@ -73,15 +85,19 @@ void boxCandidates(const Eigen::Vector3d& size, const geometry::Pose& world_T_ob
                                     std::abs(R(2, 2)) * size.z());
         const Eigen::Vector3d surface =
             raised(c + 0.5 * size[axis] * n, approach, c.z() - halfZ, c.z() + halfZ, o);
+        const auto high = highVariant(surface, approach, c.z() + halfZ, o);
         for (int k = 1; k <= 2; ++k) {
             const int across = (axis + k) % 3;
             const double width = size[across];
             if (width > o.maxWidth) continue;
             const Eigen::Vector3d fingers = levelFingers(approach, R.col(across));
-            out.push_back(makeCandidate(surface, frameFrom(approach, fingers), o,
-                                        std::string(isTop ? "top " : "side ") + kFaceNames[f] +
-                                            " fingers " + "xyz"[across],
-                                        isTop, width));
+            const std::string label =
+                std::string(isTop ? "top " : "side ") + kFaceNames[f] + " fingers " + "xyz"[across];
+            out.push_back(
+                makeCandidate(surface, frameFrom(approach, fingers), o, label, isTop, width));
+            if (high)
+                out.push_back(makeCandidate(*high, frameFrom(approach, fingers), o, label + " high",
+                                            isTop, width));
         }
     }
 }
@@ -116,6 +132,11 @@ void cylinderCandidates(double radius, double height, const geometry::Pose& worl
                               t);
                 out.push_back(
                     makeCandidate(surface, frameFrom(approach, fingers), o, label, false, width));
+                if (j + 1 == nt) {
+                    if (auto high = highVariant(surface, approach, c.z() + halfZ, o))
+                        out.push_back(makeCandidate(*high, frameFrom(approach, fingers), o,
+                                                    std::string(label) + " high", false, width));
+                }
             }
         }
     }

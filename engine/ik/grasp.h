@@ -42,6 +42,10 @@ struct GraspOptions {
     /// lowest point (TIAGo's palm reaches 0.039 m below the grasp frame, plus d_safe), so
     /// the palm clears the surface the object stands on. Never above the object's top.
     double palmClearance = 0.05;
+    /// Side grasps are also offered this far below the object's top (m) when that is at
+    /// least 1 cm above the raised grasp: the forearm (TIAGo arm_5: a 0.066 m capsule) then
+    /// clears the front edge of a shelf board it reaches over. 0 = off.
+    double highGraspBelowTop = 0.01;
     int cylinderAngles = 8;  ///< alpha samples around the axis (eq. 19)
     int cylinderHeights = 1; ///< t samples in (-1, 1); 1 = mid-height only
     int sphereAzimuths = 8;  ///< phi samples (eq. 20)

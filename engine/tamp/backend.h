@@ -67,6 +67,9 @@ struct ActionFailure {
     /// The world is not as it was before the action (the item is in the gripper or already
     /// released): the symbolic state no longer matches, so the loop cannot try again.
     bool worldChanged = false;
+    /// The robot's limit that likely stops a NoIk / IkCollidesWithReference failure
+    /// ("depth: its nearest side grasp is ..."); empty when none is known.
+    std::string limit{};
 };
 
 /// Seconds spent per motion subsystem (accumulated into the loop's totals).
@@ -158,9 +161,9 @@ public:
     /// `support` set, `pinnedFor` = the item), or bad input saying why the pin is refused:
     /// unknown names or surface (empty: the support's first), off the surface, inside
     /// something the robot cannot move. The default refuses every pin.
-    [[nodiscard]] virtual core::Result<ArmPosInfo>
-    resolvePin(const std::string& item, const std::string& support,
-               const world::GoalPin& pin) const {
+    [[nodiscard]] virtual core::Result<ArmPosInfo> resolvePin(const std::string& item,
+                                                              const std::string& support,
+                                                              const world::GoalPin& pin) const {
         (void)support;
         (void)pin;
         return core::fail(

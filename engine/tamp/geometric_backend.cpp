@@ -19,6 +19,7 @@
 #include "nav/grid_planner.h"
 #include "nav/path_follower.h"
 #include "robot/tiago.h"
+#include "tamp/reach_limits.h"
 #include "world/global_poses.h"
 #include "world/goal.h"
 #include "world/grid_map.h"
@@ -107,11 +108,14 @@ struct GeometricBackend::Impl {
         const std::array<std::array<double, 3>, 4> edges = {
             {{hx - lx, 1, 0}, {hx + lx, -1, 0}, {hy - ly, 0, 1}, {hy + ly, 0, -1}}};
         std::optional<Reach> best;
+        const world::Entity* e = scene.find(owner);
         for (const auto& [gap, ex, ey] : edges) {
             const double ox = ex != 0 ? ex * (hx + kStandOff) : lx;
             const double oy = ey != 0 ? ey * (hy + kStandOff) : ly;
             Vector3d w = world_T_surface->isometry() * Vector3d(ox, oy, 0.0);
             if (!world::isFree(floor.dilated, w.x(), w.y())) continue;
+            // A shelf's sides and back: the hand cannot come in over them.
+            if (e && edgeWalled(scene, *e, surf, ex, ey, lx, ly)) continue;
             if (!best || gap < best->edgeGap) best = Reach{gap, w};
         }
         return best;
@@ -288,15 +292,19 @@ struct GeometricBackend::Impl {
     }
 
     // --- grasps and IK -------------------------------------------------------------------
+    [[nodiscard]] ik::GraspOptions graspOptions() const {
+        ik::GraspOptions go;
+        go.allowTop = options.topGrasp;
+        go.allowSide = options.sideGrasp;
+        return go;
+    }
+
     /// Grasp candidates for an entity (its first shape), those facing the robot first.
     std::vector<Isometry3d> graspCandidates(world::EntityId item) {
         const world::Entity* e = scene.find(item);
         if (!e || e->shapes.empty()) return {};
         geometry::Pose world_T_shape = scene.globalPose(item) * e->shapes.front().entity_T_shape;
-        ik::GraspOptions go;
-        go.allowTop = options.topGrasp;
-        go.allowSide = options.sideGrasp;
-        auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, go);
+        auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, graspOptions());
         // Approaching from the nearest open edge of the support first: the reach over the
         // furniture is shortest there (and the whole-body IK puts the base behind the
         // approach); otherwise from where the robot stands.
@@ -560,6 +568,10 @@ ActionOutcome GeometricBackend::pick(const PickRequest& r, const core::Deadline&
     auto ik = m.solveIk(targets, ref, item, stop, out);
     if (!ik.ok) {
         out.failure = ik.failure;
+        if (out.failure.kind == FailureKind::NoIk ||
+            out.failure.kind == FailureKind::IkCollidesWithReference)
+            if (auto v = reachLimit(m.scene, *item, m.graspOptions(), ReachGrade::Practical))
+                out.failure.limit = std::string(toString(v->limit)) + ": " + v->message;
         return out;
     }
     Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
@@ -853,6 +865,10 @@ std::optional<std::string> GeometricBackend::provablyUnreachable(const std::stri
     const world::Entity* ie = m.scene.find(*iid);
     const world::Entity* se = m.scene.find(*sid);
     if (!ie || !se) return std::nullopt;
+    if (ie->graspable && m.held != iid)
+        if (auto v = reachLimit(m.scene, *iid, m.graspOptions(), ReachGrade::Provable))
+            return item + " is out of the TIAGo's reach (" + toString(v->limit) +
+                   "): " + v->message;
     world::Footprint fp = world::footprintOf(*ie);
     double w = fp.radius > 0 ? 2 * fp.radius : std::min(fp.sizeX, fp.sizeY);
     double l = fp.radius > 0 ? 2 * fp.radius : std::max(fp.sizeX, fp.sizeY);

@@ -48,6 +48,11 @@ Inference gaveUp(std::string what, int tried) {
     return inf;
 }
 
+/// ", likely limit: depth: ..." when the backend named the robot's limit.
+std::string limitClause(const ActionFailure& failure) {
+    return failure.limit.empty() ? std::string() : " (likely limit: " + failure.limit + ")";
+}
+
 void moveBaseAway(Inference& inf, const std::string& ref, const std::string& base) {
     inf.learned.push_back(Atom{"base_close_to", {ref, base}, false});
     inf.samples.push_back({SampleRequest::Kind::BasePose, ref, {}});
@@ -140,7 +145,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
             if (tried + 1 >= memory.baseLimit(kMaxReferenceBases))
                 return gaveUp(std::string("every IK solution to ") + (pick ? "grasp " : "place ") +
                                   obj + (pick ? " on " : " onto ") + ref + spot +
-                                  " collides with " + ref,
+                                  " collides with " + ref + limitClause(failure),
                               tried + 1);
         }
         Inference inf;
@@ -164,7 +169,7 @@ Inference inferFromFailure(const ActionCall& call, const ActionFailure& failure,
         if (tried + 1 >= memory.baseLimit(kMaxNoIkBases))
             return gaveUp(std::string("no IK solution to ") + (pick ? "grasp " : "place ") + obj +
                               (pick ? " on " : " onto ") + ref + spot + " (" + failure.reason +
-                              ")",
+                              ")" + limitClause(failure),
                           tried + 1);
         Inference inf;
         moveBaseAway(inf, ref, base);
