@@ -38,7 +38,7 @@ constexpr double kProvableTopHeadroom = 0.138;
 // collision capsules, d_safe 0.01 m).
 constexpr double kPracticalSideHeight = 1.62;
 constexpr double kPracticalTopHeight = 1.30;
-constexpr double kPracticalDepth = 0.62;
+constexpr double kPracticalDepth = 0.58;
 constexpr double kPracticalSideClearance = 0.14;
 constexpr double kPracticalTopHeadroom = 0.30;
 

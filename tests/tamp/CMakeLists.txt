@@ -7,5 +7,5 @@ ts_add_gtest(test_tamp_core
   DEPS ts::tamp_core)
 # The geometric backend on bundled worlds, and the replay of records over a world.
 ts_add_gtest(test_tamp_geometry
-  SOURCES test_geometric.cpp test_replay.cpp test_solve_request.cpp
+  SOURCES test_geometric.cpp test_replay.cpp test_solve_request.cpp test_reach.cpp
   DEPS ts::tamp_geometry)
