@@ -378,6 +378,14 @@ struct GeometricBackend::Impl {
                 if (grasped) r.grasped = world::toIndex(*grasped);
                 ik::IkResult res = solver.solve(r, ikRng, rc.get(), stop.token());
                 placeRobot(q);
+                if (res.ok() && mode == ik::IkMode::WholeBody && !carryFreeAt(res.q, grasped)) {
+                    // The base would stand too close to the furniture to arrive with the arm
+                    // in any carrying configuration (reach() could not drive there): try the
+                    // next candidate instead of failing the action on this one.
+                    placeRobot(q);
+                    sawReference = true;
+                    continue;
+                }
                 if (res.ok()) {
                     out.times.ik += sw.seconds();
                     return {true, res.q, i, mode == ik::IkMode::WholeBody, {}};
@@ -425,6 +433,22 @@ struct GeometricBackend::Impl {
             out.push_back(full);
         }
         return out;
+    }
+
+    /// Whether the robot can arrive at the base pose of `goal` with its current arm
+    /// configuration or one of the carrying ones (the check reach() makes before driving).
+    bool carryFreeAt(const Eigen::VectorXd& goal, std::optional<world::EntityId> grasped) {
+        std::vector<world::EntityId> ignored;
+        if (grasped) ignored.push_back(*grasped);
+        auto atGoal = [&](Eigen::VectorXd c) {
+            tiago::setBase(c, goal[tiago::kBaseX], goal[tiago::kBaseY], goal[tiago::kBaseYaw]);
+            return c;
+        };
+        bool free = !robotCollides(atGoal(q), ignored);
+        for (const auto& c : carryConfigs())
+            free = free || !robotCollides(atGoal(c), ignored);
+        placeRobot(q);
+        return free;
     }
 
     /// Moves the base when the IK solution needs it, then plans the arm to `goal`.

@@ -582,7 +582,7 @@ private:
             emit(event(EventKind::IterationStarted));
             IterationRecord it;
             it.index = iteration_;
-            it.problemText = state_.problemText(goal_, "tamp-" + std::to_string(iteration_));
+            it.problemText = state_.problemText(goal_, "tamp-" + std::to_string(iteration_), true);
             record_.iterations.push_back(it);
 
             PlanOptions po;

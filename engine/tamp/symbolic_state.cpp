@@ -451,7 +451,56 @@ bool SymbolicState::goalHolds(const std::vector<Atom>& goal) const {
 }
 
 std::string SymbolicState::problemText(const std::vector<Atom>& goal,
-                                       const std::string& problemName) const {
+                                       const std::string& problemName, bool relevantOnly) const {
+    // Objects left out (relevantOnly): graspable items outside the closure below and the
+    // positions only they occupy.
+    std::set<std::string> dropped;
+    if (relevantOnly) {
+        std::set<std::string> keep;
+        for (const auto& it : items_)
+            if (!graspable_.contains(it)) keep.insert(it);
+        auto mention = [&](const Atom& a) {
+            for (const auto& x : a.args)
+                if (types_.contains(x) && types_.at(x) == Type::Item) keep.insert(x);
+        };
+        for (const auto& g : goal)
+            mention(g);
+        for (const auto& f : facts_) {
+            if (f.predicate == "block") mention(f);
+            if (f.predicate == "attached_to" && f.args.size() == 2 && types_.contains(f.args[1]) &&
+                types_.at(f.args[1]) == Type::Arm)
+                keep.insert(f.args[0]);
+        }
+        // Stacks: an item resting on a kept graspable item, and what a kept item rests on.
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (const auto& f : facts_) {
+                if (f.predicate != "attached_to" || f.args.size() != 2) continue;
+                const std::string &x = f.args[0], &y = f.args[1];
+                const bool onKept = keep.contains(y) && graspable_.contains(y);
+                const bool keptOn =
+                    keep.contains(x) && types_.contains(y) && types_.at(y) == Type::Item;
+                if (onKept && !keep.contains(x)) grew = keep.insert(x).second || grew;
+                if (keptOn && !keep.contains(y)) grew = keep.insert(y).second || grew;
+            }
+        }
+        std::set<std::string> keptPositions;
+        for (const auto& f : facts_)
+            if (f.predicate == "obj_at" && f.args.size() == 2 && keep.contains(f.args[0]))
+                keptPositions.insert(f.args[1]);
+        for (const auto& it : items_)
+            if (!keep.contains(it)) dropped.insert(it);
+        for (const auto& f : facts_)
+            if (f.predicate == "obj_at" && f.args.size() == 2 && dropped.contains(f.args[0]) &&
+                !keptPositions.contains(f.args[1]))
+                dropped.insert(f.args[1]);
+    }
+    auto kept = [&](const std::vector<std::string>& names) {
+        std::vector<std::string> out;
+        for (const auto& n : names)
+            if (!dropped.contains(n)) out.push_back(n);
+        return out;
+    };
     std::string s = "(define (problem " + problemName + ")\n  (:domain tiago)\n  (:objects";
     auto group = [&](const std::vector<std::string>& names, const char* type) {
         if (names.empty()) return;
@@ -467,13 +516,17 @@ std::string SymbolicState::problemText(const std::vector<Atom>& goal,
         }
         s += std::string(" - ") + type;
     };
-    group(items_, "item");
+    group(kept(items_), "item");
     group(arms_, "arm");
-    group(armPosOrder_, "arm_pos");
+    group(kept(armPosOrder_), "arm_pos");
     group(basePosOrder_, "base_pos");
     s += ")\n  (:init";
-    for (const auto& f : trueFacts())
+    for (const auto& f : trueFacts()) {
+        if (std::any_of(f.args.begin(), f.args.end(),
+                        [&](const std::string& a) { return dropped.contains(a); }))
+            continue;
         s += "\n    " + f.toString();
+    }
     s += ")\n  (:goal (and";
     for (const auto& g : goal)
         s += "\n    " + g.toString();

@@ -147,9 +147,14 @@ public:
     [[nodiscard]] bool goalHolds(const std::vector<Atom>& goal) const;
 
     /// The state and goal as a PDDL problem for domain `tiago` (constants up_pos, ik_base
-    /// are not redeclared).
+    /// are not redeclared). `relevantOnly` leaves out the graspable items no plan can need
+    /// yet (not in the goal, in no block fact, not held, not stacked with such an item) with
+    /// their positions and facts: no action on them helps the goal, and the forall of pick
+    /// and place only reads them through block facts. Grounding then scales with the items
+    /// in play, not the world's size (the warehouse's 60 items).
     [[nodiscard]] std::string problemText(const std::vector<Atom>& goal,
-                                          const std::string& problemName) const;
+                                          const std::string& problemName,
+                                          bool relevantOnly = false) const;
 
 private:
     std::map<std::string, Type> types_;
