@@ -156,5 +156,44 @@ TEST(SymbolicState, ProblemTextParsesAndGroundsWithTheBundledDomain) {
     EXPECT_TRUE(placeAtPin);
 }
 
+// The loop's problem leaves out the items no plan can need yet: c3 (not in the goal, in no
+// block fact) with its position; c2 stays once it blocks c1, and c4 because it rests on c1.
+TEST(SymbolicState, RelevantProblemLeavesOutItemsOutOfPlay) {
+    test::MockBackend b;
+    b.addFurniture("table-1", {0, 0, 0.375});
+    b.addFurniture("table-2", {3, 0, 0.375});
+    b.addItem("c1", "table-1", {0.1, 0, 0.8});
+    b.addItem("c2", "table-1", {-0.1, 0, 0.8});
+    b.addItem("c3", "table-1", {0.3, 0, 0.8});
+    b.addItem("c4", "c1", {0.1, 0, 0.85});
+    auto s = buildSymbolicState(b.snapshot()).value();
+    ASSERT_TRUE(s.addArmPos("random_table-2_pos0", {"table-2", {3, 0, 0.8}, 0, true, ""}));
+    s.set({"free_pos", {"table-2", "random_table-2_pos0"}}, true);
+    const std::vector<Atom> goal{{"attached_to", {"c1", "table-2"}}};
+    const std::string full = s.problemText(goal, "p");
+    std::string text = s.problemText(goal, "p", true);
+    EXPECT_TRUE(contains(full, "(obj_at c3 c3_pos)")) << full;
+    EXPECT_FALSE(contains(text, " c3 ")) << text;
+    EXPECT_FALSE(contains(text, "c3_pos")) << text;
+    EXPECT_FALSE(contains(text, "(attached_to c2 table-1)")) << text;
+    EXPECT_TRUE(contains(text, "(attached_to c1 table-1)")) << text;
+    EXPECT_TRUE(contains(text, "(attached_to c4 c1)")) << text;
+    s.set({"block", {"c2", "c1", "c2_pos", "c1_pos"}}, true);
+    text = s.problemText(goal, "p", true);
+    EXPECT_TRUE(contains(text, "(obj_at c2 c2_pos)")) << text;
+    EXPECT_FALSE(contains(text, "c3_pos")) << text;
+    // Still a problem of the bundled domain, and its plan applies to the full state.
+    auto domainText = loadTiagoDomain();
+    ASSERT_TRUE(domainText);
+    auto domain = pddl::parseDomain(*domainText, "tiago.pddl");
+    ASSERT_TRUE(domain) << domain.error().format();
+    auto problem = pddl::parseProblem(text, "p.pddl", *domain);
+    ASSERT_TRUE(problem) << problem.error().format();
+    auto task = pddl::ground(*domain, *problem);
+    ASSERT_TRUE(task) << task.error().format();
+    for (const auto& a : task->actions)
+        EXPECT_EQ(a.name.find("c3"), std::string::npos) << a.name;
+}
+
 } // namespace
 } // namespace ts::tamp
