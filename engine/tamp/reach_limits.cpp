@@ -40,6 +40,11 @@ constexpr double kPracticalSideHeight = 1.62;
 constexpr double kPracticalTopHeight = 1.30;
 constexpr double kPracticalDepth = 0.58;
 constexpr double kPracticalSideClearance = 0.14;
+// A side grasp lower than the wrist's radius (arm_6: a 0.048 m sphere, plus d_safe) above a
+// walled surface keeps the wrist outside its edge: 0.1966 m behind the grasp frame, less
+// the sphere (a 5 cm cube 0.165 m behind the edge is fetched, 0.215 m is not).
+constexpr double kLowGraspHeight = 0.058;
+constexpr double kPracticalLowGraspDepth = 0.19;
 constexpr double kPracticalTopHeadroom = 0.30;
 
 struct Bounds {
@@ -127,12 +132,14 @@ std::optional<ReachVerdict> reachLimit(const world::Scene& scene, world::EntityI
         return best;
     };
     double sideZ = std::numeric_limits<double>::infinity(), topZ = sideZ;
+    double sideTopZ = -sideZ; // the highest side grasp
     double sideDepth = sideZ, topDepth = sideZ;
     bool side = false, top = false;
     for (const auto& c : candidates) {
         const Vector3d p = c.world_T_grasp.translation();
         (c.top ? top : side) = true;
         (c.top ? topZ : sideZ) = std::min(c.top ? topZ : sideZ, p.z());
+        if (!c.top) sideTopZ = std::max(sideTopZ, p.z());
         (c.top ? topDepth : sideDepth) = std::min(c.top ? topDepth : sideDepth, depthOf(p));
     }
     const bool walled = surf->clearance > 0;
@@ -155,6 +162,15 @@ std::optional<ReachVerdict> reachLimit(const world::Scene& scene, world::EntityI
                                                " behind the nearest open edge of " + where +
                                                ", beyond the " + metres(b.depth) +
                                                " the TIAGo reaches past an edge"};
+        const double above = sideTopZ - world_T_surface->position.z();
+        if (grade == ReachGrade::Practical && walled && above < kLowGraspHeight &&
+            sideDepth > kPracticalLowGraspDepth)
+            return Stop{ReachLimit::Depth, "its nearest side grasp is " + metres(sideDepth) +
+                                               " behind the nearest open edge of " + where +
+                                               " and only " + metres(above) +
+                                               " above it: the wrist would have to pass over the " +
+                                               "edge lower than it can (a grasp that low reaches " +
+                                               metres(kPracticalLowGraspDepth) + " past an edge)"};
         return std::nullopt;
     };
     auto topStop = [&]() -> std::optional<Stop> {

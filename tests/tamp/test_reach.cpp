@@ -156,6 +156,20 @@ TEST(ReachLimits, NameTheLimitThatStopsEveryGrasp) {
     auto back = limitOf(shelfWorld(1.0, 0.3, 0.7, 0.3), ReachGrade::Practical);
     ASSERT_TRUE(back);
     EXPECT_EQ(back->limit, ReachLimit::Depth) << back->message;
+    // A 5 cm cube 0.22 m behind the front: grasped that low, the wrist cannot pass the edge.
+    {
+        std::string cube = shelfWorld(1.0, 0.3, 0.4, 0.05);
+        const std::string tall = R"(<size x="0.05" y="0.05" z="0.08"/>
+    <position x="0" y="0.050" z="0.04"/>)";
+        auto at = cube.find(tall);
+        ASSERT_NE(at, std::string::npos);
+        cube.replace(at, tall.size(), R"(<size x="0.05" y="0.05" z="0.05"/>
+    <position x="0" y="0.050" z="0.025"/>)");
+        auto low = limitOf(cube, ReachGrade::Practical);
+        ASSERT_TRUE(low);
+        EXPECT_EQ(low->limit, ReachLimit::Depth) << low->message;
+        EXPECT_FALSE(limitOf(shelfWorld(1.0, 0.3, 0.4, 0.05), ReachGrade::Practical));
+    }
     // 7 cm above the board: the hand does not fit beside the item (and not over it).
     auto low = limitOf(shelfWorld(1.0, 0.07), ReachGrade::Provable);
     ASSERT_TRUE(low);
