@@ -277,6 +277,18 @@ private:
         return out;
     }
 
+    /// Some support has fewer free positions than goal items still to be placed on it.
+    bool shortOfPlacePositions() const {
+        std::map<std::string, std::size_t> demand;
+        for (const auto& g : goal_)
+            if (g.positive && g.predicate == "attached_to" && g.args.size() == 2 &&
+                state_.isSupport(g.args[1]) && !state_.holds(g))
+                ++demand[g.args[1]];
+        for (const auto& [support, n] : demand)
+            if (state_.freePositions(support).size() < n) return true;
+        return false;
+    }
+
     /// Goal items still to be placed on `support`.
     std::size_t goalDemand(const std::string& support) const {
         std::size_t n = 0;
@@ -597,7 +609,15 @@ private:
             po.timeoutSeconds =
                 options_.timeoutSeconds > 0 ? std::min(remaining(), cap) : kPlannerCallSeconds;
             po.cancel = options_.cancel;
-            PlanOutcome plan = planner_.plan(domain_, current().problemText, po);
+            // Every goal item still to be placed on a support takes one of its free
+            // positions (place consumes it, pick frees none): with fewer, no plan exists, and
+            // the search would only find that out at its cap (seconds on a crowded table).
+            // Sample more first (after the first round: that one's answer is quick anyway).
+            PlanOutcome plan;
+            if (noPlanRounds == 0 || !shortOfPlacePositions())
+                plan = planner_.plan(domain_, current().problemText, po);
+            else
+                plan.solver = "count";
             record_.totals.solver += plan.seconds;
             current().planStatus = plan.status;
             current().solver = plan.solver;
