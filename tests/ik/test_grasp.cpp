@@ -55,6 +55,34 @@ TEST(Grasp, BoxFacesExceptBottom) {
     EXPECT_EQ(wide.size(), 7u); // +-x: fingers z only; +-y: x or z; top: fingers x
 }
 
+// A tall item is also offered side grasps 1 cm below its top (the forearm then clears the
+// front edge of the shelf board it reaches over); a 5 cm cube is not (no higher than the
+// raised grasp plus 1 cm).
+TEST(Grasp, SideGraspsNearTheTopOfTallItems) {
+    const geometry::Pose pose = geometry::Pose::fromXyzYaw(0, 1.4, 1.24, 0.0);
+    GraspOptions o;
+    auto box = graspCandidates(geometry::Box{Eigen::Vector3d(0.05, 0.05, 0.08)}, pose, o);
+    EXPECT_EQ(box.size(), 4u * 2u * 2u + 2u);
+    int high = 0;
+    for (const auto& c : box) {
+        checkCandidate(c, pose.position, o.pregraspDistance);
+        if (c.label.ends_with(" high")) {
+            ++high;
+            EXPECT_FALSE(c.top);
+            EXPECT_NEAR(c.world_T_grasp.translation().z(), 1.24 + 0.04 - 0.01, 1e-9) << c.label;
+        } else if (!c.top) {
+            EXPECT_NEAR(c.world_T_grasp.translation().z(), 1.24 - 0.04 + 0.05, 1e-9) << c.label;
+        }
+    }
+    EXPECT_EQ(high, 8);
+    auto cyl = graspCandidates(geometry::Cylinder{0.03, 0.12}, pose, o);
+    EXPECT_EQ(cyl.size(), std::size_t(2 * o.cylinderAngles + 4));
+    EXPECT_EQ(graspCandidates(geometry::Box{Eigen::Vector3d::Constant(0.05)}, pose, o).size(), 10u);
+    o.highGraspBelowTop = 0;
+    EXPECT_EQ(graspCandidates(geometry::Box{Eigen::Vector3d(0.05, 0.05, 0.08)}, pose, o).size(),
+              10u);
+}
+
 TEST(Grasp, BoxLyingOnItsSideUsesWorldUp) {
     // Rotated 90 deg about x: the object's y axis points down.
     geometry::Pose pose(Eigen::Vector3d(0, 0, 1),
@@ -68,6 +96,7 @@ TEST(Grasp, CylinderAroundTheAxis) {
     GraspOptions o;
     o.cylinderAngles = 12;
     o.cylinderHeights = 3;
+    o.highGraspBelowTop = 0; // counted in SideGraspsNearTheTopOfTallItems
     auto c = graspCandidates(geometry::Cylinder{0.03, 0.12}, pose, o);
     EXPECT_EQ(c.size(), 12u * 3u + 4u);
     for (const auto& g : c) {
