@@ -353,6 +353,7 @@ struct GeometricBackend::Impl {
         best.failure = {FailureKind::NoIk, "no grasp candidate is reachable", {}};
         std::size_t fewest = std::numeric_limits<std::size_t>::max();
         bool sawReference = false;
+        bool carryBlocked = false; // a whole-body solution no carrying configuration reaches
         for (ik::IkMode mode : {ik::IkMode::ArmTorso, ik::IkMode::WholeBody}) {
             ik::IkOptions io;
             io.mode = mode;
@@ -383,7 +384,7 @@ struct GeometricBackend::Impl {
                     // in any carrying configuration (reach() could not drive there): try the
                     // next candidate instead of failing the action on this one.
                     placeRobot(q);
-                    sawReference = true;
+                    carryBlocked = true;
                     continue;
                 }
                 if (res.ok()) {
@@ -417,6 +418,11 @@ struct GeometricBackend::Impl {
         if (fewest == std::numeric_limits<std::size_t>::max() && sawReference)
             best.failure = {FailureKind::IkCollidesWithReference,
                             "every IK solution collides with the reference",
+                            {}};
+        else if (fewest == std::numeric_limits<std::size_t>::max() && carryBlocked)
+            best.failure = {FailureKind::IkCollidesWithReference,
+                            "no carrying configuration is free at the base poses the "
+                            "whole-body IK chose",
                             {}};
         out.times.ik += sw.seconds();
         return best;
