@@ -48,7 +48,7 @@ Inference gaveUp(std::string what, int tried) {
     return inf;
 }
 
-/// ", likely limit: depth: ..." when the backend named the robot's limit.
+/// " (likely limit: depth: ...)" when the backend named the robot's limit.
 std::string limitClause(const ActionFailure& failure) {
     return failure.limit.empty() ? std::string() : " (likely limit: " + failure.limit + ")";
 }
