@@ -19,6 +19,7 @@
 #include "nav/grid_planner.h"
 #include "nav/path_follower.h"
 #include "robot/tiago.h"
+#include "tamp/reach_limits.h"
 #include "world/global_poses.h"
 #include "world/goal.h"
 #include "world/grid_map.h"
@@ -107,11 +108,14 @@ struct GeometricBackend::Impl {
         const std::array<std::array<double, 3>, 4> edges = {
             {{hx - lx, 1, 0}, {hx + lx, -1, 0}, {hy - ly, 0, 1}, {hy + ly, 0, -1}}};
         std::optional<Reach> best;
+        const world::Entity* e = scene.find(owner);
         for (const auto& [gap, ex, ey] : edges) {
             const double ox = ex != 0 ? ex * (hx + kStandOff) : lx;
             const double oy = ey != 0 ? ey * (hy + kStandOff) : ly;
             Vector3d w = world_T_surface->isometry() * Vector3d(ox, oy, 0.0);
             if (!world::isFree(floor.dilated, w.x(), w.y())) continue;
+            // A shelf's sides and back: the hand cannot come in over them.
+            if (e && edgeWalled(scene, *e, surf, ex, ey, lx, ly)) continue;
             if (!best || gap < best->edgeGap) best = Reach{gap, w};
         }
         return best;
@@ -292,15 +296,19 @@ struct GeometricBackend::Impl {
     }
 
     // --- grasps and IK -------------------------------------------------------------------
+    [[nodiscard]] ik::GraspOptions graspOptions() const {
+        ik::GraspOptions go;
+        go.allowTop = options.topGrasp;
+        go.allowSide = options.sideGrasp;
+        return go;
+    }
+
     /// Grasp candidates for an entity (its first shape), those facing the robot first.
     std::vector<Isometry3d> graspCandidates(world::EntityId item) {
         const world::Entity* e = scene.find(item);
         if (!e || e->shapes.empty()) return {};
         geometry::Pose world_T_shape = scene.globalPose(item) * e->shapes.front().entity_T_shape;
-        ik::GraspOptions go;
-        go.allowTop = options.topGrasp;
-        go.allowSide = options.sideGrasp;
-        auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, go);
+        auto cands = ik::graspCandidates(e->shapes.front().shape, world_T_shape, graspOptions());
         // Approaching from the nearest open edge of the support first: the reach over the
         // furniture is shortest there (and the whole-body IK puts the base behind the
         // approach); otherwise from where the robot stands.
@@ -368,6 +376,7 @@ struct GeometricBackend::Impl {
         best.failure = {FailureKind::NoIk, "no grasp candidate is reachable", {}};
         std::size_t fewest = std::numeric_limits<std::size_t>::max();
         bool sawReference = false;
+        bool carryBlocked = false; // a whole-body solution no carrying configuration reaches
         for (ik::IkMode mode : {ik::IkMode::ArmTorso, ik::IkMode::WholeBody}) {
             ik::IkOptions io;
             io.mode = mode;
@@ -393,6 +402,14 @@ struct GeometricBackend::Impl {
                 if (grasped) r.grasped = world::toIndex(*grasped);
                 ik::IkResult res = solver.solve(r, ikRng, rc.get(), stop.token());
                 placeRobot(q);
+                if (res.ok() && mode == ik::IkMode::WholeBody && !carryFreeAt(res.q, grasped)) {
+                    // The base would stand too close to the furniture to arrive with the arm
+                    // in any carrying configuration (reach() could not drive there): try the
+                    // next candidate instead of failing the action on this one.
+                    placeRobot(q);
+                    carryBlocked = true;
+                    continue;
+                }
                 if (res.ok()) {
                     // More solutions for the same target, and the one the robot reaches
                     // soonest wins: the first one found is often a wide reconfiguration.
@@ -404,6 +421,7 @@ struct GeometricBackend::Impl {
                         ik::IkResult alt = solver.solve(ra, ikRng, rc.get(), stop.token());
                         placeRobot(q);
                         if (!alt.ok()) continue;
+                        if (mode == ik::IkMode::WholeBody && !carryFreeAt(alt.q, grasped)) continue;
                         if (const double c = motionCost(alt.q); c < bestCost) {
                             bestCost = c;
                             bestQ = alt.q;
@@ -439,6 +457,11 @@ struct GeometricBackend::Impl {
         if (fewest == std::numeric_limits<std::size_t>::max() && sawReference)
             best.failure = {FailureKind::IkCollidesWithReference,
                             "every IK solution collides with the reference",
+                            {}};
+        else if (fewest == std::numeric_limits<std::size_t>::max() && carryBlocked)
+            best.failure = {FailureKind::IkCollidesWithReference,
+                            "no carrying configuration is free at the base poses the "
+                            "whole-body IK chose",
                             {}};
         out.times.ik += sw.seconds();
         return best;
@@ -511,6 +534,23 @@ struct GeometricBackend::Impl {
             placeRobot(q);
             return;
         }
+    }
+
+    /// Whether the robot can arrive at the base pose of `goal` with its current arm
+    /// configuration or one of the carrying ones (the check reach() makes before driving).
+    bool carryFreeAt(const Eigen::VectorXd& goal, std::optional<world::EntityId> grasped) {
+        std::vector<world::EntityId> ignored;
+        if (grasped) ignored.push_back(*grasped);
+        auto atGoal = [&](Eigen::VectorXd c) {
+            tiago::setBase(c, goal[tiago::kBaseX], goal[tiago::kBaseY], goal[tiago::kBaseYaw]);
+            return c;
+        };
+        bool free = !robotCollides(atGoal(q), ignored);
+        for (bool keepTorso : {true, false})
+            for (const auto& c : carryConfigs(keepTorso))
+                free = free || !robotCollides(atGoal(c), ignored);
+        placeRobot(q);
+        return free;
     }
 
     /// Moves the base when the IK solution needs it, then plans the arm to `goal`.
@@ -667,6 +707,10 @@ ActionOutcome GeometricBackend::pick(const PickRequest& r, const core::Deadline&
     auto ik = m.solveIk(targets, ref, item, stop, out);
     if (!ik.ok) {
         out.failure = ik.failure;
+        if (out.failure.kind == FailureKind::NoIk ||
+            out.failure.kind == FailureKind::IkCollidesWithReference)
+            if (auto v = reachLimit(m.scene, *item, m.graspOptions(), ReachGrade::Practical))
+                out.failure.limit = std::string(toString(v->limit)) + ": " + v->message;
         return out;
     }
     Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
@@ -960,6 +1004,10 @@ std::optional<std::string> GeometricBackend::provablyUnreachable(const std::stri
     const world::Entity* ie = m.scene.find(*iid);
     const world::Entity* se = m.scene.find(*sid);
     if (!ie || !se) return std::nullopt;
+    if (ie->graspable && m.held != iid)
+        if (auto v = reachLimit(m.scene, *iid, m.graspOptions(), ReachGrade::Provable))
+            return item + " is out of the TIAGo's reach (" + toString(v->limit) +
+                   "): " + v->message;
     world::Footprint fp = world::footprintOf(*ie);
     double w = fp.radius > 0 ? 2 * fp.radius : std::min(fp.sizeX, fp.sizeY);
     double l = fp.radius > 0 ? 2 * fp.radius : std::max(fp.sizeX, fp.sizeY);
