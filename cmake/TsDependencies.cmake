@@ -3,7 +3,7 @@
 #   Eigen3::Eigen, ts::bullet, ompl::ompl, ts::nlopt, assimp::assimp, tinyxml2::tinyxml2,
 #   ts::urdfdom,
 #   ts::osmesa, PNG::PNG, CLI11::CLI11, nlohmann_json::nlohmann_json, GTest::gtest,
-#   benchmark::benchmark, Qt6::*.
+#   benchmark::benchmark, yaml-cpp (tests only), Qt6::*.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,6 +47,9 @@ target_link_libraries(ts_osmesa INTERFACE PkgConfig::TS_OSMESA)
 if(TS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Debian libyaml-cpp-dev: the ROS export's test reads every file it writes with a real YAML
+  # parser. The export itself writes its YAML by hand (no runtime dependency).
+  find_package(yaml-cpp REQUIRED CONFIG)
 endif()
 if(TS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -4,8 +4,8 @@
 #   bench pddl, --help and --version itself, so those cost what their work costs (no GL,
 #   LLVM, OMPL, assimp, Bullet or Boost loaded at start).
 # - tamp-engine: every subcommand (the full CLI, same options). tamp execs it for check, solve,
-#   render, export-pddl and the geometric benchmarks. It lives next to tamp in the build tree
-#   and in ${libexecdir}/tamp-studio when installed (engine_exec.cpp finds it).
+#   render, export-pddl, export-ros and the geometric benchmarks. It lives next to tamp in the
+#   build tree and in ${libexecdir}/tamp-studio when installed (engine_exec.cpp finds it).
 
 # The parts both executables share: argument parsing, exit codes, help, plan/validate and
 # bench pddl.
@@ -22,7 +22,7 @@ target_compile_definitions(ts_cli_base PRIVATE TS_SOURCE_DIR="${PROJECT_SOURCE_D
 # the engine's command table (commands.cpp) included, whatever the static link order.
 add_library(ts_cli OBJECT
   commands.cpp
-  cmd_check.cpp cmd_solve.cpp cmd_render.cpp
+  cmd_check.cpp cmd_solve.cpp cmd_render.cpp cmd_export_ros.cpp robot_args.cpp
   bench_collision.cpp bench_ik.cpp bench_motion.cpp bench_tamp.cpp bench_render.cpp)
 target_link_libraries(ts_cli PUBLIC ts_cli_base)
 target_link_libraries(ts_cli PRIVATE CLI11::CLI11)

@@ -98,6 +98,7 @@ int reportError(const std::string& command, const core::Error& error);
 [[nodiscard]] CommandSpec solveCommand();      // cmd_solve.cpp
 [[nodiscard]] CommandSpec renderCommand();     // cmd_render.cpp
 [[nodiscard]] CommandSpec exportPddlCommand(); // cmd_solve.cpp
+[[nodiscard]] CommandSpec exportRosCommand();  // cmd_export_ros.cpp
 
 /// `tamp bench NAME` subcommands (bench_*.cpp); every one takes --json and then prints a
 /// single JSON object with its figures.

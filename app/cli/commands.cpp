@@ -20,7 +20,7 @@ const std::vector<CommandSpec>& benchCommands() {
 const std::vector<CommandSpec>& commands() {
     static const std::vector<CommandSpec> list{
         planCommand(),   validateCommand(),   checkCommand(), solveCommand(),
-        renderCommand(), exportPddlCommand(), benchCommand(),
+        renderCommand(), exportPddlCommand(), exportRosCommand(), benchCommand(),
     };
     return list;
 }

@@ -42,6 +42,7 @@ const std::vector<CommandSpec>& commands() {
         inEngine("solve", "run the task-and-motion loop on a world"),
         inEngine("render", "render a world (or a moment of a run) to PNG off-screen"),
         inEngine("export-pddl", "write the PDDL domain and problem of a world"),
+        inEngine("export-ros", "write a run's motions as ROS 2 trajectories and paths"),
         benchCommand(),
     };
     return list;

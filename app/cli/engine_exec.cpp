@@ -33,7 +33,8 @@ bool executable(const fs::path& p) {
 bool runsInEngine(const std::vector<std::string>& args) {
     if (args.empty()) return false;
     const std::string& first = args[0];
-    if (first == "check" || first == "solve" || first == "render" || first == "export-pddl")
+    if (first == "check" || first == "solve" || first == "render" || first == "export-pddl" ||
+        first == "export-ros")
         return true;
     if (first == "bench") return args.size() < 2 || args[1] != "pddl";
     return false;

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "robot/tiago.h"
 
+#include <algorithm>
+#include <set>
+
 #include "core/paths.h"
+#include "robot/srdf.h"
 
 namespace ts::robot::tiago {
 
@@ -60,6 +64,52 @@ ModelOptions modelOptions() {
     return o;
 }
 
+namespace {
+
+/// The layout check of loadTiago and loadCompatible.
+core::Status checkLayout(const RobotModel& m, const std::string& path) {
+    if (m.nq() != kNq)
+        return core::fail(core::badInput(path + ": expected " + std::to_string(kNq) +
+                                         " configuration entries, the file gives " +
+                                         std::to_string(m.nq())));
+    const std::array<const char*, 3> base{"base_x_joint", "base_y_joint", "base_yaw_joint"};
+    for (int index = 0; index < kNq; ++index) {
+        const char* name = index < kTorso ? base[std::size_t(index)]
+                                          : plannedJoints()[std::size_t(index - kTorso)];
+        auto qi = m.qIndex(name);
+        if (!qi || *qi != index)
+            return core::fail(core::badInput(path + ": joint '" + name +
+                                             "' is not at configuration index " +
+                                             std::to_string(index)));
+    }
+    return {};
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names)
+        s += (s.empty() ? "" : ", ") + n;
+    return s.empty() ? "(none)" : s;
+}
+
+} // namespace
+
+const std::array<const char*, 12>& plannedJoints() {
+    static const std::array<const char*, 12> names{"torso_lift_joint",
+                                                   "arm_1_joint",
+                                                   "arm_2_joint",
+                                                   "arm_3_joint",
+                                                   "arm_4_joint",
+                                                   "arm_5_joint",
+                                                   "arm_6_joint",
+                                                   "arm_7_joint",
+                                                   "gripper_right_finger_joint",
+                                                   "gripper_left_finger_joint",
+                                                   "head_1_joint",
+                                                   "head_2_joint"};
+    return names;
+}
+
 core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath, const core::LogSink& log) {
     std::string path = urdfPath.empty() ? core::findDataFile("assets/tiago/tiago.urdf") : urdfPath;
     if (path.empty())
@@ -68,35 +118,73 @@ core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath, const core::L
     if (!urdf) return core::fail(std::move(urdf.error()));
     auto model = RobotModel::build(*urdf, modelOptions());
     if (!model) return core::fail(std::move(model.error().within("in " + path)));
-    const RobotModel& m = **model;
-    const std::array<std::pair<const char*, int>, 15> layout{{
-        {"base_x_joint", kBaseX},
-        {"base_y_joint", kBaseY},
-        {"base_yaw_joint", kBaseYaw},
-        {"torso_lift_joint", kTorso},
-        {"arm_1_joint", kArm1},
-        {"arm_2_joint", kArm1 + 1},
-        {"arm_3_joint", kArm1 + 2},
-        {"arm_4_joint", kArm1 + 3},
-        {"arm_5_joint", kArm1 + 4},
-        {"arm_6_joint", kArm1 + 5},
-        {"arm_7_joint", kArm7},
-        {"gripper_right_finger_joint", kFingerRight},
-        {"gripper_left_finger_joint", kFingerLeft},
-        {"head_1_joint", kHead1},
-        {"head_2_joint", kHead2},
-    }};
-    if (m.nq() != kNq)
-        return core::fail(core::badInput(path + ": expected " + std::to_string(kNq) +
-                                         " configuration entries, the file gives " +
-                                         std::to_string(m.nq())));
-    for (const auto& [name, index] : layout) {
-        auto qi = m.qIndex(name);
-        if (!qi || *qi != index)
-            return core::fail(core::badInput(path + ": joint '" + name +
-                                             "' is not at configuration index " +
-                                             std::to_string(index)));
+    if (auto ok = checkLayout(**model, path); !ok) return core::fail(ok.error());
+    return model;
+}
+
+core::Result<RobotModelPtr> loadCompatible(const RobotFiles& files, const core::LogSink& log) {
+    if (files.urdf.empty()) return core::fail(core::badInput("no URDF file given"));
+    UrdfOptions uo;
+    uo.packagePath = files.packagePath;
+    auto urdf = loadUrdf(files.urdf, uo, log);
+    if (!urdf) return core::fail(std::move(urdf.error()));
+    ModelOptions options = modelOptions();
+    std::string groupsText;
+    if (!files.srdf.empty()) {
+        auto srdf = loadSrdf(files.srdf, log);
+        if (!srdf) return core::fail(std::move(srdf.error()));
+        if (auto ok = applySrdf(*srdf, *urdf, options, log); !ok)
+            return core::fail(std::move(ok.error().within("with SRDF " + files.srdf)));
+        // The SRDF may name a tool frame of its own; the planner grasps at TIAGo's.
+        options.graspFrame = std::string(kGraspFrame);
+        if (options.groups)
+            groupsText = "; the SRDF's groups: arm " + joined(options.groups->arm) + ", torso " +
+                         joined(options.groups->torso) + ", gripper " +
+                         joined(options.groups->gripper);
+        options.planarBase = true;
     }
+    const std::set<std::string> planned(plannedJoints().begin(), plannedJoints().end());
+    std::vector<std::string> missing;
+    for (const char* name : plannedJoints()) {
+        auto j = std::ranges::find(urdf->joints, std::string(name), &UrdfJoint::name);
+        if (j == urdf->joints.end())
+            missing.push_back(name);
+        else if (j->type == JointType::Fixed || j->type == JointType::Planar || j->mimic)
+            missing.push_back(std::string(name) + " (it is " +
+                              (j->mimic ? std::string("a mimic joint") : toString(j->type)) + ")");
+    }
+    const bool hasGrasp =
+        std::ranges::any_of(urdf->links, [](const UrdfLink& l) { return l.name == kGraspFrame; });
+    if (!hasGrasp) missing.push_back("link " + std::string(kGraspFrame));
+    if (!missing.empty())
+        return core::fail(core::badInput(
+            files.urdf + ": not a TIAGo the planner can move: missing " + joined(missing) +
+            groupsText +
+            " (the planner moves TIAGo's torso_lift_joint, arm_1..7_joint, "
+            "gripper_{right,left}_finger_joint and head_1/2_joint and grasps at "
+            "gripper_grasping_frame; TIAGo++ and the Hey5 hand name theirs otherwise)"));
+    // Everything else movable is held at zero, and the planned joints take the layout's order
+    // (the configuration follows the joints' order in the URDF).
+    std::vector<std::string> held;
+    for (auto& j : urdf->joints) {
+        if (planned.contains(j.name) || j.type == JointType::Fixed) continue;
+        if (j.mimic && planned.contains(j.mimic->joint)) continue;
+        held.push_back(j.name);
+        j.type = JointType::Fixed;
+        j.mimic.reset();
+    }
+    if (!held.empty()) log.info(files.urdf + ": held at zero (not planned): " + joined(held));
+    std::ranges::stable_sort(urdf->joints, [](const UrdfJoint& a, const UrdfJoint& b) {
+        auto rank = [](const std::string& n) {
+            auto it = std::ranges::find(plannedJoints(), n);
+            return it == plannedJoints().end() ? int(plannedJoints().size())
+                                               : int(it - plannedJoints().begin());
+        };
+        return rank(a.name) < rank(b.name);
+    });
+    auto model = RobotModel::build(*urdf, options);
+    if (!model) return core::fail(std::move(model.error().within("in " + files.urdf)));
+    if (auto ok = checkLayout(**model, files.urdf); !ok) return core::fail(ok.error());
     return model;
 }
 

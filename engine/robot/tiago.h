@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "core/result.h"
+#include "robot/robot_files.h"
 #include "robot/robot_model.h"
 
 namespace ts::robot::tiago {
@@ -58,6 +59,22 @@ inline constexpr std::array<std::string_view, 3> kCarryConfigurations{"carry_hig
 /// with the planar base, grasp frame and named configurations, and checks the layout above.
 [[nodiscard]] core::Result<RobotModelPtr> loadTiago(const std::string& urdfPath = {},
                                                     const core::LogSink& log = {});
+
+/// The joints the planner moves, in the layout's order from kTorso on (the base's three virtual
+/// joints come first): torso, arm_1..7, the two fingers, head_1, head_2.
+[[nodiscard]] const std::array<const char*, 12>& plannedJoints();
+
+/// A user's description of a TIAGo (issue 18: a xacro-expanded URDF with its meshes, optionally
+/// a MoveIt SRDF) as a model with the layout above, which the geometric backend's TIAGo
+/// constants assume. Every joint of plannedJoints() must be a movable joint of the URDF and
+/// the grasp frame (kGraspFrame) a link; a missing one is an error naming all that are missing
+/// (and, with an SRDF, its groups). Movable joints the planner does not move (wheels, casters,
+/// a second arm, hand joints) are held at zero (made fixed, listed on `log`); the planned ones
+/// are put in the layout's order. The model options are modelOptions() with the SRDF applied
+/// over them (its named poses and collision pairs). TIAGo++ and the Hey5 hand are refused:
+/// their joints have other names.
+[[nodiscard]] core::Result<RobotModelPtr> loadCompatible(const RobotFiles& files,
+                                                         const core::LogSink& log = {});
 
 /// Sets the base pose entries of q.
 inline void setBase(Eigen::VectorXd& q, double x, double y, double yaw) {

@@ -9,3 +9,8 @@ ts_add_gtest(test_tamp_core
 ts_add_gtest(test_tamp_geometry
   SOURCES test_geometric.cpp test_replay.cpp test_solve_request.cpp
   DEPS ts::tamp_geometry)
+# `tamp export-ros` (issue 18): a tabletop run as ROS 2 messages, read back with yaml-cpp; the
+# command's exit codes.
+ts_add_gtest(test_ros_export SOURCES test_ros_export.cpp DEPS ts::tamp_geometry yaml-cpp TIMEOUT 600)
+target_compile_definitions(test_ros_export PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_ros_export tamp)
