@@ -55,8 +55,11 @@
 #include "planning_panel.h"
 #include "properties_panel.h"
 #include "recent_files.h"
+#include "robot/tiago.h"
 #include "scene_tree.h"
+#include "tamp/ros_export.h"
 #include "tamp/symbolic_state.h"
+#include "tamp/world_robot.h"
 #include "viewport.h"
 #include "world/furniture.h"
 #include "world/support.h"
@@ -499,7 +502,8 @@ void MainWindow::buildMenus() {
          {std::tuple{tr("PDDL of the current state…"), "actionExportPddl", 0},
           std::tuple{tr("PDDL of the selected iteration…"), "actionExportIterationPddl", 1},
           std::tuple{tr("Plan (IPC format)…"), "actionExportPlan", 2},
-          std::tuple{tr("Execution record (JSON)…"), "actionExportRecord", 3}}) {
+          std::tuple{tr("Execution record (JSON)…"), "actionExportRecord", 3},
+          std::tuple{tr("ROS trajectories (folder)…"), "actionExportRos", 4}}) {
         QAction* a = exportMenu_->addAction(label);
         a->setObjectName(QString::fromLatin1(name));
         connect(a, &QAction::triggered, this, [this, k = kind] { exportDialog(k); });
@@ -968,6 +972,10 @@ void MainWindow::exportDialog(int kind) {
                                     : tr("Plan first: there is no result to export."));
             return;
         }
+        if (kind == 4) {
+            exportRos(result->record, base);
+            return;
+        }
         const bool plan = kind == 2;
         const QString path =
             saveFileName(plan ? tr("Export plan") : tr("Export execution record"),
@@ -983,6 +991,40 @@ void MainWindow::exportDialog(int kind) {
     } catch (const std::exception& e) {
         error(tr("Export"), QString::fromUtf8(e.what()));
     }
+}
+
+void MainWindow::exportRos(const tamp::ExecutionRecord& record, const QString& base) {
+    // The robot the result was planned for: the world's <robot urdf>, else the bundled TIAGo
+    // (docs/ros-replay.md).
+    const world::RobotDescription& rd = doc_->world().robotDescription;
+    auto model = tamp::worldRobot(rd);
+    if (!model) {
+        error(tr("Export ROS"), qs(model.error().format()));
+        return;
+    }
+    tamp::RosExportOptions options;
+    options.recordName = doc_->filePath().isEmpty() ? std::string("(unsaved world)")
+                                                    : doc_->filePath().toStdString();
+    options.robotName =
+        rd.empty() ? std::string("bundled TIAGo (assets/tiago/tiago.urdf)") : rd.path(rd.urdf);
+    auto out = tamp::rosExport(record, **model, options);
+    if (!out) {
+        error(tr("Export ROS"), qs(out.error().format()));
+        return;
+    }
+    // A folder name: the export creates it (or replaces an earlier export of the same name).
+    const QString dir = saveFileName(tr("Export ROS trajectories into a new folder"),
+                                     base + QStringLiteral("-ros"), tr("Folders (*)"));
+    if (dir.isEmpty()) return;
+    if (auto st = tamp::writeRosExport(*out, dir.toStdString()); !st) {
+        error(tr("Export ROS"), qs(st.error().format()));
+        return;
+    }
+    for (const auto& w : out->warnings)
+        log(tr("ROS export: %1").arg(qs(w)), true);
+    log(tr("Exported %1 ROS step(s) to %2 (plan.yaml lists them)")
+            .arg(out->steps.size())
+            .arg(QDir(dir).filePath(QStringLiteral("plan.yaml"))));
 }
 
 void MainWindow::plannerSettingsDialog() {

@@ -25,6 +25,10 @@ class QPlainTextEdit;
 class QTextBrowser;
 class QUndoView;
 
+namespace ts::tamp {
+struct ExecutionRecord;
+}
+
 namespace ts::widgets {
 
 class Autosave;
@@ -135,6 +139,7 @@ private:
     [[nodiscard]] QString documentFolder() const;
     void exportPng();
     void exportDialog(int kind);
+    void exportRos(const tamp::ExecutionRecord& record, const QString& base);
     void plannerSettingsDialog();
     void rememberFolder(const QString& path);
     [[nodiscard]] QString selectionName() const;

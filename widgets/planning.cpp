@@ -8,6 +8,7 @@
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/solve_request.h"
+#include "tamp/world_robot.h"
 
 namespace ts::widgets {
 
@@ -26,7 +27,9 @@ const core::Result<robot::RobotModelPtr>& tiagoModel() {
 
 BackendFactory defaultBackendFactory() {
     return [](const world::WorldDocument& world) -> core::Result<std::unique_ptr<tamp::Backend>> {
-        const auto& model = tiagoModel();
+        // The world's <robot urdf> (issue 18), else the bundled TIAGo: what `tamp solve` uses.
+        auto model = world.robotDescription.empty() ? tiagoModel()
+                                                    : tamp::worldRobot(world.robotDescription);
         if (!model) return core::fail(model.error());
         tamp::GeometricOptions options;
         options.topGrasp = world.planner.topGraspAllowed;

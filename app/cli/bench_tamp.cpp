@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "cli.h"
+#include "robot_args.h"
 
 #include "core/json.h"
 #include "core/paths.h"
 #include "core/text_file.h"
-#include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
 #include "tamp/solve_request.h"
@@ -265,8 +265,13 @@ int runBench(const ParsedArgs& args) {
         lines = ownLines.get();
     }
 
-    auto model = robot::tiago::loadTiago();
-    if (!model) return reportError("bench tamp", model.error());
+    // Each world's robot (its <robot urdf>, or --robot over all), loaded before any run.
+    std::vector<robot::RobotModelPtr> models;
+    for (const auto& d : docs) {
+        auto model = robotFor(args, &d.second);
+        if (!model) return reportError("bench tamp", model.error());
+        models.push_back(*model);
+    }
     auto domain = tamp::loadTiagoDomain();
     if (!domain) return reportError("bench tamp", domain.error());
     std::vector<RunFigures> runs;
@@ -278,7 +283,7 @@ int runBench(const ParsedArgs& args) {
             const long long index = static_cast<long long>(w) * *seeds + (s - 1);
             if (index % shards != shard - 1) continue;
             if (interruptToken().cancelled()) return kExitCancelled;
-            auto backend = tamp::GeometricBackend::create(doc, *model, std::uint64_t(s));
+            auto backend = tamp::GeometricBackend::create(doc, models[w], std::uint64_t(s));
             if (!backend) return reportError("bench tamp", backend.error());
             auto planner = tamp::makePddlPlanner();
             auto options = tamp::solveOptions(doc, doc.goals, settings, std::uint64_t(s));
@@ -408,6 +413,8 @@ CommandSpec benchTampCommand() {
                     {"timeout", "S", "time budget per run (default 120)"},
                     {"shard", "K/N", "run only shard K of N of the (world, seed) grid"},
                     {"jsonl", "FILE", "write one JSON line per run to FILE (- for stdout)"}};
+    for (auto& o : robotOptions())
+        spec.options.push_back(std::move(o));
     spec.run = runBench;
     return spec;
 }

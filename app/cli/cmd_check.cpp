@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "collision/scene_collision.h"
 #include "geometry/shape.h"
+#include "robot_args.h"
 #include "world/global_poses.h"
 #include "world/grid_map.h"
 #include "world/pddl_names.h"
@@ -68,6 +69,29 @@ int run(const ParsedArgs& args) {
                 doc.name.c_str(), scene.size());
     std::printf("robot start: x %.3f  y %.3f  yaw %.3f rad\n", doc.robot.x, doc.robot.y,
                 doc.robot.yaw);
+    // The robot: the world's <robot urdf> (or --robot), else the bundled TIAGo.
+    int robotProblems = 0;
+    {
+        const core::LogSink notes(
+            [](core::LogLevel level, std::string_view m) {
+                std::fprintf(stderr, "%s: %.*s\n", core::toString(level), int(m.size()), m.data());
+            },
+            core::LogLevel::Info);
+        const world::RobotDescription& rd = doc.robotDescription;
+        auto model = robotFor(args, &doc, notes);
+        if (!model) {
+            std::fprintf(stderr, "%s: error: robot: %s\n", path.c_str(),
+                         model.error().format().c_str());
+            ++robotProblems;
+        } else {
+            const std::string from = args.value("robot") ? *args.value("robot")
+                                     : rd.empty()        ? std::string("the bundled TIAGo")
+                                                         : rd.path(rd.urdf);
+            std::printf("robot: %s from %s, %d configuration entries, %d links\n",
+                        (*model)->name().c_str(), from.c_str(), (*model)->nq(),
+                        (*model)->linkCount());
+        }
+    }
     std::printf("planner: seed %llu, %s, time budget %.0f s, top grasps %s, side grasps %s\n",
                 static_cast<unsigned long long>(doc.planner.seed),
                 doc.planner.optimal ? "optimal" : "satisficing", doc.planner.timeBudget,
@@ -114,7 +138,7 @@ int run(const ParsedArgs& args) {
                     pddl == text ? "" : pddl.c_str());
     }
 
-    int problems = 0;
+    int problems = robotProblems;
     collision::CollisionWorld cw;
     collision::SceneCollision sc(scene, cw);
     const auto contacts = sc.entityContacts();
@@ -171,15 +195,16 @@ CommandSpec checkCommand() {
     CommandSpec spec;
     spec.name = "check";
     spec.summary = "load a world and report entities, surfaces, collisions";
-    spec.usage = "tamp check WORLD";
+    spec.usage = "tamp check WORLD [--robot URDF [--srdf SRDF]]";
     spec.description =
         "Loads a world file (docs/world-format.md) and prints its entities, support surfaces and "
         "goals. Reports load errors with file:line, initial collisions between entities, items "
-        "that float above every surface, and a blocked robot start. Exit 0 when clean, 1 "
+        "that float above every surface, a blocked robot start, and a robot description (the "
+        "world's <robot urdf>, or --robot) the planner cannot use. Exit 0 when clean, 1 "
         "otherwise.";
     spec.minPositional = 1;
     spec.maxPositional = 1;
-    spec.options = {};
+    spec.options = robotOptions();
     spec.run = run;
     return spec;
 }

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "render_common.h"
+#include "robot_args.h"
 
 #include "core/stopwatch.h"
 #include "render/camera.h"
@@ -16,7 +17,6 @@
 #include "render/offscreen_context.h"
 #include "render/renderer.h"
 #include "render/scene_draw.h"
-#include "robot/tiago.h"
 #include "tamp/execution_record.h"
 #include "tamp/replay.h"
 #include "world/world_file.h"
@@ -145,7 +145,7 @@ int run(const ParsedArgs& args) {
     const bool withRobot = !args.has("no-robot");
     robot::RobotModelPtr model;
     if (withRobot || record) {
-        auto m = robot::tiago::loadTiago();
+        auto m = robotFor(args, &*doc);
         if (!m) return reportError(kCommand, m.error());
         model = std::move(*m);
     }
@@ -204,6 +204,8 @@ CommandSpec renderCommand() {
         {"record", "FILE.json", "an execution record (with --time)"},
         {"time", "T", "seconds into the recorded run (with --record)"},
     };
+    for (auto& o : robotOptions())
+        spec.options.push_back(std::move(o));
     spec.run = run;
     return spec;
 }

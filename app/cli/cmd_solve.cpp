@@ -7,10 +7,10 @@
 #include <string>
 
 #include "cli.h"
+#include "robot_args.h"
 
 #include "core/parse.h"
 #include "core/text_file.h"
-#include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
 #include "tamp/loop.h"
 #include "tamp/solve_request.h"
@@ -34,7 +34,7 @@ core::Result<Prepared> prepare(const ParsedArgs& args) {
     auto doc = world::loadWorld(args.positional.front());
     if (!doc) return std::unexpected(doc.error());
     p.doc = std::move(*doc);
-    auto model = robot::tiago::loadTiago();
+    auto model = robotFor(args, &p.doc);
     if (!model) return std::unexpected(model.error());
     auto seed = args.integer("seed", static_cast<long long>(p.doc.planner.seed));
     if (!seed) return core::fail(core::badInput("--seed expects an integer"));
@@ -249,6 +249,8 @@ CommandSpec solveCommand() {
         {"record", "FILE", "write the execution record (JSON) to FILE"},
         {"quiet", "", "no progress line and no tables, only the final sentence"},
     };
+    for (auto& o : robotOptions())
+        spec.options.push_back(std::move(o));
     spec.run = runSolve;
     return spec;
 }
@@ -272,6 +274,8 @@ CommandSpec exportPddlCommand() {
         {"optimal", "", "use the optimal planner setting"},
         {"timeout", "S", "time budget for the iterations before K"},
     };
+    for (auto& o : robotOptions())
+        spec.options.push_back(std::move(o));
     spec.run = runExport;
     return spec;
 }

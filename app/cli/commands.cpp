@@ -19,7 +19,7 @@ const std::vector<CommandSpec>& benchCommands() {
 
 const std::vector<CommandSpec>& commands() {
     static const std::vector<CommandSpec> list{
-        planCommand(),   validateCommand(),   checkCommand(), solveCommand(),
+        planCommand(),   validateCommand(),   checkCommand(),     solveCommand(),
         renderCommand(), exportPddlCommand(), exportRosCommand(), benchCommand(),
     };
     return list;

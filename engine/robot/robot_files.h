@@ -19,6 +19,9 @@ struct RobotFiles {
     std::string urdf;                     ///< required
     std::string srdf;                     ///< optional: groups, named poses, collision pairs
     std::vector<std::string> packagePath; ///< extra package folders (--package-path)
+    /// "right" or "left": the arm to plan with on a two-armed robot (world file <robot side>);
+    /// empty: the robot's only arm. Used by tiago::loadCompatible.
+    std::string armSide;
 };
 
 /// Loads the URDF (UrdfOptions from `urdfOptions`, with files.packagePath added in front),

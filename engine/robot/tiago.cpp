@@ -143,6 +143,23 @@ core::Result<RobotModelPtr> loadCompatible(const RobotFiles& files, const core::
                          joined(options.groups->gripper);
         options.planarBase = true;
     }
+    const auto hasJoint = [&](const std::string& n) {
+        return std::ranges::find(urdf->joints, n, &UrdfJoint::name) != urdf->joints.end();
+    };
+    // TIAGo++ names its arms arm_right_* and arm_left_*: the planner's constants name one arm.
+    for (const char* side : {"right", "left"})
+        if (hasJoint(std::string("arm_") + side + "_1_joint"))
+            return core::fail(core::badInput(
+                files.urdf + ": a two-armed robot (arm_" + side +
+                "_1_joint): the planner moves one arm named arm_1..7_joint and cannot plan for "
+                "TIAGo++ yet" +
+                (files.armSide.empty() ? "" : " (side=\"" + files.armSide + "\" was asked for)")));
+    if (files.armSide == "left" && hasJoint("arm_1_joint"))
+        return core::fail(core::badInput(
+            files.urdf + ": side=\"left\", but this TIAGo has one arm, on the right"));
+    if (!files.armSide.empty() && files.armSide != "right" && files.armSide != "left")
+        return core::fail(
+            core::badInput("arm side must be right or left, not '" + files.armSide + "'"));
     const std::set<std::string> planned(plannedJoints().begin(), plannedJoints().end());
     std::vector<std::string> missing;
     for (const char* name : plannedJoints()) {

@@ -12,7 +12,7 @@ ts_add_module(tamp_core
           task_planner.cpp pddl_planner.cpp loop.cpp
   DEPS ts::core ts::pddl)
 ts_add_module(tamp_geometry
-  SOURCES geometric_backend.cpp replay.cpp solve_request.cpp ros_export.cpp
+  SOURCES geometric_backend.cpp replay.cpp solve_request.cpp ros_export.cpp world_robot.cpp
   DEPS ts::tamp_core ts::world ts::collision ts::robot ts::ik ts::motion ts::nav)
 add_library(ts_tamp INTERFACE)
 add_library(ts::tamp ALIAS ts_tamp)

@@ -24,6 +24,23 @@ struct RobotStart {
     friend bool operator==(const RobotStart&, const RobotStart&) = default;
 };
 
+/// The robot the world is planned for (issue 18): <robot urdf="..." srdf="..." side="...">.
+/// Paths are kept as written (relative to the world file's folder, or absolute) and written
+/// back the same way; path() resolves them. Empty urdf: the bundled TIAGo.
+struct RobotDescription {
+    std::string urdf;
+    std::string srdf; ///< optional; only with urdf
+    /// "right" or "left": the arm of a two-armed robot (TIAGo++); empty: its only arm.
+    std::string side;
+    /// The folder relative paths start from (the world file's); set by the loader, not written.
+    std::string baseDir;
+
+    [[nodiscard]] bool empty() const { return urdf.empty(); }
+    /// `written` (urdf or srdf) as a path to open: relative ones against baseDir.
+    [[nodiscard]] std::string path(const std::string& written) const;
+    friend bool operator==(const RobotDescription&, const RobotDescription&) = default;
+};
+
 struct PlannerSettings {
     std::uint64_t seed = 1;
     bool optimal = false;        ///< run A* after FF for a cost-optimal plan
@@ -43,6 +60,7 @@ struct WorldDocument {
     std::string name; ///< <world name="...">, optional
     Scene scene;
     RobotStart robot;
+    RobotDescription robotDescription;
     /// Goals over the scene's entity ids (a pin at most once per item). Entities a goal
     /// names are never missing: the loader refuses such a goal, and the editor drops the
     /// goals of an entity it deletes.

@@ -453,6 +453,39 @@ void readRobot(const Ctx& ctx, const XMLElement* el, RobotStart& robot) {
     if (const char* a = src->Attribute("arm")) robot.armPose = trim(a);
 }
 
+/// <robot urdf srdf side>: the user's robot description (issue 18). The files must exist; the
+/// robot module reads them when the world is planned.
+void readRobotDescription(const Ctx& ctx, const XMLElement* el, const std::string& baseDir,
+                          RobotDescription& d) {
+    d = RobotDescription{};
+    d.baseDir = baseDir;
+    for (auto [name, field] : {std::pair{"urdf", &d.urdf}, std::pair{"srdf", &d.srdf}}) {
+        const char* v = el->Attribute(name);
+        if (!v) continue;
+        *field = trim(v);
+        if (field->empty()) {
+            ctx.error(el, "robot",
+                      std::string(name) + " is empty (leave it out for the bundled TIAGo)");
+            continue;
+        }
+        const std::string path = d.path(*field);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(path, ec))
+            ctx.error(el, "robot",
+                      std::string(name) + " file '" + *field + "' not found" +
+                          (path == *field ? "" : " (looked for " + path + ")"));
+    }
+    if (!d.srdf.empty() && d.urdf.empty())
+        ctx.error(el, "robot", "srdf needs a urdf (the bundled TIAGo has its own groups)");
+    if (const char* side = el->Attribute("side")) {
+        d.side = trim(side);
+        if (d.side != "right" && d.side != "left")
+            ctx.error(el, "robot", "side must be 'right' or 'left', not '" + d.side + "'");
+        else if (d.urdf.empty())
+            ctx.error(el, "robot", "side needs a urdf (the bundled TIAGo has one arm)");
+    }
+}
+
 void readPlanner(const Ctx& ctx, const XMLElement* el, PlannerSettings& ps) {
     NumberReader nr{ctx, "planner"};
     if (const char* s = el->Attribute("seed")) {
@@ -653,6 +686,7 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
             if (sawRobot) ctx.warning(el, "", "second <robot> element overrides the first");
             sawRobot = true;
             readRobot(ctx, el, doc.robot);
+            readRobotDescription(ctx, el, baseDir, doc.robotDescription);
         } else if (tag == "planner") {
             if (sawPlanner) ctx.warning(el, "", "second <planner> element overrides the first");
             sawPlanner = true;
@@ -789,9 +823,8 @@ LoadReport loadWorldReportFromString(std::string_view xml, const std::string& fi
             if (pin.surface.empty() && owner && !owner->surfaces.empty())
                 pin.surface = owner->surfaces.front().name;
             const std::string item = argName(goal->item(), doc.scene);
-            if (std::ranges::any_of(doc.goals, [&](const Goal& q) {
-                    return q.pin && q.item() == goal->item();
-                })) {
+            if (std::ranges::any_of(
+                    doc.goals, [&](const Goal& q) { return q.pin && q.item() == goal->item(); })) {
                 ctx.error(pg.el, "", quoted + item + " already has a pinned placement");
                 continue;
             }
@@ -964,6 +997,12 @@ std::vector<EntityId> canonicalOrder(const Scene& scene) {
 
 } // namespace
 
+std::string RobotDescription::path(const std::string& written) const {
+    const std::filesystem::path p(written);
+    if (written.empty() || p.is_absolute() || baseDir.empty()) return written;
+    return (std::filesystem::path(baseDir) / p).lexically_normal().string();
+}
+
 std::string saveWorldToString(const WorldDocument& doc) {
     tinyxml2::XMLDocument x(false);
     x.InsertEndChild(x.NewDeclaration("xml version=\"1.0\" encoding=\"UTF-8\""));
@@ -977,6 +1016,10 @@ std::string saveWorldToString(const WorldDocument& doc) {
     setNum(robot, "y", doc.robot.y);
     setNum(robot, "yaw", doc.robot.yaw);
     if (!doc.robot.armPose.empty()) robot->SetAttribute("arm", doc.robot.armPose.c_str());
+    const RobotDescription& rd = doc.robotDescription;
+    if (!rd.urdf.empty()) robot->SetAttribute("urdf", rd.urdf.c_str());
+    if (!rd.srdf.empty()) robot->SetAttribute("srdf", rd.srdf.c_str());
+    if (!rd.side.empty()) robot->SetAttribute("side", rd.side.c_str());
 
     XMLElement* planner = child(root, "planner");
     planner->SetAttribute("seed", std::to_string(doc.planner.seed).c_str());

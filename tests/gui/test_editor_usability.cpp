@@ -34,6 +34,7 @@
 
 #include "autosave.h"
 #include "commands.h"
+#include "core/text_file.h"
 #include "document.h"
 #include "goals_panel.h"
 #include "main_window.h"
@@ -583,6 +584,58 @@ private slots:
         QCOMPARE(QSet<QString>(starts.begin(), starts.end()).size(), starts.size());
         QCOMPARE(QFileInfo(starts[1]).fileName(), QStringLiteral("tabletop.pddl"));
         QCOMPARE(QFileInfo(starts[2]).fileName(), QStringLiteral("tabletop-iteration-1.pddl"));
+    }
+
+    // 9b. File ▸ Export ▸ ROS trajectories: refused without a result, then (a real tabletop
+    // solve) a folder whose plan.yaml lists the files written, and the notes in the log.
+    void exportRosWritesAFolderOfStepsAfterAPlan() {
+        QTemporaryDir dir;
+        const QString world = copyWorld(dir, "worlds/tabletop.xml");
+        MainWindow window(nullptr, false);
+        discardOnClose(window);
+        QVERIFY(window.loadWorld(world));
+        QStringList errors, starts;
+        window.setErrorHandler([&](const QString&, const QString& text) { errors << text; });
+        const QString target = QDir(dir.path()).filePath(QStringLiteral("out-ros"));
+        window.setSaveFileHandler([&](const QString&, const QString& start, const QString&) {
+            starts << start;
+            return target;
+        });
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionExportRos"));
+        QVERIFY(action);
+        auto* menu = window.findChild<QMenu*>(QStringLiteral("menuExport"));
+        QVERIFY(menu && menu->actions().contains(action));
+        action->trigger();
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QStringLiteral("Plan first")), qPrintable(errors[0]));
+        QVERIFY(starts.isEmpty());
+        QVERIFY(!QFileInfo::exists(target));
+
+        PlanningPanel* panel = window.planningPanel(); // the real backend
+        const auto result = planAndWait(panel);
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        action->trigger();
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(starts.size(), 1);
+        QCOMPARE(QFileInfo(starts[0]).fileName(), QStringLiteral("tabletop-ros"));
+        const QString planFile = QDir(target).filePath(QStringLiteral("plan.yaml"));
+        QVERIFY(QFileInfo(planFile).isFile());
+        auto plan = core::readTextFile(planFile.toStdString());
+        QVERIFY(plan.has_value());
+        // Every file plan.yaml names exists, and the folder holds nothing else.
+        const QStringList files =
+            QDir(target).entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name);
+        QVERIFY(files.size() >= 4);
+        for (const QString& f : files) {
+            if (f == QStringLiteral("plan.yaml")) continue;
+            QVERIFY2(plan->find("\"" + f.toStdString() + "\"") != std::string::npos, qPrintable(f));
+        }
+        for (const auto& a : result->record.executedPlan)
+            QVERIFY2(plan->find(a) != std::string::npos, a.c_str());
+        const QString logText = window.logText();
+        QVERIFY2(logText.contains(QStringLiteral("plan.yaml")), qPrintable(logText));
+        QVERIFY2(logText.contains(QStringLiteral("retimed")), qPrintable(logText)); // gripper
     }
 
     // 10. Help: the user guide (the installed docs) and a shortcut sheet.

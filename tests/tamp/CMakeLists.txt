@@ -14,3 +14,8 @@ ts_add_gtest(test_tamp_geometry
 ts_add_gtest(test_ros_export SOURCES test_ros_export.cpp DEPS ts::tamp_geometry yaml-cpp TIMEOUT 600)
 target_compile_definitions(test_ros_export PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
 add_dependencies(test_ros_export tamp)
+# --robot and <robot urdf=...> (issue 18): a xacro-style TIAGo plans like the bundled one.
+ts_add_gtest(test_user_robot SOURCES test_user_robot.cpp DEPS ts::core TIMEOUT 600)
+target_include_directories(test_user_robot PRIVATE "${PROJECT_SOURCE_DIR}/tests/robot")
+target_compile_definitions(test_user_robot PRIVATE TS_TAMP_EXE="$<TARGET_FILE:tamp>")
+add_dependencies(test_user_robot tamp)

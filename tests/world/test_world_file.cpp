@@ -2,6 +2,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "core/text_file.h"
@@ -216,6 +218,66 @@ TEST(WorldFile, ErrorsCarryLineAndEntity) {
         // loadWorld reports the same first error.
         EXPECT_FALSE(loadWorldFromString(xml, "bad.xml", opt));
     }
+}
+
+// Issue 18: the user's robot description. Paths stay as written (relative to the world file)
+// and round-trip; path() resolves them; bad values are errors with file:line.
+TEST(WorldFile, RobotDescriptionRoundTripsWithPathsAsWritten) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("ts_world_robot_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir / "tiago");
+    ASSERT_TRUE(core::writeFileAtomic((dir / "tiago" / "robot.urdf").string(), "<robot/>"));
+    ASSERT_TRUE(core::writeFileAtomic((dir / "tiago" / "robot.srdf").string(), "<robot/>"));
+    const std::string xml = "<world version=\"1\">\n"
+                            "  <robot x=\"0.5\" y=\"0\" yaw=\"0\" arm=\"home\" "
+                            "urdf=\"tiago/robot.urdf\" srdf=\"tiago/robot.srdf\" side=\"right\"/>\n"
+                            "</world>\n";
+    const std::string path = (dir / "w.xml").string();
+    ASSERT_TRUE(core::writeFileAtomic(path, xml));
+    auto doc = loadWorld(path);
+    ASSERT_TRUE(doc) << doc.error().format();
+    const RobotDescription& d = doc->robotDescription;
+    EXPECT_EQ(d.urdf, "tiago/robot.urdf");
+    EXPECT_EQ(d.srdf, "tiago/robot.srdf");
+    EXPECT_EQ(d.side, "right");
+    EXPECT_EQ(doc->robot.armPose, "home"); // arm= stays the named arm pose
+    EXPECT_EQ(std::filesystem::path(d.path(d.urdf)),
+              (dir / "tiago" / "robot.urdf").lexically_normal());
+    const std::string saved = saveWorldToString(*doc);
+    EXPECT_NE(saved.find("urdf=\"tiago/robot.urdf\""), std::string::npos) << saved;
+    EXPECT_NE(saved.find("srdf=\"tiago/robot.srdf\""), std::string::npos) << saved;
+    EXPECT_NE(saved.find("side=\"right\""), std::string::npos) << saved;
+    ASSERT_TRUE(saveWorld(*doc, path));
+    auto back = loadWorld(path);
+    ASSERT_TRUE(back) << back.error().format();
+    EXPECT_EQ(back->robotDescription, d);
+    EXPECT_EQ(saveWorldToString(*back), saved);
+    // Without the attributes: the bundled TIAGo, and nothing written.
+    auto plain = loadWorldFromString("<world version=\"1\"><robot x=\"1\"/></world>");
+    ASSERT_TRUE(plain);
+    EXPECT_TRUE(plain->robotDescription.empty());
+    EXPECT_EQ(saveWorldToString(*plain).find("urdf"), std::string::npos);
+
+    // Bad values, each with the <robot> element's line.
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {R"(urdf="")", "urdf is empty"},
+        {R"(urdf="tiago/none.urdf")", "urdf file 'tiago/none.urdf' not found"},
+        {R"(srdf="tiago/robot.srdf")", "srdf needs a urdf"},
+        {R"(urdf="tiago/robot.urdf" side="middle")", "side must be 'right' or 'left'"},
+        {R"(side="left")", "side needs a urdf"},
+        {R"(urdf="tiago")", "not found"}, // a folder
+    };
+    for (const auto& [attrs, needle] : bad) {
+        const std::string text = "<world version=\"1\">\n\n  <robot " + attrs + "/>\n</world>\n";
+        ASSERT_TRUE(core::writeFileAtomic(path, text));
+        const LoadReport r = loadWorldReport(path);
+        ASSERT_FALSE(r.errors.empty()) << attrs;
+        EXPECT_FALSE(r.document) << attrs;
+        const core::Error& e = r.errors.front();
+        EXPECT_NE(e.format().find("w.xml:3"), std::string::npos) << e.format();
+        EXPECT_NE(e.message.find(needle), std::string::npos) << e.format();
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(WorldFile, ErrorNamesTheEntity) {
