@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -248,6 +249,19 @@ void PlannerSettingsCommand::undo() {
 }
 void PlannerSettingsCommand::redo() {
     doc_->setPlannerSettings(after_);
+}
+
+RobotDescriptionCommand::RobotDescriptionCommand(Document* doc, world::RobotDescription after)
+    : QUndoCommand(after.empty() ? QObject::tr("Use the bundled TIAGo")
+                                 : QObject::tr("Use robot %1")
+                                       .arg(QString::fromStdString(
+                                           std::filesystem::path(after.urdf).filename().string()))),
+      doc_(doc), before_(doc->world().robotDescription), after_(std::move(after)) {}
+void RobotDescriptionCommand::undo() {
+    doc_->setRobotDescription(before_);
+}
+void RobotDescriptionCommand::redo() {
+    doc_->setRobotDescription(after_);
 }
 
 // ---- structural helpers --------------------------------------------------------------

@@ -161,6 +161,18 @@ private:
     world::PlannerSettings before_, after_;
 };
 
+/// Changes the robot description (File ▸ Robot) in one undo step.
+class RobotDescriptionCommand : public QUndoCommand {
+public:
+    RobotDescriptionCommand(Document* doc, world::RobotDescription after);
+    void undo() override;
+    void redo() override;
+
+private:
+    Document* doc_;
+    world::RobotDescription before_, after_;
+};
+
 // Helpers building structural commands from the current document. They return nullptr
 // (and set `error`) when the edit is invalid.
 

@@ -52,6 +52,7 @@ void Document::reset(world::WorldDocument world, const QString& path, bool modif
         path_ = path;
         emit filePathChanged(path_);
     }
+    emit robotDescriptionChanged();
     emit worldReset();
     emit goalsChanged();
     emit plannerSettingsChanged();
@@ -212,6 +213,11 @@ std::optional<geometry::Pose> Document::pinnedWorldPose(Id item) const {
 void Document::setPlannerSettings(const world::PlannerSettings& settings) {
     world_.planner = settings;
     emit plannerSettingsChanged();
+}
+
+void Document::setRobotDescription(const world::RobotDescription& description) {
+    world_.robotDescription = description;
+    emit robotDescriptionChanged();
 }
 
 void Document::setSelection(const QVector<Id>& ids) {

@@ -81,6 +81,8 @@ public:
     /// The pin of `item`'s goal, if it has one.
     [[nodiscard]] const world::Goal* pinnedGoalOf(Id item) const;
     void setPlannerSettings(const world::PlannerSettings& settings);
+    /// The robot description (File ▸ Robot; the world file's <robot urdf srdf side>).
+    void setRobotDescription(const world::RobotDescription& description);
     /// A copy of the world with plannableGoals(), for planning, saving and for structural
     /// commands that restore snapshots.
     [[nodiscard]] world::WorldDocument snapshot() const;
@@ -100,6 +102,7 @@ signals:
     void entityChanged(quint32 id); ///< pose or properties of one entity (or kRobotId)
     void goalsChanged();
     void plannerSettingsChanged();
+    void robotDescriptionChanged(); ///< also on worldReset (another world may name another)
     void selectionChanged();
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);

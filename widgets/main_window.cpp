@@ -2,6 +2,7 @@
 #include "main_window.h"
 
 #include <cctype>
+#include <filesystem>
 #include <limits>
 
 #include <QAbstractSpinBox>
@@ -21,6 +22,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QKeySequence>
 #include <QLabel>
@@ -493,6 +495,10 @@ void MainWindow::buildMenus() {
     file->addAction(actRevert_);
     file->addSeparator();
     file->addAction(actImport_);
+    QAction* robotAction = file->addAction(tr("&Robot…"));
+    robotAction->setObjectName(QStringLiteral("actionRobot"));
+    robotAction->setStatusTip(tr("Plan for your own TIAGo description (URDF and SRDF)"));
+    connect(robotAction, &QAction::triggered, this, &MainWindow::robotDialog);
     exportMenu_ = file->addMenu(tr("&Export"));
     exportMenu_->setObjectName(QStringLiteral("menuExport"));
     QAction* png = exportMenu_->addAction(tr("Viewport as &PNG…"));
@@ -1025,6 +1031,85 @@ void MainWindow::exportRos(const tamp::ExecutionRecord& record, const QString& b
     log(tr("Exported %1 ROS step(s) to %2 (plan.yaml lists them)")
             .arg(out->steps.size())
             .arg(QDir(dir).filePath(QStringLiteral("plan.yaml"))));
+}
+
+bool MainWindow::setRobotFiles(const QString& urdf, const QString& srdf) {
+    namespace fs = std::filesystem;
+    world::RobotDescription next;
+    if (!urdf.isEmpty()) {
+        // Relative to the world file's folder, as the world file keeps them.
+        const QString folder =
+            doc_->filePath().isEmpty() ? QString() : QFileInfo(doc_->filePath()).absolutePath();
+        next.baseDir = folder.toStdString();
+        auto written = [&](const QString& file) {
+            if (file.isEmpty()) return std::string();
+            const fs::path abs = fs::path(QFileInfo(file).absoluteFilePath().toStdString());
+            if (folder.isEmpty()) return abs.string();
+            const fs::path rel = abs.lexically_relative(fs::path(next.baseDir));
+            return rel.empty() ? abs.string() : rel.string();
+        };
+        next.urdf = written(urdf);
+        next.srdf = written(srdf);
+        next.side = doc_->world().robotDescription.side;
+        auto model = tamp::worldRobot(next);
+        if (!model) {
+            error(tr("Robot"), qs(model.error().format()));
+            return false;
+        }
+    } else if (!srdf.isEmpty()) {
+        error(tr("Robot"), tr("An SRDF needs its URDF: the bundled TIAGo has its own groups."));
+        return false;
+    }
+    if (next == doc_->world().robotDescription) return true;
+    doc_->undoStack()->push(new RobotDescriptionCommand(doc_, next));
+    log(next.empty() ? tr("Robot: the bundled TIAGo")
+                     : tr("Robot: %1").arg(qs(next.path(next.urdf))));
+    return true;
+}
+
+void MainWindow::robotDialog() {
+    QDialog dialog(this);
+    dialog.setObjectName(QStringLiteral("robotDialog"));
+    dialog.setWindowTitle(tr("Robot"));
+    auto* form = new QFormLayout(&dialog);
+    const world::RobotDescription& cur = doc_->world().robotDescription;
+    auto* intro = new QLabel(tr("The robot the world is planned for. Leave the URDF empty for the "
+                                "bundled TIAGo. A description must have TIAGo's torso, arm, "
+                                "gripper and head joints (docs/robot-description.md)."));
+    intro->setWordWrap(true);
+    form->addRow(intro);
+    auto fileRow = [&](const QString& label, const std::string& value, const QString& filter) {
+        auto* row = new QWidget;
+        auto* layout = new QHBoxLayout(row);
+        layout->setContentsMargins(0, 0, 0, 0);
+        auto* edit = new QLineEdit(qs(value.empty() ? value : cur.path(value)));
+        auto* browse = new QPushButton(tr("Browse…"));
+        layout->addWidget(edit, 1);
+        layout->addWidget(browse);
+        connect(browse, &QPushButton::clicked, &dialog, [this, edit, label, filter] {
+            const QString start = edit->text().isEmpty() ? lastFolder() : edit->text();
+            const QString path = QFileDialog::getOpenFileName(this, label, start, filter);
+            if (!path.isEmpty()) edit->setText(path);
+        });
+        form->addRow(label, row);
+        return edit;
+    };
+    QLineEdit* urdf = fileRow(tr("URDF"), cur.urdf, tr("URDF (*.urdf *.xml);;All files (*)"));
+    QLineEdit* srdf = fileRow(tr("SRDF"), cur.srdf, tr("SRDF (*.srdf *.xml);;All files (*)"));
+    urdf->setObjectName(QStringLiteral("robotUrdf"));
+    srdf->setObjectName(QStringLiteral("robotSrdf"));
+    auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    QPushButton* bundled = box->addButton(tr("Bundled TIAGo"), QDialogButtonBox::ResetRole);
+    connect(bundled, &QPushButton::clicked, &dialog, [urdf, srdf] {
+        urdf->clear();
+        srdf->clear();
+    });
+    connect(box, &QDialogButtonBox::accepted, &dialog, [&] {
+        if (setRobotFiles(urdf->text().trimmed(), srdf->text().trimmed())) dialog.accept();
+    });
+    connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(box);
+    dialog.exec();
 }
 
 void MainWindow::plannerSettingsDialog() {

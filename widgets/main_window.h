@@ -73,6 +73,11 @@ public:
     /// top when there is one); returns its id or 0.
     Id addPrimitive(Primitive kind);
     Id importMesh(const QString& path);
+    /// File ▸ Robot: plan for this URDF (and optional SRDF) from now on, one undoable edit;
+    /// an empty urdf means the bundled TIAGo. Paths are kept relative to the world file's
+    /// folder when it has one. A robot the planner cannot use is refused with the reason
+    /// (error handler) and nothing changes; returns whether it was taken.
+    bool setRobotFiles(const QString& urdf, const QString& srdf = {});
 
     /// Dialog hooks, replaced by tests: questions return the chosen button; errors and
     /// information are shown (or recorded).
@@ -141,6 +146,7 @@ private:
     void exportDialog(int kind);
     void exportRos(const tamp::ExecutionRecord& record, const QString& base);
     void plannerSettingsDialog();
+    void robotDialog();
     void rememberFolder(const QString& path);
     [[nodiscard]] QString selectionName() const;
     /// A non-modal dialog with a text browser and a Close button (Help menu).

@@ -20,6 +20,7 @@
 #include "planning.h"
 #include "render/offscreen_context.h"
 #include "render/scene_draw.h"
+#include "tamp/world_robot.h"
 #include "world/support.h"
 
 namespace ts::widgets {
@@ -138,6 +139,15 @@ Viewport::Viewport(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) 
         connect(doc_, sig, this, &Viewport::refresh);
     connect(doc_, &Document::entityChanged, this, &Viewport::refresh);
     connect(doc_, &Document::goalsChanged, this, &Viewport::refresh);
+    // The world's robot (File ▸ Robot, <robot urdf>): drawn as planned; one that cannot be
+    // loaded is drawn as the bundled TIAGo (planning reports why it cannot be used).
+    connect(doc_, &Document::robotDescriptionChanged, this, [this] {
+        const world::RobotDescription& rd = doc_->world().robotDescription;
+        auto model = rd.empty() ? tiagoModel() : tamp::worldRobot(rd);
+        if (!model) model = tiagoModel();
+        robot_ = model ? *model : nullptr;
+        refresh();
+    });
     lastNudge_.start();
 }
 

@@ -62,7 +62,10 @@ CommandSpec exportRosCommand() {
         "and limits come from the robot's URDF. A step the record moves faster than a URDF "
         "velocity limit is slowed down to it and noted (a warning here and in plan.yaml); a "
         "position outside the limits is an error. DIR is replaced as a whole: it may be new, "
-        "empty or an earlier export. See docs/ros-replay.md.";
+        "empty or an earlier export; it is left as it was when anything fails. Exit 1 on bad "
+        "input: a missing or malformed record, one the robot cannot follow (a joint its URDF "
+        "lacks, a position outside the limits, a jump), an output path that is not a folder or "
+        "cannot be written. See docs/ros-replay.md.";
     spec.minPositional = 1;
     spec.maxPositional = 1;
     spec.options = {

@@ -1115,7 +1115,26 @@ std::string saveWorldToString(const WorldDocument& doc) {
 }
 
 core::Status saveWorld(const WorldDocument& doc, const std::string& path) {
-    return core::writeFileAtomic(path, saveWorldToString(doc));
+    const RobotDescription& rd = doc.robotDescription;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path folder = fs::absolute(fs::path(path), ec).parent_path().lexically_normal();
+    const bool moves =
+        !rd.empty() && !ec &&
+        fs::absolute(rd.baseDir.empty() ? "." : rd.baseDir, ec).lexically_normal() != folder;
+    if (!moves) return core::writeFileAtomic(path, saveWorldToString(doc));
+    // Saved into another folder: relative robot paths are rewritten against it, so they
+    // still name the same files.
+    WorldDocument copy = doc;
+    RobotDescription& out = copy.robotDescription;
+    for (std::string* p : {&out.urdf, &out.srdf}) {
+        if (p->empty() || fs::path(*p).is_absolute()) continue;
+        const fs::path target = fs::absolute(rd.path(*p), ec).lexically_normal();
+        const fs::path rel = target.lexically_relative(folder);
+        *p = rel.empty() ? target.string() : rel.string();
+    }
+    out.baseDir = folder.string();
+    return core::writeFileAtomic(path, saveWorldToString(copy));
 }
 
 } // namespace ts::world

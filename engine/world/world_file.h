@@ -50,7 +50,8 @@ loadWorldFromString(std::string_view xml, const std::string& fileName = "<string
 /// Canonical XML: fixed element order, shortest round-trip numbers, entities in scene order
 /// (parents before children). load → save → load gives an identical document.
 [[nodiscard]] std::string saveWorldToString(const WorldDocument& doc);
-/// Atomic (temporary file in the same folder, then rename).
+/// Atomic (temporary file in the same folder, then rename). Relative robot description paths
+/// (<robot urdf srdf>) are rewritten relative to `path`'s folder when it is another one.
 [[nodiscard]] core::Status saveWorld(const WorldDocument& doc, const std::string& path);
 
 } // namespace ts::world

@@ -638,6 +638,74 @@ private slots:
         QVERIFY2(logText.contains(QStringLiteral("retimed")), qPrintable(logText)); // gripper
     }
 
+    // 9c. File ▸ Robot: a TIAGo description of the user's replaces the bundled model as one
+    // undoable edit (drawn, saved relative to the world, planned with); one the planner cannot
+    // move is refused with the joints it lacks and changes nothing.
+    void robotMenuSwitchesToTheUsersTiagoAndRefusesOthers() {
+        QTemporaryDir dir;
+        const QString world = copyWorld(dir, "worlds/tabletop.xml");
+        QFile bundledFile(source("assets/tiago/tiago.urdf"));
+        QVERIFY(bundledFile.open(QIODevice::ReadOnly));
+        const QString bundled = QString::fromUtf8(bundledFile.readAll());
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("robot")));
+        auto write = [&](const QString& name, QString text) {
+            QFile f(QDir(dir.path()).filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text.toUtf8());
+        };
+        QString wheels = bundled;
+        wheels.replace(QStringLiteral(R"(<joint name="wheel_right_joint" type="fixed">)"),
+                       QStringLiteral(R"(<joint name="wheel_right_joint" type="continuous">)"));
+        QVERIFY(wheels != bundled);
+        write(QStringLiteral("robot/tiago.urdf"), wheels);
+        QString hand = bundled;
+        hand.replace(QStringLiteral(R"(name="gripper_left_finger_joint")"),
+                     QStringLiteral(R"(name="hand_index_joint")"));
+        write(QStringLiteral("robot/hey5.urdf"), hand);
+
+        MainWindow window(nullptr, false);
+        discardOnClose(window);
+        QVERIFY(window.loadWorld(world));
+        QStringList errors;
+        window.setErrorHandler([&](const QString&, const QString& text) { errors << text; });
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionRobot"));
+        auto* file = window.findChild<QMenu*>(QStringLiteral("menuFile"));
+        QVERIFY(action && file && file->actions().contains(action));
+        Document* doc = window.document();
+        const robot::RobotModelPtr bundledModel = window.viewport()->robotModel();
+        QVERIFY(bundledModel != nullptr);
+
+        QVERIFY(
+            !window.setRobotFiles(QDir(dir.path()).filePath(QStringLiteral("robot/hey5.urdf"))));
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QStringLiteral("gripper_left_finger_joint")),
+                 qPrintable(errors[0]));
+        QVERIFY(doc->world().robotDescription.empty());
+        QVERIFY(!doc->undoStack()->canUndo());
+
+        QVERIFY(
+            window.setRobotFiles(QDir(dir.path()).filePath(QStringLiteral("robot/tiago.urdf"))));
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(QString::fromStdString(doc->world().robotDescription.urdf),
+                 QStringLiteral("robot/tiago.urdf"));
+        QCOMPARE(doc->undoStack()->undoText(), QStringLiteral("Use robot tiago.urdf"));
+        const robot::RobotModelPtr user = window.viewport()->robotModel();
+        QVERIFY(user != nullptr && user != bundledModel);
+        QCOMPARE(user->nq(), bundledModel->nq());
+        // Planned with it (the real backend), and saved as written.
+        const auto result = planAndWait(window.planningPanel());
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        QVERIFY(window.saveWorld(world));
+        QFile saved(world);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QVERIFY(saved.readAll().contains(R"(urdf="robot/tiago.urdf")"));
+        // Undo: the bundled TIAGo again.
+        doc->undoStack()->undo();
+        QVERIFY(doc->world().robotDescription.empty());
+        QCOMPARE(window.viewport()->robotModel(), bundledModel);
+    }
+
     // 10. Help: the user guide (the installed docs) and a shortcut sheet.
     void helpHasTheUserGuideAndTheShortcuts() {
         MainWindow window(nullptr, false);

@@ -252,6 +252,16 @@ TEST(WorldFile, RobotDescriptionRoundTripsWithPathsAsWritten) {
     ASSERT_TRUE(back) << back.error().format();
     EXPECT_EQ(back->robotDescription, d);
     EXPECT_EQ(saveWorldToString(*back), saved);
+    // Saved into another folder, the relative paths are rewritten to name the same files.
+    std::filesystem::create_directories(dir / "elsewhere");
+    const std::string moved = (dir / "elsewhere" / "w.xml").string();
+    ASSERT_TRUE(saveWorld(*doc, moved));
+    auto there = loadWorld(moved);
+    ASSERT_TRUE(there) << there.error().format();
+    EXPECT_EQ(there->robotDescription.urdf, "../tiago/robot.urdf");
+    EXPECT_EQ(there->robotDescription.srdf, "../tiago/robot.srdf");
+    EXPECT_EQ(std::filesystem::path(there->robotDescription.path(there->robotDescription.srdf)),
+              (dir / "tiago" / "robot.srdf").lexically_normal());
     // Without the attributes: the bundled TIAGo, and nothing written.
     auto plain = loadWorldFromString("<world version=\"1\"><robot x=\"1\"/></world>");
     ASSERT_TRUE(plain);
