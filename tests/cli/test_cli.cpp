@@ -51,14 +51,15 @@ TEST(Cli, VersionMatchesProject) {
 TEST(Cli, HelpListsCommandsAndExitCodes) {
     const CliRun r = tamp("--help");
     EXPECT_EQ(r.code, 0);
-    for (const char* word : {"plan", "validate", "check", "solve", "render", "export-pddl", "bench",
-                             "70  internal error", "2   the problem was proved"})
+    for (const char* word :
+         {"plan", "validate", "check", "solve", "render", "export-pddl", "export-ros", "bench",
+          "70  internal error", "2   the problem was proved"})
         EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
     for (const char* cmd :
-         {"plan", "validate", "check", "solve", "render", "export-pddl", "bench"}) {
+         {"plan", "validate", "check", "solve", "render", "export-pddl", "export-ros", "bench"}) {
         const CliRun r = tamp(std::string(cmd) + " --help");
         EXPECT_EQ(r.code, 0) << cmd;
         EXPECT_NE(r.out.find(std::string("Usage: tamp ") + cmd), std::string::npos) << cmd;

@@ -94,6 +94,19 @@ const std::vector<Documented> kOptions = {
     {"export-pddl", "iteration", "K"},
     {"export-pddl", "optimal", ""},
     {"export-pddl", "timeout", "S"},
+    {"export-ros", "out", "DIR"},
+    {"export-ros", "frame", "ID"},
+    // The user's robot (issue 18) on every command that loads one.
+    {"check", "robot", "URDF"},
+    {"check", "srdf", "SRDF"},
+    {"check", "package-path", "DIR"},
+    {"solve", "robot", "URDF"},
+    {"solve", "srdf", "SRDF"},
+    {"solve", "package-path", "DIR"},
+    {"render", "robot", "URDF"},
+    {"export-pddl", "robot", "URDF"},
+    {"export-ros", "robot", "URDF"},
+    {"bench tamp", "robot", "URDF"},
     {"bench pddl", "suite", "DIR"},
     {"bench pddl", "timeout", "S"},
     {"bench pddl", "memory", "MB"},
@@ -163,6 +176,7 @@ TEST(CliOptions, ReadmeUsageLinesParse) {
             " --seed 3 --optimal --timeout 30 --record /tmp/ts-cli-never.json",
         "render " + kMissing + " --out /tmp/ts-cli-never.png --size 1280x720 --view top",
         "export-pddl " + kMissing + " --out /tmp/ts-cli-never --seed 3 --iteration 2",
+        "export-ros " + kMissing + " --out /tmp/ts-cli-never --frame odom",
         "bench collision --world " + kMissing + " --json",
     };
     for (const auto& line : lines) {
@@ -174,9 +188,10 @@ TEST(CliOptions, ReadmeUsageLinesParse) {
 }
 
 TEST(CliOptions, UnknownOptionsAreExitOneNamingTheOption) {
-    for (const std::string cmd : {"plan a b", "validate a b c", "check a", "solve a", "render a",
-                                  "export-pddl a", "bench pddl", "bench collision", "bench ik",
-                                  "bench motion", "bench tamp", "bench render", "bench merge a"}) {
+    for (const std::string cmd :
+         {"plan a b", "validate a b c", "check a", "solve a", "render a", "export-pddl a",
+          "export-ros a", "bench pddl", "bench collision", "bench ik", "bench motion", "bench tamp",
+          "bench render", "bench merge a"}) {
         const CliRun r = tamp(cmd + " --frobnicate");
         EXPECT_EQ(r.code, 1) << cmd;
         EXPECT_NE(r.err.find("unknown option '--frobnicate'"), std::string::npos) << cmd << "\n"
