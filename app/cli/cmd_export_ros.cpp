@@ -2,12 +2,14 @@
 // `tamp export-ros RECORD --out DIR`: an execution record as ROS 2 messages (issue 18;
 // engine/tamp/ros_export.h, docs/ros-replay.md).
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "cli.h"
 #include "robot_args.h"
 #include "tamp/execution_record.h"
 #include "tamp/ros_export.h"
+#include "world/world_file.h"
 
 namespace ts::cli {
 namespace {
@@ -19,7 +21,21 @@ int run(const ParsedArgs& args) {
         return reportError("export-ros", core::badInput("--out DIR is required"));
     auto record = tamp::ExecutionRecord::read(path);
     if (!record) return reportError("export-ros", record.error());
-    auto model = robotFor(args, nullptr);
+    // The robot the record was planned for: --robot, else its world's <robot urdf> (when the
+    // world file can still be read), else the bundled TIAGo.
+    std::optional<world::WorldDocument> world;
+    if (!args.has("robot") && !record->world.empty()) {
+        world::LoadReport report = world::loadWorldReport(record->world);
+        if (report.document)
+            world = std::move(*report.document);
+        else
+            std::fprintf(stderr,
+                         "tamp export-ros: note: cannot read the record's world %s (%s): its "
+                         "robot is taken to be the bundled TIAGo (give --robot otherwise)\n",
+                         record->world.c_str(),
+                         report.errors.empty() ? "?" : report.errors.front().message.c_str());
+    }
+    auto model = robotFor(args, world ? &*world : nullptr);
     if (!model) return reportError("export-ros", model.error());
     tamp::RosExportOptions options;
     options.frameId = args.valueOr("frame", options.frameId);
@@ -27,6 +43,8 @@ int run(const ParsedArgs& args) {
         return reportError("export-ros", core::badInput("--frame must not be empty"));
     options.recordName = path;
     options.robotName = args.valueOr("robot", "bundled TIAGo (assets/tiago/tiago.urdf)");
+    if (!args.has("robot") && world && !world->robotDescription.empty())
+        options.robotName = world->robotDescription.path(world->robotDescription.urdf);
     auto exported = tamp::rosExport(*record, **model, options);
     if (!exported) {
         core::Error e = exported.error();
@@ -59,7 +77,8 @@ CommandSpec exportRosCommand() {
         "JointTrajectory (for arm_controller and torso_controller), gripper commands as a "
         "JointTrajectory of the finger joints (gripper_controller), base motions as "
         "nav_msgs/msg/Path; plan.yaml lists the steps with their files and times. Joint names "
-        "and limits come from the robot's URDF. A step the record moves faster than a URDF "
+        "and limits come from the robot's URDF (--robot, else the record's world's <robot urdf>, "
+        "else the bundled TIAGo). A step the record moves faster than a URDF "
         "velocity limit is slowed down to it and noted (a warning here and in plan.yaml); a "
         "position outside the limits is an error. DIR is replaced as a whole: it may be new, "
         "empty or an earlier export; it is left as it was when anything fails. Exit 1 on bad "

@@ -90,6 +90,13 @@ TEST(UserRobot, AXacroStyleTiagoPlansLikeTheBundledOneFromTheOptionAndTheWorldFi
              " --out " + (dir / "ros").string());
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_TRUE(fs::is_regular_file(dir / "ros" / "plan.yaml"));
+    // Without --robot the record's world names the robot.
+    r = tamp("export-ros " + (dir / "world.json").string() + " --out " + (dir / "ros2").string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    auto plan = core::readTextFile((dir / "ros2" / "plan.yaml").string());
+    ASSERT_TRUE(plan);
+    EXPECT_NE(plan->find("robot: \"" + urdf.lexically_normal().string() + "\""), std::string::npos)
+        << *plan;
     // export-pddl takes the option too.
     r = tamp("export-pddl " + w.string() + " --robot " + urdf.string() + " --out " +
              (dir / "pddl").string());
