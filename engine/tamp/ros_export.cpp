@@ -167,6 +167,8 @@ core::Result<std::vector<JointInfo>> jointsOf(const std::vector<std::string>& na
     std::vector<JointInfo> out;
     const auto& torso = model.groups().torso;
     for (const auto& n : names) {
+        if (std::ranges::count(names, n) > 1)
+            return core::fail(core::badInput(what + ": joint '" + n + "' is named twice"));
         auto q = model.qIndex(n);
         if (!q) {
             core::Error e = q.error();
@@ -270,7 +272,7 @@ struct Builder {
 
     core::Status armSteps(const ActionTrajectory& a, int action, std::vector<double>& ends) {
         const std::string what = "action " + std::to_string(action) + " " + a.action + ", arm";
-        if (a.arm.empty()) return {};
+        if (a.arm.empty() || a.arm.jointNames.empty()) return {};
         auto joints = jointsOf(a.arm.jointNames, model, "in " + what);
         if (!joints) return std::unexpected(joints.error());
         auto segs = segmentsOf(a.arm.times, a.arm.points, false, what);
@@ -383,7 +385,7 @@ struct Builder {
     core::Status gripperSteps(const ActionTrajectory& a, int action,
                               const std::vector<double>& ends) {
         const std::string what = "action " + std::to_string(action) + " " + a.action + ", gripper";
-        if (a.gripper.empty()) return {};
+        if (a.gripper.empty() || a.gripper.jointNames.empty()) return {};
         auto joints = jointsOf(a.gripper.jointNames, model, "in " + what);
         if (!joints) return std::unexpected(joints.error());
         double previousKnot = a.startTime;

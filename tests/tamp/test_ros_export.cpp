@@ -434,7 +434,10 @@ TEST(RosExport, RecordsTheRobotCannotFollowAreRefusedWithTheReason) {
         void (*edit)(ExecutionRecord&);
         const char* expect;
     };
-    const std::array<Case, 5> cases{{
+    const std::array<Case, 6> cases{{
+        {"joint twice",
+         [](ExecutionRecord& r) { r.trajectories[0].arm.jointNames[2] = "arm_1_joint"; },
+         "named twice"},
         {"position limit",
          [](ExecutionRecord& r) { r.trajectories[0].arm.points[3][2] = 1.2; }, // arm_2 > 1.09
          "arm_2_joint is 1.2"},
