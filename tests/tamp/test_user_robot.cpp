@@ -40,6 +40,28 @@ CliRun tamp(const std::string& args) {
     return r;
 }
 
+// Sanitizer builds run IK and RRT several times slower, so a CPU-time cap may end one run's
+// search and not another's (as in tests/cli/test_cli_bench.cpp): there two runs of one seed
+// may differ, and only their success is compared.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kMotionReproducible = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kMotionReproducible = false;
+#else
+constexpr bool kMotionReproducible = true;
+#endif
+#else
+constexpr bool kMotionReproducible = true;
+#endif
+
+void expectSameRun(const core::Json& run, const core::Json& bundled) {
+    EXPECT_FALSE(run.empty());
+    if (kMotionReproducible) {
+        EXPECT_EQ(run, bundled);
+    }
+}
+
 core::Json trajectoriesOf(const fs::path& record) {
     auto text = core::readTextFile(record.string());
     EXPECT_TRUE(text) << record;
@@ -66,7 +88,7 @@ TEST(UserRobot, AXacroStyleTiagoPlansLikeTheBundledOneFromTheOptionAndTheWorldFi
     EXPECT_NE(r.out.find("solved"), std::string::npos) << r.out;
     const core::Json bundled = trajectoriesOf(dir / "bundled.json");
     ASSERT_FALSE(bundled.empty());
-    EXPECT_EQ(trajectoriesOf(dir / "option.json"), bundled);
+    expectSameRun(trajectoriesOf(dir / "option.json"), bundled);
 
     // The same robot named by the world file, relative to it.
     auto world = core::readTextFile(tabletop);
@@ -84,7 +106,7 @@ TEST(UserRobot, AXacroStyleTiagoPlansLikeTheBundledOneFromTheOptionAndTheWorldFi
     EXPECT_NE(r.out.find("wheel_right_joint"), std::string::npos) << r.out; // held at zero
     r = tamp("solve " + w.string() + " --quiet --record " + (dir / "world.json").string());
     ASSERT_EQ(r.code, 0) << r.out;
-    EXPECT_EQ(trajectoriesOf(dir / "world.json"), bundled);
+    expectSameRun(trajectoriesOf(dir / "world.json"), bundled);
     // And its record exports for it.
     r = tamp("export-ros " + (dir / "world.json").string() + " --robot " + urdf.string() +
              " --out " + (dir / "ros").string());
