@@ -19,8 +19,8 @@ const std::vector<CommandSpec>& benchCommands() {
 
 const std::vector<CommandSpec>& commands() {
     static const std::vector<CommandSpec> list{
-        planCommand(),   validateCommand(),   checkCommand(), solveCommand(),
-        renderCommand(), exportPddlCommand(), benchCommand(),
+        planCommand(),   validateCommand(),   checkCommand(),     solveCommand(),
+        renderCommand(), exportPddlCommand(), exportRosCommand(), benchCommand(),
     };
     return list;
 }

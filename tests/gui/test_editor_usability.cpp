@@ -34,6 +34,7 @@
 
 #include "autosave.h"
 #include "commands.h"
+#include "core/text_file.h"
 #include "document.h"
 #include "goals_panel.h"
 #include "main_window.h"
@@ -583,6 +584,126 @@ private slots:
         QCOMPARE(QSet<QString>(starts.begin(), starts.end()).size(), starts.size());
         QCOMPARE(QFileInfo(starts[1]).fileName(), QStringLiteral("tabletop.pddl"));
         QCOMPARE(QFileInfo(starts[2]).fileName(), QStringLiteral("tabletop-iteration-1.pddl"));
+    }
+
+    // 9b. File ▸ Export ▸ ROS trajectories: refused without a result, then (a real tabletop
+    // solve) a folder whose plan.yaml lists the files written, and the notes in the log.
+    void exportRosWritesAFolderOfStepsAfterAPlan() {
+        QTemporaryDir dir;
+        const QString world = copyWorld(dir, "worlds/tabletop.xml");
+        MainWindow window(nullptr, false);
+        discardOnClose(window);
+        QVERIFY(window.loadWorld(world));
+        QStringList errors, starts;
+        window.setErrorHandler([&](const QString&, const QString& text) { errors << text; });
+        const QString target = QDir(dir.path()).filePath(QStringLiteral("out-ros"));
+        window.setSaveFileHandler([&](const QString&, const QString& start, const QString&) {
+            starts << start;
+            return target;
+        });
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionExportRos"));
+        QVERIFY(action);
+        auto* menu = window.findChild<QMenu*>(QStringLiteral("menuExport"));
+        QVERIFY(menu && menu->actions().contains(action));
+        action->trigger();
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QStringLiteral("Plan first")), qPrintable(errors[0]));
+        QVERIFY(starts.isEmpty());
+        QVERIFY(!QFileInfo::exists(target));
+
+        PlanningPanel* panel = window.planningPanel(); // the real backend
+        const auto result = planAndWait(panel);
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        action->trigger();
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(starts.size(), 1);
+        QCOMPARE(QFileInfo(starts[0]).fileName(), QStringLiteral("tabletop-ros"));
+        const QString planFile = QDir(target).filePath(QStringLiteral("plan.yaml"));
+        QVERIFY(QFileInfo(planFile).isFile());
+        auto plan = core::readTextFile(planFile.toStdString());
+        QVERIFY(plan.has_value());
+        // Every file plan.yaml names exists, and the folder holds nothing else.
+        const QStringList files =
+            QDir(target).entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name);
+        QVERIFY(files.size() >= 4);
+        for (const QString& f : files) {
+            if (f == QStringLiteral("plan.yaml")) continue;
+            QVERIFY2(plan->find("\"" + f.toStdString() + "\"") != std::string::npos, qPrintable(f));
+        }
+        for (const auto& a : result->record.executedPlan)
+            QVERIFY2(plan->find(a) != std::string::npos, a.c_str());
+        const QString logText = window.logText();
+        QVERIFY2(logText.contains(QStringLiteral("plan.yaml")), qPrintable(logText));
+        QVERIFY2(logText.contains(QStringLiteral("retimed")), qPrintable(logText)); // gripper
+    }
+
+    // 9c. File ▸ Robot: a TIAGo description of the user's replaces the bundled model as one
+    // undoable edit (drawn, saved relative to the world, planned with); one the planner cannot
+    // move is refused with the joints it lacks and changes nothing.
+    void robotMenuSwitchesToTheUsersTiagoAndRefusesOthers() {
+        QTemporaryDir dir;
+        const QString world = copyWorld(dir, "worlds/tabletop.xml");
+        QFile bundledFile(source("assets/tiago/tiago.urdf"));
+        QVERIFY(bundledFile.open(QIODevice::ReadOnly));
+        const QString bundled = QString::fromUtf8(bundledFile.readAll());
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("robot")));
+        auto write = [&](const QString& name, QString text) {
+            QFile f(QDir(dir.path()).filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text.toUtf8());
+        };
+        QString wheels = bundled;
+        wheels.replace(QStringLiteral(R"(<joint name="wheel_right_joint" type="fixed">)"),
+                       QStringLiteral(R"(<joint name="wheel_right_joint" type="continuous">)"));
+        QVERIFY(wheels != bundled);
+        write(QStringLiteral("robot/tiago.urdf"), wheels);
+        QString hand = bundled;
+        hand.replace(QStringLiteral(R"(name="gripper_left_finger_joint")"),
+                     QStringLiteral(R"(name="hand_index_joint")"));
+        write(QStringLiteral("robot/hey5.urdf"), hand);
+
+        MainWindow window(nullptr, false);
+        discardOnClose(window);
+        QVERIFY(window.loadWorld(world));
+        QStringList errors;
+        window.setErrorHandler([&](const QString&, const QString& text) { errors << text; });
+        auto* action = window.findChild<QAction*>(QStringLiteral("actionRobot"));
+        auto* file = window.findChild<QMenu*>(QStringLiteral("menuFile"));
+        QVERIFY(action && file && file->actions().contains(action));
+        Document* doc = window.document();
+        const robot::RobotModelPtr bundledModel = window.viewport()->robotModel();
+        QVERIFY(bundledModel != nullptr);
+
+        QVERIFY(
+            !window.setRobotFiles(QDir(dir.path()).filePath(QStringLiteral("robot/hey5.urdf"))));
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QStringLiteral("gripper_left_finger_joint")),
+                 qPrintable(errors[0]));
+        QVERIFY(doc->world().robotDescription.empty());
+        QVERIFY(!doc->undoStack()->canUndo());
+
+        QVERIFY(
+            window.setRobotFiles(QDir(dir.path()).filePath(QStringLiteral("robot/tiago.urdf"))));
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(QString::fromStdString(doc->world().robotDescription.urdf),
+                 QStringLiteral("robot/tiago.urdf"));
+        QCOMPARE(doc->undoStack()->undoText(), QStringLiteral("Use robot tiago.urdf"));
+        const robot::RobotModelPtr user = window.viewport()->robotModel();
+        QVERIFY(user != nullptr && user != bundledModel);
+        QCOMPARE(user->nq(), bundledModel->nq());
+        // Planned with it (the real backend), and saved as written.
+        const auto result = planAndWait(window.planningPanel());
+        QVERIFY(result != nullptr);
+        QVERIFY2(result->status == tamp::SolveStatus::Solved, result->message.c_str());
+        QVERIFY(window.saveWorld(world));
+        QFile saved(world);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QVERIFY(saved.readAll().contains(R"(urdf="robot/tiago.urdf")"));
+        // Undo: the bundled TIAGo again.
+        doc->undoStack()->undo();
+        QVERIFY(doc->world().robotDescription.empty());
+        QCOMPARE(window.viewport()->robotModel(), bundledModel);
     }
 
     // 10. Help: the user guide (the installed docs) and a shortcut sheet.
