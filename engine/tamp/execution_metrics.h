@@ -17,7 +17,7 @@
 //   each release in turn: the slowest joint at its velocity limit, max_j |dq_j| / v_j
 //   (joint-space distance at the joint limits; any path between the two takes at least
 //   that long, however it is shaped);
-// - nothing for the gripper, whose timing is the executors' fixed 0.5 s, not a limit.
+// - nothing for the gripper (a lower bound without it stays a lower bound).
 // Joints listed in MotionLimits::whileDriving (TIAGo's torso: the executors lift it while the
 // base drives) may overlap the base moves, so the bound is the larger of
 //   base + sum_i max_{j not while driving} |dq_ij| / v_j   (base and arm in turn), and

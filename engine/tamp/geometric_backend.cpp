@@ -43,6 +43,9 @@ constexpr double kPlaceEdgeBand = 0.08;   ///< depth of the band along the edges
 constexpr double kPlaceSpread = 0.25;     ///< preferred distance between placed items (m)
 constexpr double kStandOff = 0.45;        ///< edge to base centre when reaching over it (m)
 constexpr int kArmPlanRetries = 2;        ///< RRTConnect queries repeated after a timeout
+/// Closing or opening the gripper fully: each finger travels kFingerOpen at its URDF velocity
+/// limit, 0.05 m/s (tiago.md rows 39-40).
+constexpr double kGripperTime = robot::tiago::kFingerOpen / 0.05;
 constexpr double kArmReach = 1.05; ///< base centre to any reachable gripper target, horizontal (m)
 
 /// The turn about the vertical that maps the entity's shape onto itself (ItemInfo::yawPeriod).
@@ -180,6 +183,10 @@ struct GeometricBackend::Impl {
     static void gripperKnot(JointTrajectory& g, double t, double opening) {
         if (g.jointNames.empty())
             g.jointNames = {"gripper_right_finger_joint", "gripper_left_finger_joint"};
+        if (!g.times.empty() && t <= g.times.back() + 1e-9) { // the same moment: the latest wins
+            g.points.back() = {opening, opening};
+            return;
+        }
         g.times.push_back(t);
         g.points.push_back({opening, opening});
     }
@@ -720,8 +727,10 @@ ActionOutcome GeometricBackend::pick(const PickRequest& r, const core::Deadline&
         out.failure = *f;
         return out;
     }
-    // Close the gripper, attach the item (blacklisted against the robot from now on).
-    clock += 0.5;
+    // Close the gripper, attach the item (blacklisted against the robot from now on). The
+    // fingers stay open until the arm is there, then close at their velocity limit.
+    Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
+    clock += kGripperTime;
     Impl::gripperKnot(out.trajectory.gripper, clock, 0.0);
     robot::forwardKinematics(*m.model, m.kin, m.q);
     Isometry3d world_T_gripper = m.kin.world_T_frame[std::size_t(m.grasp)];
@@ -839,8 +848,10 @@ ActionOutcome GeometricBackend::place(const PlaceRequest& r, const core::Deadlin
         out.failure = *f;
         return out;
     }
-    // Release onto the surface: the item's frame rests at the sampled position.
-    clock += 0.5;
+    // Release onto the surface: the item's frame rests at the sampled position. The fingers
+    // open at their velocity limit once the arm is there.
+    Impl::gripperKnot(out.trajectory.gripper, clock, 0.0);
+    clock += kGripperTime;
     Impl::gripperKnot(out.trajectory.gripper, clock, tiago::kFingerOpen);
     double yaw = yaw0 + double(turns[std::min(ik.candidate, turns.size() - 1)]) * kPi / 2;
     geometry::Pose rest = geometry::Pose::fromXyzYaw(spot.x, spot.y, spot.z, yaw);

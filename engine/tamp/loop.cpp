@@ -155,7 +155,7 @@ core::Result<std::string> initialProblem(const Backend& backend, const SolveOpti
     std::vector<Atom> goal, pinAtoms;
     auto state = startState(backend.snapshot(), backend, options, goal, pinAtoms);
     if (!state) return std::unexpected(state.error());
-    return state->problemText(goal, problemName);
+    return state->problemText(goal, problemName, true); // as the loop writes it
 }
 
 namespace {

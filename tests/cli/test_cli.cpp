@@ -13,26 +13,15 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/tamp_cli.h"
 #include "core/version.h"
 
 namespace {
 
-struct CliRun {
-    int code = -1;
-    std::string out; // stdout and stderr together
-};
+using ts::test::CliRun;
 
 CliRun tamp(const std::string& args) {
-    const std::string cmd = std::string(TS_TAMP_EXE) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe))
-        r.out += buf.data();
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return ts::test::runTamp(TS_TAMP_EXE, args);
 }
 
 int lineCount(const std::string& s) {

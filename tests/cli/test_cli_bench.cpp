@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/tamp_cli.h"
 #include "core/json.h"
 #include "core/text_file.h"
 
@@ -83,17 +84,7 @@ std::vector<ts::core::Json> jsonLines(const fs::path& file) {
 /// The figures without those that measure compute time (they differ from run to run).
 // Sanitizer builds run IK and RRT several times slower, so a CPU-time safety cap may end one
 // run's search and not another's: there the motion figures of two runs of one seed can differ.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kMotionReproducible = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kMotionReproducible = false;
-#else
-constexpr bool kMotionReproducible = true;
-#endif
-#else
-constexpr bool kMotionReproducible = true;
-#endif
+using ts::test::kMotionReproducible;
 
 /// `j` without wall/CPU timings, and without the motion figures where they are not
 /// reproducible (sanitizer builds); the task-level outcome always stays.

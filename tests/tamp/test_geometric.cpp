@@ -117,7 +117,7 @@ TEST(Geometric, TheTorsoKeepsItsHeightWhileCarryingAndMovesWhileTheBaseDrives) {
             ++picks;
             const double atGrasp = torsoAt(a.arm, a.attachments.front().time);
             const double carried = a.arm.points.back()[0];
-            if (std::abs(atGrasp - named) > 0.02 && std::abs(carried - atGrasp) < 1e-9)
+            if (std::abs(atGrasp - named) > 0.005 && std::abs(carried - atGrasp) < 1e-9)
                 ++keptAfterPick;
         }
     }

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../support/tamp_cli.h"
 #include "core/text_file.h"
 #include "robot/tiago.h"
 #include "tamp/geometric_backend.h"
@@ -301,7 +302,12 @@ TEST(RosExport, TabletopRunAsFilesThatMatchTheUrdfAndTheRecord) {
             stepLast.insert(stepLast.end(), t.positions.back().begin(), t.positions.back().end());
         }
         if (kind == "arm") {
-            EXPECT_TRUE(st["notes"].size() == 0) << st["notes"];
+            // No arm motion needs retiming; the only note allowed says that a torso motion
+            // overlapping the drive (the executors lift it while the base moves) is replayed
+            // after the base step, in order.
+            for (const auto& note : st["notes"])
+                EXPECT_NE(note.as<std::string>().find("replayed after it"), std::string::npos)
+                    << st["notes"];
             // Reordered as the record's joints to compare with its last sample.
             std::vector<double> v;
             for (const char* n : robot::tiago::kArmTorsoJoints) {
@@ -506,22 +512,10 @@ TEST(RosExport, TheFolderIsReplacedAsAWholeAndForeignFilesAreNeverTouched) {
 
 // --- the command --------------------------------------------------------------------------
 
-struct CliRun {
-    int code = -1;
-    std::string out;
-};
+using ts::test::CliRun;
 
 CliRun tamp(const std::string& args) {
-    const std::string cmd = std::string(TS_TAMP_EXE) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe))
-        r.out += buf.data();
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return ts::test::runTamp(TS_TAMP_EXE, args);
 }
 
 TEST(RosExportCli, WritesWhatTheEngineWritesAndRefusesBadInputWithExitOne) {

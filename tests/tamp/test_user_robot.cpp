@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/tamp_cli.h"
 #include "core/json.h"
 #include "core/text_file.h"
 #include "tiago_variants.h"
@@ -22,38 +23,16 @@ namespace {
 namespace fs = std::filesystem;
 using namespace ts;
 
-struct CliRun {
-    int code = -1;
-    std::string out;
-};
+using ts::test::CliRun;
 
 CliRun tamp(const std::string& args) {
-    const std::string cmd = std::string(TS_TAMP_EXE) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe))
-        r.out += buf.data();
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return ts::test::runTamp(TS_TAMP_EXE, args);
 }
 
 // Sanitizer builds run IK and RRT several times slower, so a CPU-time cap may end one run's
 // search and not another's (as in tests/cli/test_cli_bench.cpp): there two runs of one seed
 // may differ, and only their success is compared.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kMotionReproducible = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kMotionReproducible = false;
-#else
-constexpr bool kMotionReproducible = true;
-#endif
-#else
-constexpr bool kMotionReproducible = true;
-#endif
+using ts::test::kMotionReproducible;
 
 void expectSameRun(const core::Json& run, const core::Json& bundled) {
     EXPECT_FALSE(run.empty());
