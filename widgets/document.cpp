@@ -206,8 +206,8 @@ std::optional<geometry::Pose> Document::pinnedWorldPose(Id item) const {
     if (g == nullptr || e == nullptr) return std::nullopt;
     const auto surface = world_.scene.surfacePose(g->owner(), g->pin->surface);
     if (!surface) return std::nullopt;
-    return *surface * geometry::Pose::fromXyzYaw(g->pin->x, g->pin->y, world::restingOffset(*e),
-                                                 g->pin->yaw);
+    return *surface *
+           geometry::Pose::fromXyzYaw(g->pin->x, g->pin->y, world::restingOffset(*e), g->pin->yaw);
 }
 
 void Document::setPlannerSettings(const world::PlannerSettings& settings) {

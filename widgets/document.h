@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "core/result.h"
-#include "world/scene.h"
 #include "world/goal.h"
+#include "world/scene.h"
 #include "world/world_document.h"
 #include "world/world_file.h"
 
